@@ -1,0 +1,182 @@
+"""Airframe parameters: one file per aircraft, read by the analytic plant, the JSBSim model
+generator and the controllers' nominal model.
+
+The file is ``aircraft/<name>/airframe.yaml`` inside the installed ``aircraft`` package.
+All values are SI; angles in rad unless the key says ``_deg``/``_degps``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from functools import cache
+from importlib.resources import files
+from pathlib import Path
+
+import yaml
+
+from flightsim.errors import AircraftError
+
+SURFACES = ("aileron", "elevator", "rudder")
+CHANNELS = ("thrust", *SURFACES)
+
+
+@dataclass(frozen=True, slots=True)
+class Aero:
+    """Non-dimensional aerodynamic derivatives (Beard & McLain build-up, per rad)."""
+
+    C_L0: float
+    C_La: float
+    C_Lq: float
+    C_Lde: float
+    C_Dp: float
+    C_Dq: float
+    C_Dde: float
+    C_m0: float
+    C_ma: float
+    C_mq: float
+    C_mde: float
+    oswald_e: float
+    stall_M: float
+    stall_alpha0_rad: float
+    C_Y0: float
+    C_Yb: float
+    C_Yp: float
+    C_Yr: float
+    C_Yda: float
+    C_Ydr: float
+    C_l0: float
+    C_lb: float
+    C_lp: float
+    C_lr: float
+    C_lda: float
+    C_ldr: float
+    C_n0: float
+    C_nb: float
+    C_np: float
+    C_nr: float
+    C_nda: float
+    C_ndr: float
+
+
+@dataclass(frozen=True, slots=True)
+class Actuator:
+    """A first-order actuator: bandwidth (rad/s), rate limit and position limits.
+
+    For surfaces, ``rate_limit`` is rad/s and ``lo``/``hi`` are rad; for thrust N/s and N.
+    """
+
+    bandwidth_radps: float
+    rate_limit: float
+    lo: float
+    hi: float
+
+
+@dataclass(frozen=True, slots=True)
+class Airframe:
+    """Rigid-body, geometry, aerodynamic and actuator data of one aircraft (SI)."""
+
+    name: str
+    mass_kg: float
+    Jx: float
+    Jy: float
+    Jz: float
+    Jxz: float
+    S_m2: float
+    b_m: float
+    c_m: float
+    aero: Aero
+    actuators: dict[str, Actuator]
+    path: Path
+
+    @property
+    def aspect_ratio(self) -> float:
+        """AR = b^2 / S."""
+        return self.b_m**2 / self.S_m2
+
+    @property
+    def inertia(self) -> tuple[tuple[float, ...], ...]:
+        """Inertia tensor (5) of the paper, body FRD, kg m^2: J13 = J31 = -Jxz."""
+        return ((self.Jx, 0.0, -self.Jxz), (0.0, self.Jy, 0.0), (-self.Jxz, 0.0, self.Jz))
+
+
+def aircraft_root() -> Path:
+    """Folder holding the shipped aircraft (``aircraft/`` of the installed package)."""
+    return Path(str(files("aircraft")))
+
+
+def aircraft_dir(name: str) -> Path:
+    """Folder of aircraft ``name``; raises :class:`AircraftError` listing the known ones."""
+    root = aircraft_root()
+    d = root / name
+    if not (d / "airframe.yaml").is_file():
+        known = sorted(p.name for p in root.iterdir() if (p / "airframe.yaml").is_file())
+        raise AircraftError(f"unknown aircraft {name!r} (no {d / 'airframe.yaml'}); known: {known}")
+    return d
+
+
+def _need(data: dict, key: str, where: str, path: Path) -> object:
+    if not isinstance(data, dict) or key not in data:
+        raise AircraftError(f"{path}: {where}{key}: missing")
+    return data[key]
+
+
+def _num(data: dict, key: str, where: str, path: Path) -> float:
+    v = _need(data, key, where, path)
+    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+        raise AircraftError(f"{path}: {where}{key}: expected a finite number, got {v!r}")
+    return float(v)
+
+
+def parse_airframe(data: dict, path: Path) -> Airframe:
+    """Build an :class:`Airframe` from the parsed YAML ``data`` (``path`` only for messages)."""
+    aero_raw = _need(data, "aero", "", path)
+    aero_keys = {f.name for f in fields(Aero)}
+    extra = set(aero_raw) - aero_keys
+    if extra:
+        raise AircraftError(f"{path}: aero: unknown keys {sorted(extra)}")
+    aero = Aero(**{k: _num(aero_raw, k, "aero.", path) for k in sorted(aero_keys)})
+    inertia = _need(data, "inertia_kgm2", "", path)
+    geo = _need(data, "geometry", "", path)
+    acts_raw = _need(data, "actuators", "", path)
+    acts: dict[str, Actuator] = {}
+    for ch in CHANNELS:
+        a = _need(acts_raw, ch, "actuators.", path)
+        w = f"actuators.{ch}."
+        if ch == "thrust":
+            lo, hi = _num(a, "min", w, path), _num(a, "max", w, path)
+            rate = _num(a, "rate_limit", w, path)
+        else:
+            lim = math.radians(_num(a, "limit_deg", w, path))
+            lo, hi = -lim, lim
+            rate = math.radians(_num(a, "rate_limit_degps", w, path))
+        bw = _num(a, "bandwidth_radps", w, path)
+        if not (bw > 0 and rate > 0 and hi > lo):
+            raise AircraftError(f"{path}: {w}: expected bandwidth > 0, rate limit > 0, max > min")
+        acts[ch] = Actuator(bw, rate, lo, hi)
+    af = Airframe(
+        name=str(_need(data, "name", "", path)),
+        mass_kg=_num(data, "mass_kg", "", path),
+        Jx=_num(inertia, "Jx", "inertia_kgm2.", path),
+        Jy=_num(inertia, "Jy", "inertia_kgm2.", path),
+        Jz=_num(inertia, "Jz", "inertia_kgm2.", path),
+        Jxz=_num(inertia, "Jxz", "inertia_kgm2.", path),
+        S_m2=_num(geo, "S_m2", "geometry.", path),
+        b_m=_num(geo, "b_m", "geometry.", path),
+        c_m=_num(geo, "c_m", "geometry.", path),
+        aero=aero,
+        actuators=acts,
+        path=path,
+    )
+    if af.mass_kg <= 0 or af.Jx * af.Jz - af.Jxz**2 <= 0 or min(af.Jy, af.S_m2, af.b_m, af.c_m) <= 0:
+        raise AircraftError(f"{path}: mass, inertia (Jx Jz > Jxz^2) and geometry must be positive")
+    return af
+
+
+@cache
+def load_airframe(name: str) -> Airframe:
+    """Load ``aircraft/<name>/airframe.yaml`` from the installed package."""
+    path = aircraft_dir(name) / "airframe.yaml"
+    with path.open() as f:
+        data = yaml.safe_load(f)
+    return parse_airframe(data, path)

@@ -1,0 +1,107 @@
+"""Command line: ``flightsim run``, ``flightsim validate``.
+
+Every error ends with a non-zero exit and a one-line reason (several lines only when a scenario
+has several problems, one per problem).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from flightsim.errors import FlightsimError
+
+
+def _default_log_path(scenario: Path, name: str, plant: str, controller: str) -> Path:
+    return Path("logs") / f"{name}-{plant}-{controller}.mcap"
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    from flightsim.scenario import load_scenario
+
+    bad = 0
+    for p in args.scenarios:
+        try:
+            sc = load_scenario(p)
+        except FlightsimError as e:
+            print(str(e), file=sys.stderr)
+            bad += 1
+        else:
+            print(f"{p}: ok ({len(sc.model.uavs)} UAVs, {sc.model.duration_s} s, plant {sc.model.plant}, controller {sc.model.controller.name})")
+    return 1 if bad else 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from flightsim.log.mcap_sink import McapSink, epoch_ns
+    from flightsim.scenario import load_scenario
+    from flightsim.sim import EndReason, Simulation
+
+    loaded = load_scenario(args.scenario)
+    sc = loaded.model
+    plant = args.plant or sc.plant
+    ctrl = args.controller or sc.controller.name
+    import controllers
+
+    if ctrl not in controllers.available():
+        raise FlightsimError(f"--controller: unknown controller {ctrl!r}; known: {', '.join(controllers.available())}")
+    out = Path(args.output) if args.output else _default_log_path(Path(args.scenario), loaded.name, plant, ctrl)
+    sink = McapSink(out, epoch_ns(sc.log.start_time_utc))
+    try:
+        sim = Simulation(loaded, sink, plant=plant, controller=ctrl)
+    except BaseException:
+        sink.close()
+        raise
+    bar = tqdm(total=sim.ticks, unit="tick", delay=1.0, disable=args.quiet or None, file=sys.stderr, leave=False)
+    last = [0]
+
+    def progress(k: int) -> None:
+        bar.update(k - last[0])
+        last[0] = k
+
+    try:
+        res = sim.run(progress=progress)
+    finally:
+        bar.close()
+    line = f"{loaded.name}: {res.reason.value}: {res.message}; log {out}"
+    print(line if res.ok else line, file=sys.stdout if res.ok else sys.stderr)
+    if res.reason is EndReason.INTERRUPTED:
+        return 130
+    return 0 if res.ok else 2
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="flightsim", description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="fly a scenario and write an MCAP log")
+    r.add_argument("scenario", help="scenario YAML file")
+    r.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
+    r.add_argument("--controller", help="override the scenario's controller (a registered name)")
+    r.add_argument("-o", "--output", help="log file (default logs/<scenario>-<plant>-<controller>.mcap)")
+    r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    r.set_defaults(func=cmd_run)
+    v = sub.add_parser("validate", help="check scenario files without flying them")
+    v.add_argument("scenarios", nargs="+")
+    v.set_defaults(func=cmd_validate)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except FlightsimError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as e:  # a one-line reason, not a traceback
+        print(f"error: {type(e).__name__}: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

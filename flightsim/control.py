@@ -1,0 +1,116 @@
+"""The controller interface and the messages UAVs exchange over the network.
+
+A controller instance belongs to one UAV. It sees only its own state, the common reference and
+the last messages received from its graph neighbours; it never gets another UAV's state. What it
+broadcasts is the paper's network quantity: its attitude tracking error phi~_i = phi_i - phi_r and
+its rate (used by (25)).
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+from pydantic import BaseModel, ConfigDict
+
+from flightsim.airframe import Airframe
+from flightsim.frames import wrap_pi
+from flightsim.plants.base import Command, State
+from flightsim.reference import Reference
+from flightsim.trim import TrimPoint
+
+
+@dataclass(frozen=True, slots=True)
+class Message:
+    """What UAV ``sender`` broadcast at time ``t`` (s): attitude error (rad) and its rate (rad/s)."""
+
+    sender: int
+    t: float
+    err: tuple[float, float, float]
+    err_rate: tuple[float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class Bounds:
+    """Constant state bounds of the paper (SI): V_min < V < V_max, |phi| < phi_max, ... ."""
+
+    V_min: float
+    V_max: float
+    phi_max: float
+    theta_max: float
+    psi_max: float
+    p_max: float
+    q_max: float
+    r_max: float
+
+
+@dataclass(frozen=True)
+class ControllerContext:
+    """Everything a controller may know besides its own state and its neighbours' messages.
+
+    ``index`` is the UAV's 1-based id; ``neighbours`` maps neighbour ids to adjacency weights a_ij;
+    ``leader_weight`` is h_i; ``airframe`` is the nominal model; ``trim`` the trim of the UAV's
+    initial condition; ``dt`` the control period (s); ``bounds`` the state constraints.
+    """
+
+    index: int
+    dt: float
+    airframe: Airframe
+    bounds: Bounds
+    neighbours: Mapping[int, float]
+    leader_weight: float
+    trim: TrimPoint
+    rho_nominal: float
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+
+class Gains(BaseModel):
+    """Base for a controller's gain schema: unknown keys and wrong types are errors."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+def euler_rates(state: State) -> tuple[float, float, float]:
+    """dEuler/dt = R2^-1 omega (3) from the state's attitude and body rates (rad/s)."""
+    sf, cf = math.sin(state.phi), math.cos(state.phi)
+    ct, tt = math.cos(state.theta), math.tan(state.theta)
+    p, q, r = state.p, state.q, state.r
+    return p + (sf * q + cf * r) * tt, cf * q - sf * r, (sf * q + cf * r) / ct
+
+
+def attitude_error(state: State, ref: Reference) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """phi~ = phi - phi_r (psi error wrapped to [-pi, pi)) and its time derivative (rad, rad/s)."""
+    err = (state.phi - ref.phi, state.theta - ref.theta, wrap_pi(state.psi - ref.psi))
+    d = euler_rates(state)
+    return err, (d[0] - ref.phi_dot, d[1] - ref.theta_dot, d[2] - ref.psi_dot)
+
+
+class Controller(ABC):
+    """One UAV's control law. Subclasses set ``name`` and ``GainsModel`` and implement ``update``."""
+
+    name: ClassVar[str]
+    GainsModel: ClassVar[type[Gains]] = Gains
+
+    def __init__(self, ctx: ControllerContext, gains: Gains) -> None:
+        self.ctx = ctx
+        self.gains = gains
+        self._msg: Message | None = None
+
+    def reset(self, state: State, reference: Reference) -> None:
+        """Called once before the first ``update`` with the initial state and reference."""
+
+    @abstractmethod
+    def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
+        """Command (thrust N, surfaces rad) at time t (s) from own state, reference, neighbours."""
+
+    def broadcast(self, t: float, state: State, reference: Reference) -> Message:
+        """The message this UAV sends at time t: its attitude error and rate."""
+        err, rate = attitude_error(state, reference)
+        return Message(self.ctx.index, t, err, rate)
+
+    def telemetry(self) -> dict[str, float] | None:
+        """Internal signals to log on ``/uav{i}/controller`` (None: nothing)."""
+        return None

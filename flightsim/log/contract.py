@@ -1,0 +1,104 @@
+"""The log contract: topics, their fields (SI units, radians) and JSON schemas.
+
+Per UAV i (from 1):
+- ``/uav{i}/state``: the plant state (flightsim.plants.base.State)
+- ``/uav{i}/reference``: V, phi, theta, psi, their first and second derivatives, and the
+  unsmoothed step values
+- ``/uav{i}/command``: thrust and surfaces as the controller commands them
+- ``/uav{i}/applied``: the same after faults, as they enter the actuators
+- ``/uav{i}/actuator``: after actuator dynamics, as they reach the airframe over [t, t + dt)
+- ``/uav{i}/margins``: distance of each state to its constraint bound (> 0 inside)
+- ``/uav{i}/controller``: controller internals (fields depend on the controller)
+MCAP metadata ``run``: scenario path and content hash, plant, controller, seed, versions;
+metadata ``result``: how the run ended. The scenario file is attached as ``scenario.yaml``.
+"""
+
+from __future__ import annotations
+
+import re
+
+STATE_DOC = {
+    "t": "simulation time (s)",
+    "north": "position north of the origin, NED (m)",
+    "east": "position east of the origin, NED (m)",
+    "down": "position below the origin, NED (m)",
+    "h": "height above the origin's ground plane (m)",
+    "u": "air-relative velocity, body x (m/s)",
+    "v": "air-relative velocity, body y (m/s)",
+    "w": "air-relative velocity, body z (m/s)",
+    "V": "airspeed (m/s)",
+    "alpha": "angle of attack (rad)",
+    "beta": "sideslip angle (rad)",
+    "phi": "roll angle (rad)",
+    "theta": "pitch angle (rad)",
+    "psi": "yaw angle in [-pi, pi) (rad)",
+    "p": "roll rate, body x (rad/s)",
+    "q": "pitch rate, body y (rad/s)",
+    "r": "yaw rate, body z (rad/s)",
+}
+
+_REF = {"V": "speed reference (m/s)", "phi": "roll reference (rad)", "theta": "pitch reference (rad)",
+        "psi": "yaw reference (rad)"}
+REFERENCE_DOC = {"t": "simulation time (s)"}
+for _k, _d in _REF.items():
+    REFERENCE_DOC[_k] = _d + ", prefiltered"
+for _k, _d in _REF.items():
+    REFERENCE_DOC[_k + "_dot"] = "time derivative of the prefiltered " + _d.replace("reference", "reference,") + " per s"
+for _k, _d in _REF.items():
+    REFERENCE_DOC[_k + "_ddot"] = "second time derivative of the prefiltered " + _d + " per s"
+for _k, _d in _REF.items():
+    REFERENCE_DOC[_k + "_step"] = _d + ", the unsmoothed piecewise-constant step"
+
+COMMAND_DOC = {
+    "t": "simulation time (s)",
+    "thrust": "thrust along body x (N)",
+    "aileron": "aileron deflection (rad)",
+    "elevator": "elevator deflection, trailing edge down positive (rad)",
+    "rudder": "rudder deflection (rad)",
+}
+
+MARGINS_DOC = {
+    "t": "simulation time (s)",
+    "V_min": "V - V_min (m/s)",
+    "V_max": "V_max - V (m/s)",
+    "phi": "phi_max - |phi| (rad)",
+    "theta": "theta_max - |theta| (rad)",
+    "psi": "psi_max - |psi| (rad)",
+    "p": "p_max - |p| (rad/s)",
+    "q": "q_max - |q| (rad/s)",
+    "r": "r_max - |r| (rad/s)",
+    "min": "smallest margin normalised by its bound (1 at the centre, 0 at the boundary)",
+}
+
+_UAV_TOPICS = {
+    "state": ("flightsim.State", "Plant state of one UAV (NED, body FRD, SI)", STATE_DOC),
+    "reference": ("flightsim.Reference", "Reference signals (SI)", REFERENCE_DOC),
+    "command": ("flightsim.Command", "Controller command (before faults)", COMMAND_DOC),
+    "applied": ("flightsim.Command", "Command after faults, entering the actuators", COMMAND_DOC),
+    "actuator": ("flightsim.Command", "Actuator outputs reaching the airframe", COMMAND_DOC),
+    "margins": ("flightsim.Margins", "Margins to the state constraints (> 0 inside)", MARGINS_DOC),
+}
+
+_UAV_RE = re.compile(r"^/uav(\d+)/(\w+)$")
+
+
+def uav_topic(i: int, name: str) -> str:
+    return f"/uav{i}/{name}"
+
+
+def schema_for(topic: str, record: dict) -> tuple[str, dict]:
+    """Schema name and JSON schema of a topic (documented fields, or numbers named by the record)."""
+    m = _UAV_RE.match(topic)
+    if m and m.group(2) in _UAV_TOPICS:
+        name, title, doc = _UAV_TOPICS[m.group(2)]
+        props = {k: {"type": "number", "description": doc.get(k, "")} for k in record}
+    else:
+        name, title = "flightsim." + topic.strip("/").replace("/", "."), f"Signals of {topic}"
+        props = {k: {"type": ["number", "boolean", "string", "null"]} for k in record}
+    return name, {
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "title": title,
+        "type": "object",
+        "properties": props,
+        "required": list(record),
+    }

@@ -1,0 +1,80 @@
+"""MCAP log file sink: streaming, chunked, zstd-compressed JSON messages with a JSON schema per
+channel. log_time = publish_time = epoch + sim time (ns), written in non-decreasing order."""
+
+from __future__ import annotations
+
+import json
+import math
+from datetime import datetime
+from pathlib import Path
+
+from mcap.writer import CompressionType, Writer
+
+from flightsim.log.contract import schema_for
+
+
+def epoch_ns(start_time_utc: str) -> int:
+    """Parse an ISO-8601 UTC time (``2000-01-01T12:00:00Z``) to ns since the Unix epoch."""
+    dt = datetime.fromisoformat(start_time_utc.replace("Z", "+00:00"))
+    if dt.tzinfo is None:
+        raise ValueError(f"start time {start_time_utc!r} needs a time zone (e.g. a trailing Z)")
+    return int(round(dt.timestamp())) * 1_000_000_000
+
+
+def _clean(x: object) -> object:
+    # JSON has no NaN/Inf: write them as null so every reader can parse the payload.
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+class McapSink:
+    """Writes an MCAP file at ``path`` (parent folders created). ``t0_ns`` maps sim time 0."""
+
+    def __init__(self, path: str | Path, t0_ns: int, chunk_size: int = 1 << 20) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.t0_ns = t0_ns
+        self._f = self.path.open("wb")
+        self._w = Writer(self._f, chunk_size=chunk_size, compression=CompressionType.ZSTD)
+        self._w.start(profile="", library="flightsim")
+        self._channels: dict[str, int] = {}
+        self._seq: dict[str, int] = {}
+        self._closed = False
+        self._dumps = json.JSONEncoder(allow_nan=False, separators=(",", ":")).encode
+
+    def _channel(self, topic: str, record: dict) -> int:
+        name, schema = schema_for(topic, record)
+        sid = self._w.register_schema(name=name, encoding="jsonschema", data=json.dumps(schema).encode())
+        cid = self._w.register_channel(topic=topic, message_encoding="json", schema_id=sid)
+        self._channels[topic] = cid
+        self._seq[topic] = 0
+        return cid
+
+    def write(self, topic: str, t: float, record: dict) -> None:
+        cid = self._channels.get(topic)
+        if cid is None:
+            cid = self._channel(topic, record)
+        try:
+            data = self._dumps(record)
+        except ValueError:
+            data = self._dumps({k: _clean(v) for k, v in record.items()})
+        ts = self.t0_ns + int(round(t * 1e9))
+        seq = self._seq[topic]
+        self._seq[topic] = seq + 1
+        self._w.add_message(cid, log_time=ts, data=data.encode(), publish_time=ts, sequence=seq)
+
+    def metadata(self, name: str, data: dict[str, str]) -> None:
+        self._w.add_metadata(name, {k: str(v) for k, v in data.items()})
+
+    def attach(self, name: str, data: bytes, media_type: str) -> None:
+        self._w.add_attachment(self.t0_ns, self.t0_ns, name, media_type, data)
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self._w.finish()
+        finally:
+            self._f.close()

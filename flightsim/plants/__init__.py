@@ -1,0 +1,18 @@
+"""Plants: the analytic 6-DOF model of the paper and JSBSim, behind one interface."""
+
+from flightsim.plants.base import Command, Disturbance, InitialCondition, Plant, State
+
+__all__ = ["Command", "Disturbance", "InitialCondition", "Plant", "State", "make_plant"]
+
+
+def make_plant(kind: str, **kwargs) -> Plant:
+    """Create a plant by name: ``analytic`` or ``jsbsim``."""
+    if kind == "analytic":
+        from flightsim.plants.analytic import AnalyticPlant
+
+        return AnalyticPlant(**kwargs)
+    if kind == "jsbsim":
+        from flightsim.plants.jsbsim_plant import JSBSimPlant
+
+        return JSBSimPlant(**kwargs)
+    raise ValueError(f"unknown plant {kind!r}; expected 'analytic' or 'jsbsim'")

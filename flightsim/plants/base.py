@@ -1,0 +1,117 @@
+"""The plant interface and the records it exchanges with the loop."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Protocol
+
+from flightsim.airframe import Airframe
+
+
+@dataclass(slots=True)
+class State:
+    """State record of one UAV (log topic ``/uav{i}/state``).
+
+    Positions in the local NED frame about the scenario origin (m); ``h`` height above the origin's
+    ground plane (m). ``u, v, w``: air-relative velocity in body FRD axes (m/s; equal to the
+    ground-relative one without wind); ``V`` airspeed (m/s); ``alpha, beta`` (rad); Z-Y-X Euler
+    angles ``phi, theta, psi`` (rad, psi in [-pi, pi)); body rates ``p, q, r`` (rad/s).
+    """
+
+    t: float
+    north: float
+    east: float
+    down: float
+    h: float
+    u: float
+    v: float
+    w: float
+    V: float
+    alpha: float
+    beta: float
+    phi: float
+    theta: float
+    psi: float
+    p: float
+    q: float
+    r: float
+
+    def as_dict(self) -> dict[str, float]:
+        return {f: getattr(self, f) for f in STATE_FIELDS}
+
+
+STATE_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(State))
+
+
+@dataclass(slots=True)
+class Command:
+    """Thrust (N, body x) and surface deflections (rad): aileron, elevator, rudder.
+
+    Signs: positive aileron gives a positive (right-wing-down) rolling moment for C_lda > 0;
+    positive elevator is trailing edge down (nose-down for C_mde < 0); positive rudder is trailing
+    edge left (nose-left for C_ndr < 0), the Beard & McLain convention.
+    """
+
+    thrust: float
+    aileron: float
+    elevator: float
+    rudder: float
+
+    def as_dict(self) -> dict[str, float]:
+        return {"thrust": self.thrust, "aileron": self.aileron, "elevator": self.elevator, "rudder": self.rudder}
+
+
+@dataclass(slots=True)
+class Disturbance:
+    """The paper's d_v (body-axis acceleration, m/s^2) and d_w (body angular acceleration, rad/s^2)."""
+
+    dv: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    dw: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+ZERO_DISTURBANCE = Disturbance()
+
+
+@dataclass(frozen=True, slots=True)
+class InitialCondition:
+    """Initial state of one UAV: NED position (m), air-relative body velocity (m/s), Euler angles
+    (rad), body rates (rad/s) and the initial actuator outputs (trim)."""
+
+    north: float
+    east: float
+    down: float
+    u: float
+    v: float
+    w: float
+    phi: float
+    theta: float
+    psi: float
+    p: float
+    q: float
+    r: float
+    actuator: Command
+
+
+class Plant(Protocol):
+    """One UAV's flight dynamics, stepped at a fixed dt.
+
+    ``step`` takes the applied command (after faults) at time t, runs it through the actuators and
+    advances the state to t + dt.
+    """
+
+    airframe: Airframe
+    dt: float
+
+    def reset(self, ic: InitialCondition) -> State: ...
+
+    def step(self, applied: Command, disturbance: Disturbance) -> State: ...
+
+    @property
+    def state(self) -> State: ...
+
+    @property
+    def actuator(self) -> Command:
+        """Actuator outputs (thrust N, deflections rad) acting on the airframe over the last step."""
+        ...
+
+    def close(self) -> None: ...

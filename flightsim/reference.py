@@ -1,0 +1,105 @@
+"""References: piecewise-constant segments smoothed by a critically damped 2nd-order prefilter.
+
+For each channel the prefilter is x'' = wn^2 (r - x) - 2 wn x', started at rest at the initial
+value. Its response to a step of size D at t_k is known in closed form,
+    s(tau) = D [1 - (1 + wn tau) e^(-wn tau)],  s' = D wn^2 tau e^(-wn tau),
+    s'' = D wn^2 (1 - wn tau) e^(-wn tau),  tau = t - t_k >= 0,
+so the smoothed reference and its exact first and second derivatives are sums over the steps: no
+numerical integration or differentiation. The step signal itself is kept (``*_step``) because the
+paper's tracking bounds are stated against it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+CHANNELS = ("V", "phi", "theta", "psi")
+
+
+@dataclass(slots=True)
+class Reference:
+    """Reference at one instant: speed (m/s), Euler angles (rad), their first and second time
+    derivatives, and the unsmoothed step values."""
+
+    V: float
+    phi: float
+    theta: float
+    psi: float
+    V_dot: float
+    phi_dot: float
+    theta_dot: float
+    psi_dot: float
+    V_ddot: float
+    phi_ddot: float
+    theta_ddot: float
+    psi_ddot: float
+    V_step: float
+    phi_step: float
+    theta_step: float
+    psi_step: float
+
+    def as_dict(self) -> dict[str, float]:
+        return {f: getattr(self, f) for f in REFERENCE_FIELDS}
+
+
+REFERENCE_FIELDS = tuple(Reference.__slots__)  # type: ignore[attr-defined]
+
+
+class PiecewiseReference:
+    """Critically damped prefilter over piecewise-constant steps (see module docstring).
+
+    ``times`` are segment start times (s, first 0, increasing); ``values[k]`` the (V, phi, theta,
+    psi) of segment k (m/s, rad); ``initial`` the prefilter's starting value; ``wn`` the natural
+    frequency per channel (rad/s).
+    """
+
+    def __init__(
+        self,
+        times: list[float],
+        values: list[tuple[float, float, float, float]],
+        initial: tuple[float, float, float, float],
+        wn: tuple[float, float, float, float],
+    ) -> None:
+        if not times or times[0] != 0.0 or any(b <= a for a, b in zip(times, times[1:])):
+            raise ValueError("segment times must start at 0 and increase")
+        self.times = list(times)
+        self.values = [tuple(v) for v in values]
+        self.initial = tuple(initial)
+        self.wn = tuple(wn)
+        # steps (time, channel deltas)
+        self._steps: list[tuple[float, tuple[float, ...]]] = []
+        prev = self.initial
+        for t0, val in zip(self.times, self.values):
+            d = tuple(v - p for v, p in zip(val, prev))
+            if any(x != 0.0 for x in d):
+                self._steps.append((t0, d))
+            prev = val
+
+    def step_value(self, t: float) -> tuple[float, ...]:
+        """The unsmoothed segment value active at t (segment k covers [t_k, t_k+1))."""
+        k = 0
+        for i, t0 in enumerate(self.times):
+            if t >= t0:
+                k = i
+        return self.values[k]
+
+    def __call__(self, t: float) -> Reference:
+        x = list(self.initial)
+        xd = [0.0] * 4
+        xdd = [0.0] * 4
+        for t0, d in self._steps:
+            tau = t - t0
+            if tau < 0.0:
+                break
+            for c in range(4):
+                dc = d[c]
+                if dc == 0.0:
+                    continue
+                wn = self.wn[c]
+                e = math.exp(-wn * tau)
+                x[c] += dc * (1.0 - (1.0 + wn * tau) * e)
+                xd[c] += dc * wn * wn * tau * e
+                xdd[c] += dc * wn * wn * (1.0 - wn * tau) * e
+        s = self.step_value(t)
+        return Reference(*x, *xd, *xdd, *s)

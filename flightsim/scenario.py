@@ -1,0 +1,453 @@
+"""Scenario files: YAML (``yaml.safe_load``) validated against a typed schema (pydantic).
+
+Degrees and named units appear only here, at the boundary; :func:`load_scenario` returns the
+validated model, and the loop converts to SI radians. Every error names the file, the field path
+(``uavs[2].initial.speed_mps``) and what was expected, and all checks run before any simulation.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from flightsim.errors import ScenarioError
+from flightsim.expressions import ExpressionError, parse_expression
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+ExprItem = Annotated[float | str, Field(union_mode="left_to_right")]
+Channel = Literal["thrust", "aileron", "elevator", "rudder"]
+
+
+class Strict(BaseModel):
+    """Base: unknown keys are errors, no silent type coercion (``"40"`` is not a number)."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class Attitude(Strict):
+    """Euler angles in degrees."""
+
+    phi: Finite = 0.0
+    theta: Finite = 0.0
+    psi: Finite = 0.0
+
+
+class Rates(Strict):
+    """Body rates in deg/s."""
+
+    p: Finite = 0.0
+    q: Finite = 0.0
+    r: Finite = 0.0
+
+
+class Position(Strict):
+    """Position in the local frame about the origin: north, east (m) and height above it (m)."""
+
+    north: Finite
+    east: Finite
+    height: Finite
+
+
+class Initial(Strict):
+    """Initial state of one UAV. With ``trim`` the body velocity (angle of attack), elevator and
+    thrust come from the trim solver for straight flight at this speed and pitch angle."""
+
+    position_m: Position
+    speed_mps: Positive
+    attitude_deg: Attitude = Attitude()
+    rates_degps: Rates = Rates()
+    trim: bool = True
+
+
+class UAV(Strict):
+    name: str | None = None
+    initial: Initial
+
+
+class Graph(Strict):
+    """Undirected communication graph: adjacency weights a_ij (N x N, symmetric, zero diagonal) and
+    leader links h_i (N, at least one > 0)."""
+
+    adjacency: list[list[NonNeg]]
+    leader: list[NonNeg]
+
+
+class Segment(Strict):
+    """A reference segment active from ``start_s`` until the next one starts."""
+
+    start_s: NonNeg
+    speed_mps: Positive
+    attitude_deg: Attitude = Attitude()
+
+
+class Prefilter(Strict):
+    """Critically damped 2nd-order prefilter (flightsim.reference) per channel."""
+
+    kind: Literal["critically_damped"] = "critically_damped"
+    speed_natural_frequency_radps: Positive = 1.0
+    attitude_natural_frequency_radps: Positive = 2.0
+
+
+class ReferenceStart(Strict):
+    """Where the prefilter starts (default: the first segment's values)."""
+
+    speed_mps: Positive | None = None
+    attitude_deg: Attitude | None = None
+
+
+class ReferenceSpec(Strict):
+    segments: list[Segment] = Field(min_length=1)
+    prefilter: Prefilter = Prefilter()
+    initial: ReferenceStart = ReferenceStart()
+
+
+class SpeedBound(Strict):
+    min: NonNeg = 0.0
+    max: Positive = 100.0
+
+
+class AttitudeBound(Strict):
+    """Symmetric bounds |angle| < value (deg)."""
+
+    phi: Positive = 60.0
+    theta: Annotated[float, Field(gt=0, lt=90)] = 60.0
+    psi: Annotated[float, Field(gt=0, le=180)] = 180.0
+
+
+class RateBound(Strict):
+    """Symmetric bounds |rate| < value (deg/s)."""
+
+    p: Positive = 10.0
+    q: Positive = 10.0
+    r: Positive = 5.0
+
+
+class Constraints(Strict):
+    """The paper's state bounds: V_min < V < V_max, |Euler| and |omega| below their bounds.
+    ``on_breach``: ``stop`` ends the run with reason constraint_breached, ``log`` only records it."""
+
+    speed_mps: SpeedBound = SpeedBound()
+    attitude_deg: AttitudeBound = AttitudeBound()
+    rates_degps: RateBound = RateBound()
+    on_breach: Literal["stop", "log"] = "stop"
+
+
+class ControllerSpec(Strict):
+    """Controller by registered name, and gains per controller name (each checked by its schema)."""
+
+    name: str = "pid"
+    gains: dict[str, dict[str, Any]] = Field(default_factory=dict)
+
+
+class Fault(Strict):
+    """An actuator fault per (12)/(16) on one UAV channel, active on (start_s, end_s].
+
+    ``loss_of_effectiveness``: applied = rho * command; ``bias``: applied = command + bias;
+    ``stuck``: applied = value. Surfaces take ``bias_deg``/``value_deg``; thrust ``bias_N``/``value_N``.
+    """
+
+    uav: Annotated[int, Field(ge=1)]
+    channel: Channel
+    kind: Literal["loss_of_effectiveness", "bias", "stuck"]
+    start_s: NonNeg = 0.0
+    end_s: Positive | None = None
+    rho: Annotated[float, Field(ge=0, le=1)] = 1.0
+    bias_deg: Finite | None = None
+    bias_N: Finite | None = None
+    value_deg: Finite | None = None
+    value_N: Finite | None = None
+
+
+class DisturbanceSpec(Strict):
+    """The paper's d_v (body-axis acceleration, m/s^2) and d_w (body angular acceleration,
+    rad/s^2) on one UAV during (start_s, end_s]; each component a number or an expression in t
+    (flightsim.expressions)."""
+
+    uav: Annotated[int, Field(ge=1)]
+    start_s: NonNeg = 0.0
+    end_s: Positive | None = None
+    dv_mps2: list[ExprItem] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
+    dw_radps2: list[ExprItem] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
+
+
+class Origin(Strict):
+    """Geodetic origin of the local NED frame (ground level at the origin is height 0)."""
+
+    latitude_deg: Annotated[float, Field(ge=-89, le=89)] = 34.25
+    longitude_deg: Annotated[float, Field(ge=-180, le=180)] = 108.95
+    altitude_m: Annotated[float, Field(ge=-400, le=10000)] = 0.0
+
+
+class Environment(Strict):
+    """Steady wind (NED, m/s, the air mass velocity)."""
+
+    wind_ned_mps: list[Finite] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
+
+
+class LogSpec(Strict):
+    """Log options: ``decimation`` maps a topic (``/uav{i}/state`` or with ``{i}`` for every UAV)
+    to a factor k (every k-th tick is written); ``start_time_utc`` is the epoch that sim time 0
+    maps to in the log (fixed, so that logs are reproducible)."""
+
+    decimation: dict[str, Annotated[int, Field(ge=1)]] = Field(default_factory=dict)
+    start_time_utc: str = "2000-01-01T12:00:00Z"
+
+
+class Scenario(Strict):
+    name: str | None = None
+    description: str = ""
+    aircraft: str = "aerosonde"
+    plant: Literal["jsbsim", "analytic"] = "jsbsim"
+    duration_s: Positive
+    dt_s: Positive = 0.002
+    seed: Annotated[int, Field(ge=0)] = 0
+    origin: Origin = Origin()
+    environment: Environment = Environment()
+    uavs: list[UAV] = Field(min_length=1)
+    graph: Graph
+    reference: ReferenceSpec
+    constraints: Constraints = Constraints()
+    controller: ControllerSpec = ControllerSpec()
+    faults: list[Fault] = Field(default_factory=list)
+    disturbances: list[DisturbanceSpec] = Field(default_factory=list)
+    log: LogSpec = LogSpec()
+
+
+class LoadedScenario:
+    """A validated scenario with where it came from (path, text and its sha256)."""
+
+    def __init__(self, model: Scenario, path: Path | None, text: str) -> None:
+        self.model = model
+        self.path = path
+        self.text = text
+        self.sha256 = hashlib.sha256(text.encode()).hexdigest()
+
+    @property
+    def name(self) -> str:
+        if self.model.name:
+            return self.model.name
+        return self.path.stem if self.path else "scenario"
+
+
+# -- error formatting ------------------------------------------------------------------------------
+
+
+def _path(loc: tuple) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out or "(top level)"
+
+
+def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str] | None:
+    """Field names allowed where ``loc`` points (for 'unknown key' messages)."""
+    import typing
+
+    cur: Any = model
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue
+        if not (isinstance(cur, type) and issubclass(cur, BaseModel)) or part not in cur.model_fields:
+            return None
+        ann = cur.model_fields[part].annotation
+        while True:
+            args = [a for a in typing.get_args(ann) if a is not type(None)]
+            if isinstance(ann, type) and issubclass(ann, BaseModel):
+                break
+            if not args:
+                break
+            ann = args[-1] if typing.get_origin(ann) is dict else args[0]
+        cur = ann
+    if isinstance(cur, type) and issubclass(cur, BaseModel):
+        return list(cur.model_fields)
+    return None
+
+
+def format_validation_error(err: ValidationError, source: str, model: type[BaseModel], prefix: tuple = ()) -> str:
+    """One line per error: ``file: field.path: what was expected``; ``prefix`` is prepended to paths."""
+    lines = []
+    for e in err.errors():
+        loc = tuple(e["loc"])
+        if e["type"] == "extra_forbidden":
+            allowed = _allowed_keys(model, loc)
+            msg = "unknown key" + (f"; expected one of: {', '.join(allowed)}" if allowed else "")
+        elif e["type"] == "missing":
+            msg = "required field is missing"
+        else:
+            msg = f"{e['msg']} (got {e.get('input')!r})"
+        lines.append(f"{source}: {_path(prefix + loc)}: {msg}")
+    return "\n".join(lines)
+
+
+# -- semantic checks -----------------------------------------------------------------------------
+
+
+def _check(sc: Scenario, src: str) -> list[str]:
+    """Cross-field checks pydantic cannot express. Returns error lines (empty when valid)."""
+    errs: list[str] = []
+
+    def bad(path: str, msg: str) -> None:
+        errs.append(f"{src}: {path}: {msg}")
+
+    n = len(sc.uavs)
+    if sc.duration_s < sc.dt_s:
+        bad("duration_s", f"expected at least one step of dt_s = {sc.dt_s} s")
+    if sc.dt_s > 0.05:
+        bad("dt_s", "expected a step of at most 0.05 s (the plants and controllers assume a fast loop)")
+    # graph
+    A, h = sc.graph.adjacency, sc.graph.leader
+    if len(A) != n:
+        bad("graph.adjacency", f"expected {n} rows (one per UAV), got {len(A)}")
+    else:
+        for i, row in enumerate(A):
+            if len(row) != n:
+                bad(f"graph.adjacency[{i}]", f"expected {n} weights, got {len(row)}")
+        if not errs:
+            for i in range(n):
+                if A[i][i] != 0:
+                    bad(f"graph.adjacency[{i}][{i}]", "expected 0 (no self-loops)")
+                for j in range(i + 1, n):
+                    if A[i][j] != A[j][i]:
+                        bad(
+                            f"graph.adjacency[{i}][{j}]",
+                            f"expected an undirected graph: a[{i}][{j}] = {A[i][j]} but a[{j}][{i}] = {A[j][i]}",
+                        )
+    if len(h) != n:
+        bad("graph.leader", f"expected {n} leader weights (one per UAV), got {len(h)}")
+    elif not any(x > 0 for x in h):
+        bad("graph.leader", "expected at least one UAV linked to the leader (Assumption 1)")
+    # constraints
+    c = sc.constraints
+    if not c.speed_mps.max > c.speed_mps.min:
+        bad("constraints.speed_mps", "expected max > min")
+
+    def inside_speed(path: str, V: float) -> None:
+        if not (c.speed_mps.min < V < c.speed_mps.max):
+            bad(path, f"expected {c.speed_mps.min} < speed < {c.speed_mps.max} m/s (constraints.speed_mps), got {V}")
+
+    def inside_att(path: str, att: Attitude) -> None:
+        for k in ("phi", "theta", "psi"):
+            lim = getattr(c.attitude_deg, k)
+            val = getattr(att, k)
+            if not abs(val) < lim:
+                bad(f"{path}.{k}", f"expected |{k}| < {lim} deg (constraints.attitude_deg.{k}), got {val}")
+
+    for i, u in enumerate(sc.uavs):
+        p = f"uavs[{i}].initial"
+        inside_speed(f"{p}.speed_mps", u.initial.speed_mps)
+        inside_att(f"{p}.attitude_deg", u.initial.attitude_deg)
+        for k in ("p", "q", "r"):
+            lim, val = getattr(c.rates_degps, k), getattr(u.initial.rates_degps, k)
+            if not abs(val) < lim:
+                bad(f"{p}.rates_degps.{k}", f"expected |{k}| < {lim} deg/s (constraints.rates_degps.{k}), got {val}")
+        if u.initial.position_m.height <= 0:
+            bad(f"{p}.position_m.height", "expected a height above the ground (> 0 m)")
+    # reference
+    segs = sc.reference.segments
+    if segs[0].start_s != 0:
+        bad("reference.segments[0].start_s", f"expected the first segment to start at 0 s, got {segs[0].start_s}")
+    for k in range(1, len(segs)):
+        if not segs[k].start_s > segs[k - 1].start_s:
+            bad(f"reference.segments[{k}].start_s", "expected start times in increasing order")
+    for k, s in enumerate(segs):
+        inside_speed(f"reference.segments[{k}].speed_mps", s.speed_mps)
+        inside_att(f"reference.segments[{k}].attitude_deg", s.attitude_deg)
+    ri = sc.reference.initial
+    if ri.speed_mps is not None:
+        inside_speed("reference.initial.speed_mps", ri.speed_mps)
+    if ri.attitude_deg is not None:
+        inside_att("reference.initial.attitude_deg", ri.attitude_deg)
+    # controller
+    import controllers
+
+    names = controllers.available()
+    if sc.controller.name not in names:
+        bad("controller.name", f"expected one of {names}, got {sc.controller.name!r}")
+    for cname, gains in sc.controller.gains.items():
+        if cname not in names:
+            bad(f"controller.gains.{cname}", f"expected a controller name, one of {names}")
+            continue
+        try:
+            controllers.get(cname).GainsModel.model_validate(gains)
+        except ValidationError as e:
+            gm = controllers.get(cname).GainsModel
+            errs.extend(format_validation_error(e, src, gm, ("controller", "gains", cname)).splitlines())
+    # faults
+    for k, f in enumerate(sc.faults):
+        p = f"faults[{k}]"
+        if f.uav > n:
+            bad(f"{p}.uav", f"expected a UAV id in 1..{n}, got {f.uav}")
+        if f.end_s is not None and not f.end_s > f.start_s:
+            bad(f"{p}.end_s", f"expected end_s > start_s = {f.start_s}")
+        surface = f.channel != "thrust"
+        for fld in ("bias_N", "value_N") if surface else ("bias_deg", "value_deg"):
+            if getattr(f, fld) is not None:
+                bad(f"{p}.{fld}", f"not used on channel {f.channel}; use {fld.split('_')[0]}_{'deg' if surface else 'N'}")
+        unit = "deg" if surface else "N"
+        if f.kind == "bias" and getattr(f, f"bias_{unit}") is None:
+            bad(f"{p}.bias_{unit}", "required for kind bias")
+        if f.kind == "stuck" and getattr(f, f"value_{unit}") is None:
+            bad(f"{p}.value_{unit}", "required for kind stuck")
+        if f.kind != "loss_of_effectiveness" and f.rho != 1.0:
+            bad(f"{p}.rho", f"only used with kind loss_of_effectiveness (kind is {f.kind})")
+    # disturbances
+    for k, d in enumerate(sc.disturbances):
+        p = f"disturbances[{k}]"
+        if d.uav > n:
+            bad(f"{p}.uav", f"expected a UAV id in 1..{n}, got {d.uav}")
+        if d.end_s is not None and not d.end_s > d.start_s:
+            bad(f"{p}.end_s", f"expected end_s > start_s = {d.start_s}")
+        for fld in ("dv_mps2", "dw_radps2"):
+            for j, ex in enumerate(getattr(d, fld)):
+                try:
+                    parse_expression(ex)
+                except ExpressionError as e:
+                    bad(f"{p}.{fld}[{j}]", str(e))
+    # log
+    for topic in sc.log.decimation:
+        if not topic.startswith("/"):
+            bad(f"log.decimation.{topic}", "expected a topic name starting with '/'")
+    return errs
+
+
+def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:
+    """Validate already-parsed YAML ``data``; raises :class:`ScenarioError` with every problem."""
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{source}: (top level): expected a mapping of scenario fields, got {type(data).__name__}")
+    try:
+        sc = Scenario.model_validate(data)
+    except ValidationError as e:
+        raise ScenarioError(format_validation_error(e, source, Scenario)) from None
+    errs = _check(sc, source)
+    if errs:
+        raise ScenarioError("\n".join(errs))
+    return sc
+
+
+def load_scenario(path: str | Path) -> LoadedScenario:
+    """Read and validate a scenario file (YAML, safe loader)."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as e:
+        raise ScenarioError(f"{p}: cannot read: {e.strerror}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise ScenarioError(f"{p}: not valid YAML: {e}") from None
+    return LoadedScenario(parse_scenario(data, str(p)), p, text)
+
+
+def deg(x: float) -> float:
+    """Degrees to radians (boundary helper)."""
+    return math.radians(x)

@@ -1,0 +1,421 @@
+"""The simulation loop, written once: N UAVs in lockstep at dt.
+
+One tick k (t = k dt), for every UAV i:
+    state_i -> network inbox (neighbours' last messages) -> controller_i.update -> command_i
+    -> broadcast (delivered next tick) -> faults_i.apply -> applied_i -> plant_i.step(applied_i, d_i(t))
+and the log sink receives state, reference, command, applied, actuator, margins and controller
+internals. The run ends with an :class:`EndReason`, printed by the CLI and logged as metadata.
+"""
+
+from __future__ import annotations
+
+import math
+import platform
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from enum import Enum
+
+import controllers
+from flightsim import __version__
+from flightsim.airframe import Airframe, load_airframe
+from flightsim.atmosphere import isa_density
+from flightsim.control import Bounds, Controller, ControllerContext
+from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
+from flightsim.errors import ConstraintViolation
+from flightsim.expressions import parse_expression
+from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
+from flightsim.log.contract import uav_topic
+from flightsim.log.sink import LogSink
+from flightsim.network import Network, NextTickNetwork
+from flightsim.plants import make_plant
+from flightsim.plants.base import Command, InitialCondition, Plant, State
+from flightsim.reference import PiecewiseReference
+from flightsim.scenario import LoadedScenario, Scenario
+from flightsim.trim import TrimPoint, trim
+
+#: A state beyond these is "diverged" (the models are meaningless there).
+DIVERGED_SPEED_MPS = 340.0
+DIVERGED_RATE_RADPS = 50.0
+
+
+class EndReason(str, Enum):
+    """Why a run ended."""
+
+    FINISHED = "finished"
+    NON_FINITE = "non_finite"
+    DIVERGED = "diverged"
+    GROUND_HIT = "ground_hit"
+    CONSTRAINT_BREACHED = "constraint_breached"
+    INTERRUPTED = "interrupted"
+    ERROR = "error"
+
+
+@dataclass
+class RunResult:
+    """Outcome of a run: reason, sim time reached (s), ticks done, a one-line message, and the
+    smallest normalised constraint margin of each UAV (1 = centre, <= 0 = breached)."""
+
+    reason: EndReason
+    t_end: float
+    ticks: int
+    message: str
+    min_margin: dict[int, float] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return self.reason is EndReason.FINISHED
+
+
+def bounds_of(sc: Scenario) -> Bounds:
+    c = sc.constraints
+    r = math.radians
+    return Bounds(
+        V_min=c.speed_mps.min,
+        V_max=c.speed_mps.max,
+        phi_max=r(c.attitude_deg.phi),
+        theta_max=r(c.attitude_deg.theta),
+        psi_max=r(c.attitude_deg.psi),
+        p_max=r(c.rates_degps.p),
+        q_max=r(c.rates_degps.q),
+        r_max=r(c.rates_degps.r),
+    )
+
+
+def margins(s: State, b: Bounds) -> dict[str, float]:
+    """Distance of each constrained state to its bound (SI) and the smallest normalised one."""
+    m = {
+        "V_min": s.V - b.V_min,
+        "V_max": b.V_max - s.V,
+        "phi": b.phi_max - abs(s.phi),
+        "theta": b.theta_max - abs(s.theta),
+        "psi": b.psi_max - abs(s.psi),
+        "p": b.p_max - abs(s.p),
+        "q": b.q_max - abs(s.q),
+        "r": b.r_max - abs(s.r),
+    }
+    half_v = 0.5 * (b.V_max - b.V_min)
+    norm = (
+        (m["V_min"]) / half_v,
+        (m["V_max"]) / half_v,
+        m["phi"] / b.phi_max,
+        m["theta"] / b.theta_max,
+        m["psi"] / b.psi_max,
+        m["p"] / b.p_max,
+        m["q"] / b.q_max,
+        m["r"] / b.r_max,
+    )
+    m["min"] = min(norm)
+    return m
+
+
+def initial_condition(sc: Scenario, i: int, af: Airframe) -> tuple[InitialCondition, TrimPoint]:
+    """Initial condition of UAV i (0-based) from the scenario, trimmed when asked."""
+    ini = sc.uavs[i].initial
+    r = math.radians
+    phi, theta, psi = r(ini.attitude_deg.phi), r(ini.attitude_deg.theta), r(ini.attitude_deg.psi)
+    rho = isa_density(sc.origin.altitude_m + ini.position_m.height)
+    tp = trim(af, ini.speed_mps, rho, theta=theta)
+    if ini.trim:
+        act = Command(tp.thrust, 0.0, tp.elevator, 0.0)
+        u, w = tp.u, tp.w
+    else:
+        act = Command(0.0, 0.0, 0.0, 0.0)
+        u, w = ini.speed_mps, 0.0
+    ic = InitialCondition(
+        north=ini.position_m.north,
+        east=ini.position_m.east,
+        down=-ini.position_m.height,
+        u=u,
+        v=0.0,
+        w=w,
+        phi=phi,
+        theta=theta,
+        psi=psi,
+        p=r(ini.rates_degps.p),
+        q=r(ini.rates_degps.q),
+        r=r(ini.rates_degps.r),
+        actuator=act,
+    )
+    return ic, tp
+
+
+def build_reference(sc: Scenario) -> PiecewiseReference:
+    ref = sc.reference
+    r = math.radians
+    vals = [(s.speed_mps, r(s.attitude_deg.phi), r(s.attitude_deg.theta), r(s.attitude_deg.psi)) for s in ref.segments]
+    v0 = list(vals[0])
+    if ref.initial.speed_mps is not None:
+        v0[0] = ref.initial.speed_mps
+    if ref.initial.attitude_deg is not None:
+        a = ref.initial.attitude_deg
+        v0[1:] = [r(a.phi), r(a.theta), r(a.psi)]
+    pf = ref.prefilter
+    wn = (pf.speed_natural_frequency_radps,) + (pf.attitude_natural_frequency_radps,) * 3
+    return PiecewiseReference([s.start_s for s in ref.segments], vals, tuple(v0), wn)
+
+
+def build_faults(sc: Scenario, uav: int) -> FaultModel:
+    fs = []
+    for f in sc.faults:
+        if f.uav != uav:
+            continue
+        surf = f.channel != "thrust"
+        conv = math.radians if surf else float
+        bias = f.bias_deg if surf else f.bias_N
+        value = f.value_deg if surf else f.value_N
+        fs.append(
+            ChannelFault(
+                channel=f.channel,
+                kind=f.kind,
+                start_s=f.start_s,
+                end_s=math.inf if f.end_s is None else f.end_s,
+                rho=f.rho,
+                bias=conv(bias) if bias is not None else 0.0,
+                value=conv(value) if value is not None else 0.0,
+            )
+        )
+    return ActuatorFaults(fs) if fs else NoFault()
+
+
+def build_disturbance(sc: Scenario, uav: int) -> DisturbanceModel:
+    terms = []
+    for d in sc.disturbances:
+        if d.uav != uav:
+            continue
+        fv = tuple(parse_expression(x) for x in d.dv_mps2)
+        fw = tuple(parse_expression(x) for x in d.dw_radps2)
+        terms.append((d.start_s, math.inf if d.end_s is None else d.end_s, fv, fw))
+    return WindowedDisturbance(terms) if terms else NoDisturbance()
+
+
+class Simulation:
+    """One run of a scenario: plants, controllers, network, faults, disturbances and a log sink.
+
+    ``plant`` and ``controller`` override the scenario's choices (CLI ``--plant``/``--controller``).
+    """
+
+    def __init__(
+        self,
+        loaded: LoadedScenario,
+        sink: LogSink,
+        plant: str | None = None,
+        controller: str | None = None,
+        network: Network | None = None,
+    ) -> None:
+        sc = loaded.model
+        self.loaded = loaded
+        self.sc = sc
+        self.sink = sink
+        self.plant_kind = plant or sc.plant
+        self.controller_name = controller or sc.controller.name
+        self.n = len(sc.uavs)
+        self.dt = sc.dt_s
+        self.ticks = int(round(sc.duration_s / sc.dt_s))
+        self.airframe = load_airframe(sc.aircraft)
+        self.bounds = bounds_of(sc)
+        self.reference = build_reference(sc)
+        A = sc.graph.adjacency
+        self.ids = list(range(1, self.n + 1))
+        nbrs = {i: [j for j in self.ids if A[i - 1][j - 1] > 0] for i in self.ids}
+        self.network: Network = network or NextTickNetwork(nbrs)
+        cls = controllers.get(self.controller_name)
+        gains = cls.GainsModel.model_validate(sc.controller.gains.get(self.controller_name, {}))
+        self.plants: list[Plant] = []
+        self.controllers: list[Controller] = []
+        self.faults: list[FaultModel] = []
+        self.disturbances: list[DisturbanceModel] = []
+        self.ics: list[InitialCondition] = []
+        try:
+            for i in self.ids:
+                ic, tp = initial_condition(sc, i - 1, self.airframe)
+                self.ics.append(ic)
+                plant = make_plant(
+                    self.plant_kind,
+                    airframe=self.airframe,
+                    dt=self.dt,
+                    origin_altitude_m=sc.origin.altitude_m,
+                    origin_latitude_deg=sc.origin.latitude_deg,
+                    origin_longitude_deg=sc.origin.longitude_deg,
+                    wind_ned_mps=tuple(sc.environment.wind_ned_mps),
+                    seed=sc.seed * 1000 + i,
+                )
+                self.plants.append(plant)
+                ctx = ControllerContext(
+                    index=i,
+                    dt=self.dt,
+                    airframe=self.airframe,
+                    bounds=self.bounds,
+                    neighbours={j: A[i - 1][j - 1] for j in nbrs[i]},
+                    leader_weight=sc.graph.leader[i - 1],
+                    trim=tp,
+                    rho_nominal=isa_density(sc.origin.altitude_m + sc.uavs[i - 1].initial.position_m.height),
+                )
+                self.controllers.append(cls(ctx, gains))
+                self.faults.append(build_faults(sc, i))
+                self.disturbances.append(build_disturbance(sc, i))
+        except BaseException:
+            for p in self.plants:
+                p.close()
+            raise
+        dec = sc.log.decimation
+        self._decimation: dict[str, int] = {}
+        for i in self.ids:
+            for name in ("state", "reference", "command", "applied", "actuator", "margins", "controller"):
+                topic = uav_topic(i, name)
+                self._decimation[topic] = dec.get(topic, dec.get(f"/uav{{i}}/{name}", 1))
+
+    def run_metadata(self) -> dict[str, str]:
+        import numpy
+
+        try:
+            import jsbsim
+
+            jv = jsbsim.__version__
+        except ImportError:  # pragma: no cover
+            jv = "not installed"
+        lp = self.loaded
+        return {
+            "scenario_path": str(lp.path) if lp.path else "",
+            "scenario_sha256": lp.sha256,
+            "scenario_name": lp.name,
+            "plant": self.plant_kind,
+            "controller": self.controller_name,
+            "seed": str(self.sc.seed),
+            "dt_s": repr(self.dt),
+            "duration_s": repr(self.sc.duration_s),
+            "uavs": str(self.n),
+            "aircraft": self.sc.aircraft,
+            "flightsim_version": __version__,
+            "jsbsim_version": jv,
+            "numpy_version": numpy.__version__,
+            "python_version": platform.python_version(),
+        }
+
+    def run(self, progress: Callable[[int], None] | None = None) -> RunResult:
+        """Run to the end (or to the first stop). The sink is closed in every case, so a run cut
+        short by an error or Ctrl-C still leaves a readable log; the error is then re-raised
+        (KeyboardInterrupt is turned into EndReason.INTERRUPTED)."""
+        sink, dt, b = self.sink, self.dt, self.bounds
+        ids, plants, ctrls, net = self.ids, self.plants, self.controllers, self.network
+        faults, dists = self.faults, self.disturbances
+        stop_on_breach = self.sc.constraints.on_breach == "stop"
+        dec = self._decimation
+        min_margin = dict.fromkeys(ids, math.inf)
+        reason, msg, k, t = EndReason.FINISHED, "", 0, 0.0
+        error: BaseException | None = None
+        sink.metadata("run", self.run_metadata())
+        if self.loaded.text:
+            sink.attach("scenario.yaml", self.loaded.text.encode(), "application/yaml")
+        states = [p.reset(ic) for p, ic in zip(plants, self.ics)]
+        ref0 = self.reference(0.0)
+        for c, s in zip(ctrls, states):
+            c.reset(s, ref0)
+        topics = {i: {n: uav_topic(i, n) for n in dec_names()} for i in ids}
+        try:
+            for k in range(self.ticks + 1):
+                t = k * dt
+                ref = self.reference(t)
+                ref_rec = None
+                # -- checks on the state at t -------------------------------------------------
+                for idx, i in enumerate(ids):
+                    s = states[idx]
+                    why = _check_state(s)
+                    mg = margins(s, b)
+                    if mg["min"] < min_margin[i]:
+                        min_margin[i] = mg["min"]
+                    tp = topics[i]
+                    if k % dec[tp["state"]] == 0 or why:
+                        sink.write(tp["state"], t, s.as_dict())
+                    if k % dec[tp["margins"]] == 0:
+                        sink.write(tp["margins"], t, {"t": t, **mg})
+                    if why is not None:
+                        reason, msg = why[0], f"uav{i}: {why[1]} at t = {t:.3f} s"
+                        break
+                    if mg["min"] <= 0.0 and stop_on_breach:
+                        worst = min((v, key) for key, v in mg.items() if key not in ("min",))
+                        reason = EndReason.CONSTRAINT_BREACHED
+                        msg = f"uav{i}: constraint on {worst[1]} breached at t = {t:.3f} s (margin {worst[0]:.4g})"
+                        break
+                if reason is not EndReason.FINISHED or k == self.ticks:
+                    break
+                # -- control, network, faults ------------------------------------------------------
+                applied: list[Command] = []
+                for idx, i in enumerate(ids):
+                    s = states[idx]
+                    ctrl = ctrls[idx]
+                    try:
+                        cmd = ctrl.update(t, s, ref, net.inbox(k, i))
+                    except ConstraintViolation as e:
+                        reason, msg = EndReason.CONSTRAINT_BREACHED, f"uav{i}: {e} at t = {t:.3f} s"
+                        break
+                    net.send(k, ctrl.broadcast(t, s, ref))
+                    ap = faults[idx].apply(t, cmd)
+                    applied.append(ap)
+                    tp = topics[i]
+                    if k % dec[tp["reference"]] == 0:
+                        if ref_rec is None:
+                            ref_rec = {"t": t, **ref.as_dict()}
+                        sink.write(tp["reference"], t, ref_rec)
+                    if k % dec[tp["command"]] == 0:
+                        sink.write(tp["command"], t, {"t": t, **cmd.as_dict()})
+                    if k % dec[tp["applied"]] == 0:
+                        sink.write(tp["applied"], t, {"t": t, **ap.as_dict()})
+                    if k % dec[tp["controller"]] == 0:
+                        tel = ctrl.telemetry()
+                        if tel:
+                            sink.write(tp["controller"], t, {"t": t, **tel})
+                if reason is not EndReason.FINISHED:
+                    break
+                # -- plants ----------------------------------------------------------------------
+                for idx, i in enumerate(ids):
+                    states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t))
+                    tp = topics[i]
+                    if k % dec[tp["actuator"]] == 0:
+                        sink.write(tp["actuator"], t, {"t": t, **plants[idx].actuator.as_dict()})
+                if progress is not None and k % 250 == 0:
+                    progress(k)
+        except KeyboardInterrupt:
+            reason, msg = EndReason.INTERRUPTED, f"interrupted by the user at t = {t:.3f} s"
+        except BaseException as e:  # recorded in the log, then re-raised
+            reason, msg, error = EndReason.ERROR, f"{type(e).__name__}: {e} at t = {t:.3f} s", e
+        finally:
+            try:
+                if reason is EndReason.FINISHED:
+                    msg = f"finished at t = {t:.3f} s"
+                sink.metadata(
+                    "result",
+                    {
+                        "reason": reason.value,
+                        "message": msg,
+                        "t_end_s": repr(t),
+                        "ticks": str(k),
+                        **{f"uav{i}_min_margin": repr(v) for i, v in min_margin.items()},
+                    },
+                )
+            finally:
+                sink.close()
+                for p in plants:
+                    p.close()
+        if error is not None:
+            raise error
+        return RunResult(reason, t, k, msg, min_margin)
+
+
+def dec_names() -> tuple[str, ...]:
+    return ("state", "reference", "command", "applied", "actuator", "margins", "controller")
+
+
+def _check_state(s: State) -> tuple[EndReason, str] | None:
+    vals = (s.north, s.east, s.down, s.u, s.v, s.w, s.phi, s.theta, s.psi, s.p, s.q, s.r)
+    if not all(math.isfinite(x) for x in vals):
+        return EndReason.NON_FINITE, "state is not finite"
+    if s.V > DIVERGED_SPEED_MPS or max(abs(s.p), abs(s.q), abs(s.r)) > DIVERGED_RATE_RADPS:
+        return EndReason.DIVERGED, f"state diverged (V = {s.V:.1f} m/s, |omega| up to {max(abs(s.p), abs(s.q), abs(s.r)):.1f} rad/s)"
+    if s.h <= 0.0:
+        return EndReason.GROUND_HIT, "hit the ground"
+    return None
+
+
+def _stderr(msg: str) -> None:
+    print(msg, file=sys.stderr)

@@ -1,0 +1,56 @@
+# Task 1 of Zhang et al. (IEEE Syst. J. 2022), Sec. IV: low-altitude penetration, 3 UAVs, 0-18 s.
+# Initial states, references, constraints and the disturbance on UAV 3 as printed in the paper.
+# The topology (Fig. 3 survives only as a caption, erratum E14): leader -> UAV1, UAV1-UAV2, UAV2-UAV3.
+name: paper_task1_penetration
+description: "Paper Task 1: accelerate 40 -> 60 m/s, pitch -10 deg on [5, 12] s; d_v on UAV 3 on (6, 15] s"
+aircraft: aerosonde
+plant: jsbsim
+duration_s: 18.0
+dt_s: 0.002
+seed: 1
+
+uavs:
+  - name: uav1
+    initial:
+      position_m: {north: 20.0, east: 0.0, height: 150.0}
+      speed_mps: 40.0
+      attitude_deg: {phi: 1.0, theta: 0.0, psi: 0.0}
+  - name: uav2
+    initial:
+      position_m: {north: 0.0, east: 20.0, height: 150.0}
+      speed_mps: 40.0
+  - name: uav3
+    initial:
+      position_m: {north: 0.0, east: -20.0, height: 150.0}
+      speed_mps: 39.5
+
+graph:
+  adjacency:
+    - [0, 1, 0]
+    - [1, 0, 1]
+    - [0, 1, 0]
+  leader: [1, 0, 0]
+
+reference:
+  # The paper steps V_r to 60 m/s at t = 0; the prefilter starts at the UAVs' 40 m/s.
+  initial: {speed_mps: 40.0}
+  prefilter: {speed_natural_frequency_radps: 0.8, attitude_natural_frequency_radps: 1.5}
+  segments:
+    - {start_s: 0.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
+    - {start_s: 5.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: -10, psi: 0}}
+    - {start_s: 12.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
+
+constraints:
+  speed_mps: {min: 0.0, max: 100.0}
+  attitude_deg: {phi: 60.0, theta: 60.0, psi: 180.0}
+  rates_degps: {p: 10.0, q: 10.0, r: 5.0}
+  on_breach: stop
+
+controller:
+  name: pid
+
+disturbances:
+  - uav: 3
+    start_s: 6.0
+    end_s: 15.0
+    dv_mps2: ["0.5*sin(3*t)", "0.3*cos(2*t)", "0.6*sin(2*t)"]

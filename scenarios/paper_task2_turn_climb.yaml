@@ -1,0 +1,57 @@
+# Task 2 of Zhang et al. (IEEE Syst. J. 2022), Sec. IV: "coordinated turn and climb", 0-24 s.
+# The references are the paper's: phi = theta = psi = 10 deg on (5, 15] s, then psi = 10 deg only.
+# Holding phi = 10 deg with psi constant is a rudder-held skid, not a coordinated turn (see docs).
+# Fault: UAV 2's elevator at 90 % effectiveness on (15, 18] s (erratum E15: UAV 2, not "follower 1").
+name: paper_task2_turn_climb
+description: "Paper Task 2: attitude steps to 10 deg at 5 s and 15 s, V_r = 40 m/s; UAV 2 elevator rho = 0.9 on (15, 18] s"
+aircraft: aerosonde
+plant: jsbsim
+duration_s: 24.0
+dt_s: 0.002
+seed: 2
+
+uavs:
+  - name: uav1
+    initial:
+      position_m: {north: 20.0, east: 0.0, height: 150.0}
+      speed_mps: 40.0
+      attitude_deg: {phi: 1.0, theta: 0.0, psi: 0.0}
+  - name: uav2
+    initial:
+      position_m: {north: 0.0, east: 20.0, height: 150.0}
+      speed_mps: 40.0
+  - name: uav3
+    initial:
+      position_m: {north: 0.0, east: -20.0, height: 150.0}
+      speed_mps: 39.5
+
+graph:
+  adjacency:
+    - [0, 1, 0]
+    - [1, 0, 1]
+    - [0, 1, 0]
+  leader: [1, 0, 0]
+
+reference:
+  prefilter: {speed_natural_frequency_radps: 0.8, attitude_natural_frequency_radps: 1.5}
+  segments:
+    - {start_s: 0.0, speed_mps: 40.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
+    - {start_s: 5.0, speed_mps: 40.0, attitude_deg: {phi: 10, theta: 10, psi: 10}}
+    - {start_s: 15.0, speed_mps: 40.0, attitude_deg: {phi: 0, theta: 0, psi: 10}}
+
+constraints:
+  speed_mps: {min: 0.0, max: 100.0}
+  attitude_deg: {phi: 60.0, theta: 60.0, psi: 180.0}
+  rates_degps: {p: 10.0, q: 10.0, r: 5.0}
+  on_breach: stop
+
+controller:
+  name: pid
+
+faults:
+  - uav: 2
+    channel: elevator
+    kind: loss_of_effectiveness
+    rho: 0.9
+    start_s: 15.0
+    end_s: 18.0
