@@ -28,7 +28,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
             print(str(e), file=sys.stderr)
             bad += 1
         else:
-            print(f"{p}: ok ({len(sc.model.uavs)} UAVs, {sc.model.duration_s} s, plant {sc.model.plant}, controller {sc.model.controller.name})")
+            m = sc.model
+            print(f"{p}: ok ({len(m.uavs)} UAVs, {m.duration_s} s, plant {m.plant}, controller {m.controller.name})")
     return 1 if bad else 0
 
 

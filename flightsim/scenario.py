@@ -185,10 +185,22 @@ class Origin(Strict):
     altitude_m: Annotated[float, Field(ge=-400, le=10000)] = 0.0
 
 
+class Turbulence(Strict):
+    """Continuous turbulence. ``dryden``: JSBSim's MIL-F-8785C / MIL-HDBK-1797 Dryden model
+    (``atmosphere/turb-type`` 3), seeded from the scenario seed; ``wind_speed_at_6m_mps`` is the
+    mean wind at 20 ft that sets the low-altitude intensities, ``severity`` the probability-of-exceedance
+    index of the high-altitude table (1 = light ... 7 = extreme)."""
+
+    model: Literal["none", "dryden"] = "none"
+    wind_speed_at_6m_mps: NonNeg = 0.0
+    severity: Annotated[int, Field(ge=0, le=7)] = 0
+
+
 class Environment(Strict):
-    """Steady wind (NED, m/s, the air mass velocity)."""
+    """Steady wind (NED, m/s, the air mass velocity) and turbulence."""
 
     wind_ned_mps: list[Finite] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
+    turbulence: Turbulence = Turbulence()
 
 
 class LogSpec(Strict):
@@ -392,7 +404,8 @@ def _check(sc: Scenario, src: str) -> list[str]:
         surface = f.channel != "thrust"
         for fld in ("bias_N", "value_N") if surface else ("bias_deg", "value_deg"):
             if getattr(f, fld) is not None:
-                bad(f"{p}.{fld}", f"not used on channel {f.channel}; use {fld.split('_')[0]}_{'deg' if surface else 'N'}")
+                want = f"{fld.split('_')[0]}_{'deg' if surface else 'N'}"
+                bad(f"{p}.{fld}", f"not used on channel {f.channel}; use {want}")
         unit = "deg" if surface else "N"
         if f.kind == "bias" and getattr(f, f"bias_{unit}") is None:
             bad(f"{p}.bias_{unit}", "required for kind bias")

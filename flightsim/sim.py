@@ -11,10 +11,9 @@ from __future__ import annotations
 
 import math
 import platform
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 import controllers
 from flightsim import __version__
@@ -39,7 +38,7 @@ DIVERGED_SPEED_MPS = 340.0
 DIVERGED_RATE_RADPS = 50.0
 
 
-class EndReason(str, Enum):
+class EndReason(StrEnum):
     """Why a run ended."""
 
     FINISHED = "finished"
@@ -238,6 +237,7 @@ class Simulation:
                     origin_latitude_deg=sc.origin.latitude_deg,
                     origin_longitude_deg=sc.origin.longitude_deg,
                     wind_ned_mps=tuple(sc.environment.wind_ned_mps),
+                    turbulence=sc.environment.turbulence,
                     seed=sc.seed * 1000 + i,
                 )
                 self.plants.append(plant)
@@ -411,11 +411,8 @@ def _check_state(s: State) -> tuple[EndReason, str] | None:
     if not all(math.isfinite(x) for x in vals):
         return EndReason.NON_FINITE, "state is not finite"
     if s.V > DIVERGED_SPEED_MPS or max(abs(s.p), abs(s.q), abs(s.r)) > DIVERGED_RATE_RADPS:
-        return EndReason.DIVERGED, f"state diverged (V = {s.V:.1f} m/s, |omega| up to {max(abs(s.p), abs(s.q), abs(s.r)):.1f} rad/s)"
+        w = max(abs(s.p), abs(s.q), abs(s.r))
+        return EndReason.DIVERGED, f"state diverged (V = {s.V:.1f} m/s, |omega| up to {w:.1f} rad/s)"
     if s.h <= 0.0:
         return EndReason.GROUND_HIT, "hit the ground"
     return None
-
-
-def _stderr(msg: str) -> None:
-    print(msg, file=sys.stderr)

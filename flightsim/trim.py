@@ -78,9 +78,7 @@ def trim(
     if not (act_e.lo <= de <= act_e.hi):
         raise TrimError(f"{af.name}: trim elevator {math.degrees(de):.1f} deg at V = {V} m/s is outside its limits")
     if not (act_t.lo <= T <= act_t.hi):
-        raise TrimError(
-            f"{af.name}: trim thrust {T:.1f} N at V = {V} m/s is outside [{act_t.lo}, {act_t.hi}] N"
-        )
+        raise TrimError(f"{af.name}: trim thrust {T:.1f} N at V = {V} m/s is outside [{act_t.lo}, {act_t.hi}] N")
     if abs(alpha) > a.stall_alpha0_rad:
         raise TrimError(f"{af.name}: trim alpha {math.degrees(alpha):.1f} deg at V = {V} m/s is past stall")
     return TrimPoint(V=V, alpha=alpha, theta=th, gamma=th - alpha, elevator=de, thrust=T)

@@ -37,13 +37,17 @@ STATE_DOC = {
     "r": "yaw rate, body z (rad/s)",
 }
 
-_REF = {"V": "speed reference (m/s)", "phi": "roll reference (rad)", "theta": "pitch reference (rad)",
-        "psi": "yaw reference (rad)"}
+_REF = {
+    "V": "speed reference (m/s)",
+    "phi": "roll reference (rad)",
+    "theta": "pitch reference (rad)",
+    "psi": "yaw reference (rad)",
+}
 REFERENCE_DOC = {"t": "simulation time (s)"}
 for _k, _d in _REF.items():
     REFERENCE_DOC[_k] = _d + ", prefiltered"
 for _k, _d in _REF.items():
-    REFERENCE_DOC[_k + "_dot"] = "time derivative of the prefiltered " + _d.replace("reference", "reference,") + " per s"
+    REFERENCE_DOC[_k + "_dot"] = "time derivative of the prefiltered " + _d + " per s"
 for _k, _d in _REF.items():
     REFERENCE_DOC[_k + "_ddot"] = "second time derivative of the prefiltered " + _d + " per s"
 for _k, _d in _REF.items():

@@ -34,8 +34,14 @@ class AnalyticPlant:
         origin_altitude_m: float = 0.0,
         wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0),
         gravity_mps2: float = G0,
+        turbulence: object | None = None,
         **_: object,
     ) -> None:
+        if turbulence is not None and getattr(turbulence, "model", "none") != "none":
+            raise ValueError(
+                "environment.turbulence: the analytic plant has no turbulence model; "
+                "use --plant jsbsim (JSBSim's Dryden model) or set turbulence.model: none"
+            )
         self.airframe = airframe
         self.dt = dt
         self.origin_altitude_m = origin_altitude_m

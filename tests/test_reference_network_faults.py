@@ -1,0 +1,118 @@
+"""Reference prefilter (exact derivatives), the next-tick network, faults and disturbances."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from flightsim.control import Message
+from flightsim.disturbances import WindowedDisturbance
+from flightsim.expressions import ExpressionError, parse_expression
+from flightsim.faults import ActuatorFaults, ChannelFault
+from flightsim.network import NextTickNetwork
+from flightsim.plants.base import Command
+from flightsim.reference import PiecewiseReference
+
+
+def make_ref():
+    return PiecewiseReference(
+        [0.0, 5.0, 12.0],
+        [(60.0, 0.0, 0.0, 0.0), (60.0, 0.0, -0.17, 0.1), (60.0, 0.0, 0.0, 0.0)],
+        (40.0, 0.0, 0.0, 0.0),
+        (0.8, 1.5, 1.5, 1.5),
+    )
+
+
+def test_prefilter_starts_at_rest_at_its_initial_value():
+    r = make_ref()(0.0)
+    assert (r.V, r.V_dot, r.theta, r.theta_dot) == (40.0, 0.0, 0.0, 0.0)
+    assert r.V_step == 60.0
+
+
+def test_prefilter_derivatives_are_exact():
+    ref = make_ref()
+    h = 1e-5
+    for t in np.linspace(0.01, 17.9, 60):
+        a, b, c = ref(t - h), ref(t), ref(t + h)
+        for ch in ("V", "phi", "theta", "psi"):
+            fd = (getattr(c, ch) - getattr(a, ch)) / (2 * h)
+            fdd = (getattr(c, ch + "_dot") - getattr(a, ch + "_dot")) / (2 * h)
+            assert getattr(b, ch + "_dot") == pytest.approx(fd, abs=1e-6)
+            assert getattr(b, ch + "_ddot") == pytest.approx(fdd, abs=1e-5)
+
+
+def test_prefilter_solves_its_ode():
+    """x'' = wn^2 (r - x) - 2 wn x' holds at every instant (critically damped 2nd order)."""
+    ref = make_ref()
+    for t in np.linspace(0.0, 18.0, 37):
+        r = ref(t)
+        assert r.theta_ddot == pytest.approx(1.5**2 * (r.theta_step - r.theta) - 2 * 1.5 * r.theta_dot, abs=1e-12)
+        assert r.V_ddot == pytest.approx(0.8**2 * (r.V_step - r.V) - 2 * 0.8 * r.V_dot, abs=1e-12)
+
+
+def test_prefilter_settles_and_does_not_overshoot():
+    ref = make_ref()
+    ts = np.linspace(0, 12, 1201)
+    th = np.array([ref(t).theta for t in ts])
+    assert th.min() >= -0.17 - 1e-12  # critically damped: no overshoot
+    assert ref(11.99).theta == pytest.approx(-0.17, abs=1e-4)
+
+
+def test_next_tick_network_delivers_one_tick_late_and_only_to_neighbours():
+    net = NextTickNetwork({1: [2], 2: [1, 3], 3: [2]})
+    m1 = Message(1, 0.0, (0.1, 0.0, 0.0), (0.0, 0.0, 0.0))
+    net.send(0, m1)
+    assert net.inbox(0, 2) == {}  # not in the same tick
+    assert net.inbox(1, 2) == {1: m1}
+    assert net.inbox(1, 3) == {}  # 3 is not a neighbour of 1
+    assert net.ages(1, 2) == {1: 1}
+    assert net.ages(3, 2) == {1: 3}  # keeps the last message it got
+
+
+def test_faults_inside_and_outside_window():
+    f = ActuatorFaults([ChannelFault("elevator", "loss_of_effectiveness", 15.0, 18.0, rho=0.9)])
+    c = Command(20.0, 0.01, 0.05, -0.02)
+    assert f.apply(15.0, c) == c  # window is (15, 18]
+    a = f.apply(16.0, c)
+    assert a.elevator == 0.9 * 0.05 and (a.thrust, a.aileron, a.rudder) == (20.0, 0.01, -0.02)
+    assert f.apply(18.0, c).elevator == 0.9 * 0.05
+    assert f.apply(18.002, c) == c
+    act = f.active(16.0)
+    assert list(act) == ["elevator"] and act["elevator"]["rho"] == 0.9 and act["elevator"]["bias"] == 0.0
+    assert math.isnan(act["elevator"]["stuck"]) and f.active(19.0) == {}
+
+
+def test_fault_kinds_combine_in_order():
+    f = ActuatorFaults(
+        [
+            ChannelFault("thrust", "loss_of_effectiveness", 0.0, 10.0, rho=0.5),
+            ChannelFault("thrust", "bias", 0.0, 10.0, bias=3.0),
+        ]
+    )
+    assert f.apply(1.0, Command(20.0, 0, 0, 0)).thrust == 0.5 * 20.0 + 3.0
+    stuck = ActuatorFaults([ChannelFault("rudder", "stuck", 0.0, 10.0, value=0.1)])
+    assert stuck.apply(1.0, Command(0, 0, 0, -0.3)).rudder == 0.1
+
+
+def test_paper_disturbance_expression():
+    fv = tuple(parse_expression(s) for s in ("0.5*sin(3*t)", "0.3*cos(2*t)", "0.6*sin(2*t)"))
+    zero = tuple(parse_expression(0) for _ in range(3))
+    d = WindowedDisturbance([(6.0, 15.0, fv, zero)])
+    assert d.sample(6.0).dv == (0.0, 0.0, 0.0)
+    t = 7.3
+    assert d.sample(t).dv == pytest.approx((0.5 * math.sin(3 * t), 0.3 * math.cos(2 * t), 0.6 * math.sin(2 * t)))
+
+
+@given(st.floats(-100, 100))
+def test_expressions_evaluate_like_python_math(t):
+    f = parse_expression("2*sin(t) - cos(0.5*t)/4 + step(1.5) * window(0, 3) + pi**2")
+    expect = 2 * math.sin(t) - math.cos(0.5 * t) / 4 + (1.0 if t >= 1.5 else 0.0) * (1.0 if 0 < t <= 3 else 0.0)
+    assert f(t) == pytest.approx(expect + math.pi**2)
+
+
+@pytest.mark.parametrize("src", ["t.__class__", "open('x')", "[1, 2]", "x + 1", "t if t else 1", "lambda: 1", "t ** t"])
+def test_expressions_reject_everything_else(src):
+    with pytest.raises(ExpressionError):
+        parse_expression(src)

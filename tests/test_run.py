@@ -1,0 +1,250 @@
+"""End-to-end runs: the log contract, determinism, end reasons, and the CLI."""
+
+import hashlib
+import json
+import math
+import os
+import subprocess
+import sys
+
+import jsonschema
+import numpy as np
+import pytest
+
+from conftest import SCENARIOS, write_scenario
+from flightsim.cli import main
+from flightsim.log.mcap_sink import McapSink, epoch_ns
+from flightsim.log.reader import read_log
+from flightsim.log.sink import MemorySink
+from flightsim.scenario import load_scenario
+from flightsim.sim import EndReason, Simulation
+
+CONTRACT = {
+    "state": [
+        "t",
+        "north",
+        "east",
+        "down",
+        "h",
+        "u",
+        "v",
+        "w",
+        "V",
+        "alpha",
+        "beta",
+        "phi",
+        "theta",
+        "psi",
+        "p",
+        "q",
+        "r",
+    ],
+    "reference": ["V", "phi", "theta", "psi", "V_dot", "phi_dot", "theta_dot", "psi_dot"],
+    "command": ["thrust", "aileron", "elevator", "rudder"],
+    "applied": ["thrust", "aileron", "elevator", "rudder"],
+    "actuator": ["thrust", "aileron", "elevator", "rudder"],
+}
+
+
+@pytest.fixture(scope="module")
+def task1_log(tmp_path_factory):
+    """The paper's Task 1 on the analytic plant with the pid baseline, through the CLI."""
+    out = tmp_path_factory.mktemp("logs") / "task1.mcap"
+    rc = main(
+        [
+            "run",
+            str(SCENARIOS / "paper_task1_penetration.yaml"),
+            "--plant",
+            "analytic",
+            "--controller",
+            "pid",
+            "-o",
+            str(out),
+            "-q",
+        ]
+    )
+    assert rc == 0
+    return read_log(out)
+
+
+def test_task1_log_follows_the_contract(task1_log):
+    L = task1_log
+    assert L.uav_ids() == [1, 2, 3]
+    n = 9001  # 18 s at 2 ms, both ends
+    for i in (1, 2, 3):
+        for name, fields in CONTRACT.items():
+            topic = f"/uav{i}/{name}"
+            assert topic in L.topics, topic
+            for f in fields:
+                assert f in L[topic], (topic, f)
+                assert np.all(np.isfinite(L[topic][f]))
+            # every payload validates against its channel's JSON schema (sampled)
+            schema = L.schemas[topic]
+            for k in (0, len(L[topic]["t"]) // 2):
+                jsonschema.validate({f: float(L[topic][f][k]) for f in L[topic]}, schema)
+        assert len(L[f"/uav{i}/state"]["t"]) == n
+        assert len(L[f"/uav{i}/command"]["t"]) == n - 1
+    run = L.metadata["run"]
+    text = L.attachments["scenario.yaml"]
+    assert run["scenario_sha256"] == hashlib.sha256(text).hexdigest()
+    assert run["plant"] == "analytic" and run["controller"] == "pid" and run["seed"] == "1"
+    assert {"flightsim_version", "jsbsim_version", "numpy_version", "python_version"} <= set(run)
+    assert L.metadata["result"]["reason"] == "finished"
+    # log time = epoch + sim time, non-decreasing
+    t0 = epoch_ns("2000-01-01T12:00:00Z")
+    s = L["/uav1/state"]
+    np.testing.assert_array_equal(L.log_time_ns["/uav1/state"], t0 + np.round(s["t"] * 1e9).astype(np.int64))
+
+
+def test_task1_disturbance_only_on_uav3_and_tracking_is_sane(task1_log):
+    L = task1_log
+    v1, v2, v3 = (L[f"/uav{i}/state"] for i in (1, 2, 3))
+    t = v1["t"]
+    # UAV 2 and 3 fly wings level (no lateral motion) until the lateral d_v of UAV 3 starts at 6 s
+    before = t <= 6.0
+    assert np.max(np.abs(v3["beta"][before])) < 1e-9 and np.max(np.abs(v3["p"][before])) < 1e-9
+    during = (t > 6.5) & (t < 15)
+    assert np.max(np.abs(v2["beta"][during] - v3["beta"][during])) > 1e-4
+    # the pid flies the task: speed reaches 60 m/s, theta follows the -10 deg step
+    assert abs(v1["V"][-1] - 60.0) < 2.0
+    k = np.searchsorted(t, 11.0)
+    assert abs(math.degrees(v1["theta"][k]) + 10.0) < 2.0
+
+
+def _run_to_bytes(path, tmp_path, name):
+    loaded = load_scenario(path)
+    out = tmp_path / name
+    Simulation(loaded, McapSink(out, 0), plant="analytic").run()
+    return out.read_bytes()
+
+
+def test_same_scenario_and_seed_give_an_identical_log(tmp_path, base_scenario):
+    base_scenario["faults"] = [
+        {"uav": 2, "channel": "elevator", "kind": "loss_of_effectiveness", "rho": 0.9, "start_s": 0.2, "end_s": 0.6}
+    ]
+    base_scenario["disturbances"] = [{"uav": 1, "dv_mps2": ["0.5*sin(3*t)", 0, 0]}]
+    p = write_scenario(tmp_path, base_scenario)
+    a = _run_to_bytes(p, tmp_path, "a.mcap")
+    b = _run_to_bytes(p, tmp_path, "b.mcap")
+    assert a == b and len(a) > 10_000
+
+
+def test_fault_shows_only_on_its_uav_and_channel(tmp_path, base_scenario):
+    base_scenario["faults"] = [
+        {"uav": 2, "channel": "elevator", "kind": "loss_of_effectiveness", "rho": 0.9, "start_s": 0.2, "end_s": 0.6}
+    ]
+    sink = MemorySink()
+    Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink).run()
+    for i in (1, 2):
+        cmd, ap = sink.records[f"/uav{i}/command"], sink.records[f"/uav{i}/applied"]
+        for (t, c), (_, a) in zip(cmd, ap):
+            for ch in ("thrust", "aileron", "rudder"):
+                assert a[ch] == c[ch]
+            inside = i == 2 and 0.2 < t <= 0.6
+            assert a["elevator"] == (0.9 * c["elevator"] if inside else c["elevator"])
+
+
+def test_ground_hit_ends_the_run_and_the_log_still_opens(tmp_path, base_scenario):
+    base_scenario["duration_s"] = 20.0
+    base_scenario["uavs"][0]["initial"]["position_m"]["height"] = 5.0
+    base_scenario["constraints"] = {"on_breach": "log"}
+    base_scenario["reference"]["segments"] = [{"start_s": 0.0, "speed_mps": 40.0, "attitude_deg": {"theta": -30}}]
+    out = tmp_path / "g.mcap"
+    res = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), McapSink(out, 0)).run()
+    assert res.reason is EndReason.GROUND_HIT and res.t_end < 20.0
+    L = read_log(out)
+    assert L.metadata["result"]["reason"] == "ground_hit"
+    assert L["/uav1/state"]["h"][-1] <= 0.0
+
+
+def test_constraint_breach_stops_when_asked(tmp_path, base_scenario):
+    # a yaw-acceleration disturbance of 2 rad/s^2 on UAV 1 pushes r past 5 deg/s within 0.1 s
+    base_scenario["disturbances"] = [{"uav": 1, "start_s": 0.1, "end_s": 0.5, "dw_radps2": [0, 0, 2.0]}]
+    base_scenario["constraints"] = {"on_breach": "stop"}
+    res = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), MemorySink()).run()
+    assert res.reason is EndReason.CONSTRAINT_BREACHED and "uav1: constraint on r" in res.message
+    assert 0.1 < res.t_end < 0.5
+    base_scenario["constraints"]["on_breach"] = "log"
+    res = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), MemorySink()).run()
+    assert res.reason is EndReason.FINISHED and res.min_margin[1] <= 0.0
+
+
+class _Boom:
+    """A controller wrapper raising KeyboardInterrupt (Ctrl-C) or an error at tick 100."""
+
+    def __init__(self, inner, exc):
+        self.inner, self.exc, self.k = inner, exc, 0
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+    def update(self, *a):
+        self.k += 1
+        if self.k == 100:
+            raise self.exc
+        return self.inner.update(*a)
+
+
+@pytest.mark.parametrize("exc", [KeyboardInterrupt(), RuntimeError("boom")])
+def test_interrupted_or_failed_run_leaves_a_readable_log(tmp_path, base_scenario, exc):
+    out = tmp_path / "i.mcap"
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), McapSink(out, 0))
+    sim.controllers[0] = _Boom(sim.controllers[0], exc)
+    if isinstance(exc, KeyboardInterrupt):
+        res = sim.run()
+        assert res.reason is EndReason.INTERRUPTED
+    else:
+        with pytest.raises(RuntimeError):
+            sim.run()
+    L = read_log(out)
+    assert L.metadata["result"]["reason"] == ("interrupted" if isinstance(exc, KeyboardInterrupt) else "error")
+    assert 95 <= len(L["/uav1/state"]["t"]) <= 101
+
+
+def test_nan_from_a_controller_ends_with_non_finite(tmp_path, base_scenario):
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), MemorySink())
+    inner = sim.controllers[1]
+
+    class NaNCtrl:
+        def __getattr__(self, n):
+            return getattr(inner, n)
+
+        def update(self, t, s, r, nb):
+            c = inner.update(t, s, r, nb)
+            c.aileron = math.nan if t > 0.1 else c.aileron
+            return c
+
+    sim.controllers[1] = NaNCtrl()
+    res = sim.run()
+    assert res.reason is EndReason.NON_FINITE and res.message.startswith("uav2")
+
+
+def test_cli_validate_and_errors(tmp_path, base_scenario, capsys):
+    assert main(["validate", str(SCENARIOS / "paper_task1_penetration.yaml")]) == 0
+    base_scenario["dt_s"] = -1
+    p = write_scenario(tmp_path, base_scenario)
+    assert main(["validate", str(p)]) == 1
+    err = capsys.readouterr().err
+    assert str(p) in err and "dt_s" in err
+    assert main(["run", str(p)]) == 1
+    assert main(["run", str(SCENARIOS / "paper_task1_penetration.yaml"), "--controller", "nope"]) == 1
+    assert "unknown controller 'nope'" in capsys.readouterr().err
+
+
+def test_console_script_runs_in_a_subprocess(tmp_path, base_scenario):
+    """The installed entry point works from another working directory (no cwd-relative paths)."""
+    p = write_scenario(tmp_path, base_scenario)
+    env = dict(os.environ)
+    r = subprocess.run(
+        [sys.executable, "-m", "flightsim", "run", str(p), "-o", "out.mcap", "-q"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr
+    assert "finished" in r.stdout
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["out.mcap", "s.yaml"]
+    assert read_log(tmp_path / "out.mcap").metadata["result"]["reason"] == "finished"
+    json.dumps(read_log(tmp_path / "out.mcap").metadata)

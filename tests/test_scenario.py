@@ -1,0 +1,145 @@
+"""Scenario validation: every error names the file, the field path and what was expected."""
+
+import pytest
+
+from conftest import SCENARIOS, write_scenario
+from flightsim.errors import ScenarioError
+from flightsim.scenario import load_scenario
+
+
+def error_of(tmp_path, data) -> str:
+    p = write_scenario(tmp_path, data)
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(p)
+    msg = str(e.value)
+    assert str(p) in msg
+    return msg
+
+
+def test_shipped_scenarios_are_valid():
+    for p in sorted(SCENARIOS.glob("*.yaml")):
+        sc = load_scenario(p)
+        assert sc.model.uavs and len(sc.sha256) == 64
+
+
+def test_base_is_valid(tmp_path, base_scenario):
+    load_scenario(write_scenario(tmp_path, base_scenario))
+
+
+def test_unknown_key(tmp_path, base_scenario):
+    base_scenario["uavs"][1]["initial"]["spead_mps"] = 40.0
+    msg = error_of(tmp_path, base_scenario)
+    assert "uavs[1].initial.spead_mps: unknown key" in msg
+    assert "speed_mps" in msg  # lists the allowed keys
+
+
+def test_wrong_type(tmp_path, base_scenario):
+    base_scenario["uavs"][0]["initial"]["speed_mps"] = "fast"
+    assert "uavs[0].initial.speed_mps" in error_of(tmp_path, base_scenario)
+    base_scenario["uavs"][0]["initial"]["speed_mps"] = "40"  # no silent coercion from strings
+    assert "uavs[0].initial.speed_mps" in error_of(tmp_path, base_scenario)
+
+
+def test_missing_field(tmp_path, base_scenario):
+    del base_scenario["duration_s"]
+    assert "duration_s: required field is missing" in error_of(tmp_path, base_scenario)
+
+
+@pytest.mark.parametrize("dt", [0.0, -0.002])
+def test_dt_must_be_positive(tmp_path, base_scenario, dt):
+    base_scenario["dt_s"] = dt
+    assert "dt_s:" in error_of(tmp_path, base_scenario)
+
+
+def test_graph_must_be_undirected(tmp_path, base_scenario):
+    base_scenario["graph"]["adjacency"] = [[0, 1], [0.5, 0]]
+    assert "graph.adjacency[0][1]: expected an undirected graph" in error_of(tmp_path, base_scenario)
+
+
+def test_graph_size_and_self_loops(tmp_path, base_scenario):
+    base_scenario["graph"]["adjacency"] = [[0, 1, 0], [1, 0, 0], [0, 0, 0]]
+    assert "graph.adjacency: expected 2 rows" in error_of(tmp_path, base_scenario)
+    base_scenario["graph"]["adjacency"] = [[1, 1], [1, 0]]
+    assert "graph.adjacency[0][0]: expected 0" in error_of(tmp_path, base_scenario)
+
+
+def test_graph_needs_a_leader_link(tmp_path, base_scenario):
+    base_scenario["graph"]["leader"] = [0, 0]
+    assert "graph.leader: expected at least one UAV linked to the leader" in error_of(tmp_path, base_scenario)
+
+
+def test_negative_weight(tmp_path, base_scenario):
+    base_scenario["graph"]["adjacency"] = [[0, -1], [-1, 0]]
+    assert "graph.adjacency[0][1]" in error_of(tmp_path, base_scenario)
+
+
+def test_initial_state_outside_constraints(tmp_path, base_scenario):
+    base_scenario["uavs"][1]["initial"]["attitude_deg"] = {"phi": 70.0}
+    assert "uavs[1].initial.attitude_deg.phi: expected |phi| < 60" in error_of(tmp_path, base_scenario)
+    base_scenario["uavs"][1]["initial"]["attitude_deg"] = {}
+    base_scenario["uavs"][0]["initial"]["rates_degps"] = {"r": 6.0}
+    assert "uavs[0].initial.rates_degps.r: expected |r| < 5.0 deg/s" in error_of(tmp_path, base_scenario)
+    base_scenario["uavs"][0]["initial"]["rates_degps"] = {}
+    base_scenario["uavs"][0]["initial"]["speed_mps"] = 120.0
+    assert "uavs[0].initial.speed_mps: expected 0.0 < speed < 100.0" in error_of(tmp_path, base_scenario)
+
+
+def test_reference_outside_bounds(tmp_path, base_scenario):
+    base_scenario["reference"]["segments"].append({"start_s": 0.5, "speed_mps": 40.0, "attitude_deg": {"theta": -65}})
+    assert "reference.segments[1].attitude_deg.theta: expected |theta| < 60" in error_of(tmp_path, base_scenario)
+
+
+def test_reference_segments_ordered_from_zero(tmp_path, base_scenario):
+    base_scenario["reference"]["segments"] = [{"start_s": 1.0, "speed_mps": 40.0}]
+    assert "reference.segments[0].start_s: expected the first segment to start at 0 s" in error_of(
+        tmp_path, base_scenario
+    )
+
+
+def test_unknown_controller_and_bad_gains(tmp_path, base_scenario):
+    base_scenario["controller"] = {"name": "nope"}
+    assert "controller.name: expected one of" in error_of(tmp_path, base_scenario)
+    base_scenario["controller"] = {"name": "pid", "gains": {"pid": {"k_V": -1.0, "k_X": 2}}}
+    msg = error_of(tmp_path, base_scenario)
+    assert "controller.gains.pid.k_V" in msg and "controller.gains.pid.k_X: unknown key" in msg
+
+
+def test_fault_checks(tmp_path, base_scenario):
+    base_scenario["faults"] = [{"uav": 3, "channel": "elevator", "kind": "loss_of_effectiveness", "rho": 0.9}]
+    assert "faults[0].uav: expected a UAV id in 1..2" in error_of(tmp_path, base_scenario)
+    base_scenario["faults"] = [{"uav": 1, "channel": "elevator", "kind": "loss_of_effectiveness", "rho": 1.5}]
+    assert "faults[0].rho" in error_of(tmp_path, base_scenario)
+    base_scenario["faults"] = [{"uav": 1, "channel": "flap", "kind": "bias", "bias_deg": 1.0}]
+    assert "faults[0].channel" in error_of(tmp_path, base_scenario)
+    base_scenario["faults"] = [{"uav": 1, "channel": "thrust", "kind": "bias", "bias_deg": 1.0}]
+    assert "faults[0].bias_deg: not used on channel thrust" in error_of(tmp_path, base_scenario)
+    base_scenario["faults"] = [
+        {"uav": 1, "channel": "rudder", "kind": "stuck", "start_s": 2.0, "end_s": 1.0, "value_deg": 3.0}
+    ]
+    assert "faults[0].end_s: expected end_s > start_s" in error_of(tmp_path, base_scenario)
+
+
+def test_disturbance_expression_outside_allowed_set(tmp_path, base_scenario):
+    base_scenario["disturbances"] = [{"uav": 1, "dv_mps2": ["__import__('os').system('true')", 0, 0]}]
+    assert "disturbances[0].dv_mps2[0]" in error_of(tmp_path, base_scenario)
+    base_scenario["disturbances"] = [{"uav": 1, "dv_mps2": ["exp(t)", 0, 0]}]
+    assert "disturbances[0].dv_mps2[0]: function 'exp'" in error_of(tmp_path, base_scenario)
+
+
+def test_all_errors_reported_at_once(tmp_path, base_scenario):
+    base_scenario["graph"]["leader"] = [0, 0]
+    base_scenario["uavs"][0]["initial"]["speed_mps"] = 150.0
+    msg = error_of(tmp_path, base_scenario)
+    assert "graph.leader" in msg and "uavs[0].initial.speed_mps" in msg
+
+
+def test_not_yaml_and_missing_file(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text("uavs: [\n")
+    with pytest.raises(ScenarioError, match="not valid YAML"):
+        load_scenario(p)
+    with pytest.raises(ScenarioError, match="cannot read"):
+        load_scenario(tmp_path / "missing.yaml")
+    p.write_text("- 1\n- 2\n")
+    with pytest.raises(ScenarioError, match=r"\(top level\): expected a mapping"):
+        load_scenario(p)
