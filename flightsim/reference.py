@@ -5,8 +5,16 @@ value. Its response to a step of size D at t_k is known in closed form,
     s(tau) = D [1 - (1 + wn tau) e^(-wn tau)],  s' = D wn^2 tau e^(-wn tau),
     s'' = D wn^2 (1 - wn tau) e^(-wn tau),  tau = t - t_k >= 0,
 so the smoothed reference and its exact first and second derivatives are sums over the steps: no
-numerical integration or differentiation. The step signal itself is kept (``*_step``) because the
-paper's tracking bounds are stated against it.
+numerical integration or differentiation.
+
+Optionally a channel has a rate limit R: each step D is then first turned into a ramp of slope
+R sign(D) lasting |D|/R, and the ramp is smoothed by the same filter. With the unit-ramp response
+rho(tau) = tau - 2/wn + (tau + 2/wn) e^(-wn tau) (rho' = s/D, rho'' = s'/D), a ramp of duration T
+gives R sign(D) [rho(tau) - rho(tau - T)], again in closed form; the filtered rate never exceeds R
+for one ramp (overlapping ramps, from steps closer together than their ramp time, add).
+
+The step signal itself is kept (``*_step``) because the paper's tracking bounds are stated
+against it.
 """
 
 from __future__ import annotations
@@ -51,7 +59,8 @@ class PiecewiseReference:
 
     ``times`` are segment start times (s, first 0, increasing); ``values[k]`` the (V, phi, theta,
     psi) of segment k (m/s, rad); ``initial`` the prefilter's starting value; ``wn`` the natural
-    frequency per channel (rad/s).
+    frequency per channel (rad/s); ``max_rate`` an optional rate limit per channel (m/s^2, rad/s;
+    None: plain steps).
     """
 
     def __init__(
@@ -60,6 +69,7 @@ class PiecewiseReference:
         values: list[tuple[float, float, float, float]],
         initial: tuple[float, float, float, float],
         wn: tuple[float, float, float, float],
+        max_rate: tuple[float | None, float | None, float | None, float | None] = (None, None, None, None),
     ) -> None:
         if not times or times[0] != 0.0 or any(b <= a for a, b in zip(times, times[1:])):
             raise ValueError("segment times must start at 0 and increase")
@@ -67,6 +77,7 @@ class PiecewiseReference:
         self.values = [tuple(v) for v in values]
         self.initial = tuple(initial)
         self.wn = tuple(wn)
+        self.max_rate = tuple(max_rate)
         # steps (time, channel deltas)
         self._steps: list[tuple[float, tuple[float, ...]]] = []
         prev = self.initial
@@ -97,9 +108,21 @@ class PiecewiseReference:
                 if dc == 0.0:
                     continue
                 wn = self.wn[c]
-                e = math.exp(-wn * tau)
-                x[c] += dc * (1.0 - (1.0 + wn * tau) * e)
-                xd[c] += dc * wn * wn * tau * e
-                xdd[c] += dc * wn * wn * (1.0 - wn * tau) * e
+                R = self.max_rate[c]
+                if R is None:
+                    e = math.exp(-wn * tau)
+                    x[c] += dc * (1.0 - (1.0 + wn * tau) * e)
+                    xd[c] += dc * wn * wn * tau * e
+                    xdd[c] += dc * wn * wn * (1.0 - wn * tau) * e
+                    continue
+                slope = math.copysign(R, dc)
+                T = abs(dc) / R
+                for sgn, tt in ((1.0, tau), (-1.0, tau - T)):
+                    if tt < 0.0:
+                        continue
+                    e = math.exp(-wn * tt)
+                    x[c] += sgn * slope * (tt - 2.0 / wn + (tt + 2.0 / wn) * e)
+                    xd[c] += sgn * slope * (1.0 - (1.0 + wn * tt) * e)
+                    xdd[c] += sgn * slope * wn * wn * tt * e
         s = self.step_value(t)
         return Reference(*x, *xd, *xdd, *s)

@@ -88,11 +88,14 @@ class Segment(Strict):
 
 
 class Prefilter(Strict):
-    """Critically damped 2nd-order prefilter (flightsim.reference) per channel."""
+    """Critically damped 2nd-order prefilter (flightsim.reference) per channel, optionally with
+    each step first turned into a ramp at a maximum rate (m/s^2 for speed, deg/s for attitude)."""
 
     kind: Literal["critically_damped"] = "critically_damped"
     speed_natural_frequency_radps: Positive = 1.0
     attitude_natural_frequency_radps: Positive = 2.0
+    speed_max_rate_mps2: Positive | None = None
+    attitude_max_rate_degps: Positive | None = None
 
 
 class ReferenceStart(Strict):

@@ -151,7 +151,9 @@ def build_reference(sc: Scenario) -> PiecewiseReference:
         v0[1:] = [r(a.phi), r(a.theta), r(a.psi)]
     pf = ref.prefilter
     wn = (pf.speed_natural_frequency_radps,) + (pf.attitude_natural_frequency_radps,) * 3
-    return PiecewiseReference([s.start_s for s in ref.segments], vals, tuple(v0), wn)
+    ar = None if pf.attitude_max_rate_degps is None else math.radians(pf.attitude_max_rate_degps)
+    rates = (pf.speed_max_rate_mps2, ar, ar, ar)
+    return PiecewiseReference([s.start_s for s in ref.segments], vals, tuple(v0), wn, rates)
 
 
 def build_faults(sc: Scenario, uav: int) -> FaultModel:

@@ -34,7 +34,13 @@ graph:
 reference:
   # The paper steps V_r to 60 m/s at t = 0; the prefilter starts at the UAVs' 40 m/s.
   initial: {speed_mps: 40.0}
-  prefilter: {speed_natural_frequency_radps: 0.8, attitude_natural_frequency_radps: 1.5}
+  # Steps are ramped (3 m/s^2, 4.5 deg/s) then smoothed by a critically damped 2nd-order filter
+  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s.
+  prefilter:
+    speed_natural_frequency_radps: 2.0
+    speed_max_rate_mps2: 3.0
+    attitude_natural_frequency_radps: 5.0
+    attitude_max_rate_degps: 4.5
   segments:
     - {start_s: 0.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
     - {start_s: 5.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: -10, psi: 0}}

@@ -33,7 +33,13 @@ graph:
   leader: [1, 0, 0]
 
 reference:
-  prefilter: {speed_natural_frequency_radps: 0.8, attitude_natural_frequency_radps: 1.5}
+  # Steps are ramped (3 m/s^2, 4.5 deg/s) then smoothed by a critically damped 2nd-order filter
+  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s.
+  prefilter:
+    speed_natural_frequency_radps: 2.0
+    speed_max_rate_mps2: 3.0
+    attitude_natural_frequency_radps: 5.0
+    attitude_max_rate_degps: 4.5
   segments:
     - {start_s: 0.0, speed_mps: 40.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
     - {start_s: 5.0, speed_mps: 40.0, attitude_deg: {phi: 10, theta: 10, psi: 10}}

@@ -25,6 +25,30 @@ def make_ref():
     )
 
 
+def make_ramped_ref():
+    return PiecewiseReference(
+        [0.0, 5.0, 15.0],
+        [(40.0, 0.0, 0.0, 0.0), (40.0, 0.17, 0.17, 0.17), (40.0, 0.0, 0.0, 0.17)],
+        (38.0, 0.0, 0.0, 0.0),
+        (0.8, 4.0, 4.0, 4.0),
+        (1.5, 0.08, 0.08, 0.08),
+    )
+
+
+def test_ramped_prefilter_derivatives_are_exact_and_rate_limited():
+    ref = make_ramped_ref()
+    h = 1e-5
+    for t in np.linspace(0.01, 23.9, 120):
+        a, b, c = ref(t - h), ref(t), ref(t + h)
+        for ch in ("V", "phi", "theta", "psi"):
+            assert getattr(b, ch + "_dot") == pytest.approx((getattr(c, ch) - getattr(a, ch)) / (2 * h), abs=1e-6)
+            fdd = (getattr(c, ch + "_dot") - getattr(a, ch + "_dot")) / (2 * h)
+            assert getattr(b, ch + "_ddot") == pytest.approx(fdd, abs=1e-5)
+        assert abs(b.theta_dot) <= 0.08 + 1e-12 and abs(b.V_dot) <= 1.5 + 1e-12
+    assert ref(14.9).theta == pytest.approx(0.17, abs=1e-6)  # settled at the step value
+    assert ref(23.9).psi == pytest.approx(0.17, abs=1e-12)
+
+
 def test_prefilter_starts_at_rest_at_its_initial_value():
     r = make_ref()(0.0)
     assert (r.V, r.V_dot, r.theta, r.theta_dot) == (40.0, 0.0, 0.0, 0.0)

@@ -1,0 +1,419 @@
+"""The paper's controller: distributed adaptive fixed-time fault-tolerant control (``fixed-time-ftc``).
+
+Zhang et al., IEEE Systems Journal 16(3), 2022, Section III, per UAV i. Every printed term is
+implemented; where the print is wrong or ambiguous the reading is listed in docs/paper-errata.md.
+
+Speed loop (output thrust T_x0):
+    V~ = V - V_r, -F_v1 < V~ < F_v2 with F_v1 = V_r - V_min, F_v2 = V_max - V_r       (E13)
+    xi_v, eta_v, mu_v                                                                  (23), (24)
+    alpha_v = c1/eta sig(xi)^(2p-1) + c2/eta sig(xi)^(2q-1) + Phi^ v'Xi/(2 h1^2 V^2)
+              + v'(R1'g + F0/m)/V + xi eta v'v/(2 h2^2 V^2) - V_r' + mu/eta
+    T_x0 = -(alpha beta^/zeta) tanh(xi eta alpha beta^/eps) - g^ tanh(xi eta g^ zeta/eps)   (30)
+    Phi^' = gamma1 xi eta v'Xi/(2 h1^2 V^2) - gamma1 sigma1 Phi^                        (31), E17
+    g^'   = gamma2 |xi eta| zeta - gamma2 sigma2 g^                                    (32)
+    beta^' = gamma3 xi eta alpha - gamma3 sigma3 beta^                                 (33)
+    zeta_v = u/(m V), Xi_v = xi eta [v_l s_l's_l]_l, s_l the RBF basis (19), (20).
+
+Attitude loop (output delta_0 = [aileron, elevator, rudder]):
+    e_phi = lambda1 phi~_i + lambda2 sum_j a_ij (phi~_i - phi~_j)                      (25)
+    xi_phi, eta_phi, mu_phi per axis, bounds from the state bounds (E13)               (26), (27)
+    xi_w, eta_w, mu_w of the body rates, K1 = diag((F1 + w)(F2 - w)) (E9)               (28), (29)
+    xi_wc virtual control                                                              (54)
+    xi_wd' = -kappa (y |y|^(r1-1) + y |y|^(r2-1)), y = xi_wd - xi_wc (E8)                (55)
+    e_w = xi_w - xi_wd; zeta_w; delta_0 = -(J0^-1 C0)' eta_w^-1 e beta^2 |zeta|^2 /
+              sqrt(beta^2 |e|^2 |zeta|^2 + eps)                                        (34), E11
+    Phi_w^' = gamma1 e' eta Xi_w/(2 h1^2) - sigma1 gamma1 Phi_w^                        (35)
+    beta_w^' = gamma2 e' zeta - sigma2 gamma2 beta_w^                                  (36)
+    delta_0 enters the RBF input through a first-order low-pass filter (Remark 2).
+
+Adaptive laws and filters are integrated with explicit Euler at the control period, except the
+fixed-time filter (55), whose magnitude is integrated with RK4 sub-steps so it cannot overshoot
+its non-Lipschitz origin. If a state reaches a bound, the scaling is undefined: the controller
+raises ConstraintViolation and the run stops with that reason (nothing is clipped).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from controllers import register
+from controllers._scaling import inv3, matmul, matTvec, matvec, norm, powvec, scale, sig
+from flightsim.aero import control_effectiveness, forces_moments
+from flightsim.atmosphere import G0
+from flightsim.control import Controller, ControllerContext, Gains, Message, attitude_error
+from flightsim.plants.base import Command, State
+from flightsim.reference import Reference
+
+Three = list[float]
+
+
+def _three(default: list[float]):
+    return Field(default_factory=lambda: list(default), min_length=3, max_length=3)
+
+
+class GainWindow(Gains):
+    """Gains that replace the base values on (start_s, end_s] (the paper switches K4, K5)."""
+
+    start_s: float = Field(ge=0)
+    end_s: float = Field(gt=0)
+    K2: Three | None = None
+    K3: Three | None = None
+    K4: Three | None = None
+    K5: Three | None = None
+
+
+class FixedTimeGains(Gains):
+    """Design parameters of (23)-(36). Units follow the scaled variables (see docs/controller.md)."""
+
+    # exponents (p > 1, 0 < q < 1), shared by the Lyapunov terms and the filter (E8)
+    p_v: float = Field(1.4, gt=1)
+    q_v: float = Field(0.8, gt=0, lt=1)
+    p_phi: float = Field(1.2, gt=1)
+    q_phi: float = Field(0.8, gt=0, lt=1)
+    # speed loop (30)-(33)
+    c_v1: float = Field(300.0, gt=0)
+    c_v2: float = Field(0.05, gt=0)
+    eps_v: float = Field(2e-6, gt=0)
+    h_v1: float = Field(1.0, gt=0)
+    h_v2: float = Field(1.0, gt=0)
+    gamma_v: Three = _three([1.0, 1.0, 1.0])
+    sigma_v: Three = _three([1e-3, 1e-3, 1e-3])
+    Phi_v0: float = 0.0
+    g_v0: float = Field(0.0, ge=0)
+    beta_v0: float = Field(1.0, gt=0)
+    # attitude loop (25)-(29), (54), (55), (34)-(36)
+    lambda1: float = Field(1.0, gt=0)
+    lambda2: float = Field(0.5, ge=0)
+    K2: Three = _three([1.5, 1.5, 1.5])
+    K3: Three = _three([0.3, 0.3, 0.3])
+    K4: Three = _three([50.0, 50.0, 50.0])
+    K5: Three = _three([50.0, 50.0, 50.0])
+    kappa_filter: float = Field(40.0, gt=0)
+    eps_w: float = Field(0.01, gt=0)
+    h_w1: float = Field(1.0, gt=0)
+    h_w2: float = Field(1.0, gt=0)
+    gamma_w: list[float] = Field(default_factory=lambda: [1.0, 1e-9], min_length=2, max_length=2)
+    sigma_w: list[float] = Field(default_factory=lambda: [1e-3, 1e-3], min_length=2, max_length=2)
+    Phi_w0: float = 0.0
+    beta_w0: float | None = Field(None, gt=0)  # None: 1 / lambda_min(B0 B0') at the trim point
+    delta_filter_tau_s: float = Field(0.02, gt=0)  # Remark 2 low-pass filter on delta_0
+    # Input weighting W in delta_0 = -W (J0^-1 C0)' ... of (34) (an extension, docs/paper-errata.md):
+    # "none" is the printed law (W = I); "equalise" sets W = diag(1 / (B B')_ll) at the trim point so
+    # that every axis gets the same loop gain instead of one proportional to its squared effectiveness.
+    input_weighting: Literal["none", "equalise"] = "none"
+    # RBF networks (19), (20): centres over Theta = [u v w, phi theta psi, p q r, da de dr]
+    rbf_centres_v: list[list[float]] = Field(default_factory=list)
+    rbf_width_v: float = Field(10.0, gt=0)
+    rbf_centres_w: list[list[float]] = Field(default_factory=list)
+    rbf_width_w: float = Field(10.0, gt=0)
+    # Lemma 1's 0 < phi < 1 in T_max
+    tmax_phi: float = Field(0.5, gt=0, lt=1)
+    schedule: list[GainWindow] = Field(default_factory=list)
+
+    @model_validator(mode="after")
+    def _check(self) -> FixedTimeGains:
+        for name in ("rbf_centres_v", "rbf_centres_w"):
+            for k, c in enumerate(getattr(self, name)):
+                if len(c) != 12:
+                    raise ValueError(f"{name}[{k}]: expected 12 coordinates (u v w phi theta psi p q r da de dr)")
+        for k, w in enumerate(self.schedule):
+            if not w.end_s > w.start_s:
+                raise ValueError(f"schedule[{k}]: expected end_s > start_s")
+        return self
+
+
+def default_centres(V_trim: float) -> list[list[float]]:
+    """Seven RBF centres along the speed axis about the trim speed, everything else zero."""
+    return [[V_trim + dv, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0] for dv in (-30, -20, -10, 0, 10, 20, 30)]
+
+
+def rbf_sq_norm(theta: list[float], centres: list[list[float]], width: float) -> float:
+    """s's of the Gaussian basis (20): sum_n exp(-2 |Theta - Y_n|^2 / kappa^2)."""
+    k2 = width * width
+    tot = 0.0
+    for c in centres:
+        d2 = 0.0
+        for a, b in zip(theta, c):
+            d = a - b
+            d2 += d * d
+        s = math.exp(-d2 / k2)
+        tot += s * s
+    return tot
+
+
+def filter_step(y: list[float], kappa: float, r1: float, r2: float, dt: float, substeps: int = 4) -> list[float]:
+    """Advance y of the fixed-time filter (55) over dt with xi_wc held: y' = -kappa (y|y|^(r1-1) + y|y|^(r2-1)).
+
+    The direction of y is invariant, so only |y| is integrated (RK4 sub-steps, stopped at 0, which
+    is reached in finite time: r1 < 1)."""
+    s = norm(y)
+    if s == 0.0:
+        return [0.0, 0.0, 0.0]
+    s0 = s
+    h = dt / substeps
+
+    def f(x: float) -> float:
+        return -kappa * (x**r1 + x**r2) if x > 0.0 else 0.0
+
+    for _ in range(substeps):
+        k1 = f(s)
+        k2 = f(max(s + 0.5 * h * k1, 0.0))
+        k3 = f(max(s + 0.5 * h * k2, 0.0))
+        k4 = f(max(s + h * k3, 0.0))
+        s = s + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if s <= 0.0:
+            return [0.0, 0.0, 0.0]
+    f_ = s / s0
+    return [x * f_ for x in y]
+
+
+def settling_bound(gains: FixedTimeGains) -> dict[str, float]:
+    """T_max of Lemma 1 from the gains (s).
+
+    Speed loop (52): chi1 = min{c_v1 2^p, sigma_v}, chi2 = min{c_v2 2^q, sigma_v}. Attitude loop (65),
+    by the same steps: chi1 = min{2^p min K2, 2^p min K4, 2^p kappa, sigma_w}, chi2 likewise with
+    K3, K5, q. T_max = 1/(chi1 phi (p-1)) + 1/(chi2 phi (1-q)). ``*_error`` are the same bounds for
+    the tracking errors alone (adaptive estimation errors zero), without the leakage gains in the min.
+    """
+    g = gains
+    ph = g.tmax_phi
+    a1e, a2e = g.c_v1 * 2**g.p_v, g.c_v2 * 2**g.q_v
+    a1, a2 = min(a1e, *g.sigma_v), min(a2e, *g.sigma_v)
+    b1e = 2**g.p_phi * min(min(g.K2), min(g.K4), g.kappa_filter)
+    b2e = 2**g.q_phi * min(min(g.K3), min(g.K5), g.kappa_filter)
+    b1, b2 = min(b1e, *g.sigma_w), min(b2e, *g.sigma_w)
+
+    def T(c1: float, c2: float, p: float, q: float) -> float:
+        return 1.0 / (c1 * ph * (p - 1.0)) + 1.0 / (c2 * ph * (1.0 - q))
+
+    return {
+        "T_max_v": T(a1, a2, g.p_v, g.q_v),
+        "T_max_w": T(b1, b2, g.p_phi, g.q_phi),
+        "T_max_v_error": T(a1e, a2e, g.p_v, g.q_v),
+        "T_max_w_error": T(b1e, b2e, g.p_phi, g.q_phi),
+    }
+
+
+@register("fixed-time-ftc")
+class FixedTimeFTC(Controller):
+    """Distributed adaptive fixed-time FTC of Zhang et al. (2022) (see module docstring)."""
+
+    GainsModel = FixedTimeGains
+
+    def __init__(self, ctx: ControllerContext, gains: FixedTimeGains) -> None:
+        super().__init__(ctx, gains)
+        af = ctx.airframe
+        self.af = af
+        self.m = af.mass_kg
+        self.J0 = [list(r) for r in af.inertia]
+        self.J0inv = inv3(self.J0)
+        b = ctx.bounds
+        self.w_max = (b.p_max, b.q_max, b.r_max)
+        self.att_max = (b.phi_max, b.theta_max, b.psi_max)
+        self.nbr = dict(ctx.neighbours)
+        self.lam = gains.lambda1 + gains.lambda2 * sum(self.nbr.values())
+        self.cv = gains.rbf_centres_v or default_centres(ctx.trim.V)
+        self.cw = gains.rbf_centres_w or default_centres(ctx.trim.V)
+        self.tmax = settling_bound(gains)
+        self._tel: dict[str, float] = {}
+        self.reset_estimates()
+
+    def reset_estimates(self) -> None:
+        g = self.gains
+        self.Phi_v, self.g_v, self.beta_v = g.Phi_v0, g.g_v0, g.beta_v0
+        self.Phi_w = g.Phi_w0
+        qbar = 0.5 * self.ctx.rho_nominal * self.ctx.trim.V**2
+        B = matmul(self.J0inv, control_effectiveness(self.af, qbar))
+        if g.input_weighting == "equalise":
+            self.W = [1.0 / sum(B[l][k] ** 2 for l in range(3)) for k in range(3)]  # per input (column)
+        else:
+            self.W = [1.0, 1.0, 1.0]
+        BWBt = [[sum(B[i][k] * self.W[k] * B[j][k] for k in range(3)) for j in range(3)] for i in range(3)]
+        self.beta_w = g.beta_w0 if g.beta_w0 is not None else 1.0 / _lambda_min_sym(BWBt)
+        self.xi_wd: list[float] | None = None
+        self.delta_f = [0.0, self.ctx.trim.elevator, 0.0]
+        self.last_delta = [0.0, self.ctx.trim.elevator, 0.0]
+
+    def reset(self, state: State, reference: Reference) -> None:
+        self.reset_estimates()
+
+    # -- gain schedule -----------------------------------------------------------------------
+    def _gain(self, name: str, t: float) -> list[float]:
+        for w in self.gains.schedule:
+            if w.start_s < t <= w.end_s and getattr(w, name) is not None:
+                return getattr(w, name)
+        return getattr(self.gains, name)
+
+    # -- the control law ---------------------------------------------------------------------
+    def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
+        g, dt, b = self.gains, self.ctx.dt, self.ctx.bounds
+        s, ref = state, reference
+        rho = self.ctx.rho_nominal
+        u, v, w, V = s.u, s.v, s.w, s.V
+        om = [s.p, s.q, s.r]
+        delta_prev = self.last_delta
+        Fx, Fy, Fz, L0, M0, N0 = forces_moments(self.af, u, v, w, s.p, s.q, s.r, *delta_prev, rho)
+        _, _, _, Lc0, Mc0, Nc0 = forces_moments(self.af, u, v, w, s.p, s.q, s.r, 0.0, 0.0, 0.0, rho)
+        tel = self._tel
+        # ----- speed loop ------------------------------------------------------------------
+        Vt = V - ref.V
+        F1, F2 = ref.V - b.V_min, b.V_max - ref.V
+        xi, eta, mu = scale(Vt, F1, F2, ref.V_dot, -ref.V_dot, "V - V_r")
+        zeta = u / (self.m * V)
+        sf, cf, st, ct = math.sin(s.phi), math.cos(s.phi), math.sin(s.theta), math.cos(s.theta)
+        gb = (-G0 * st, G0 * sf * ct, G0 * cf * ct)  # R1' g in body axes
+        known = (u * (gb[0] + Fx / self.m) + v * (gb[1] + Fy / self.m) + w * (gb[2] + Fz / self.m)) / V
+        theta_v = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *self.delta_f]
+        ss_v = rbf_sq_norm(theta_v, self.cv, g.rbf_width_v)
+        vXi = xi * eta * (u * u + v * v + w * w) * ss_v  # v' Xi_v with a shared basis for l = 1..3
+        V2 = V * V
+        alpha = (
+            g.c_v1 / eta * sig(xi, 2 * g.p_v - 1)
+            + g.c_v2 / eta * sig(xi, 2 * g.q_v - 1)
+            + self.Phi_v * vXi / (2 * g.h_v1**2 * V2)
+            + known
+            + xi * eta * (u * u + v * v + w * w) / (2 * g.h_v2**2 * V2)
+            - ref.V_dot
+            + mu / eta
+        )
+        xe = xi * eta
+        T0 = -(alpha * self.beta_v / zeta) * math.tanh(xe * alpha * self.beta_v / g.eps_v) - self.g_v * math.tanh(
+            xe * self.g_v * zeta / g.eps_v
+        )
+        gv1, gv2, gv3 = g.gamma_v
+        sv1, sv2, sv3 = g.sigma_v
+        dPhi_v = gv1 * xe * vXi / (2 * g.h_v1**2 * V2) - gv1 * sv1 * self.Phi_v
+        dg_v = gv2 * abs(xe) * zeta - gv2 * sv2 * self.g_v
+        dbeta_v = gv3 * xe * alpha - gv3 * sv3 * self.beta_v
+        tel.update(xi_v=xi, eta_v=eta, mu_v=mu, e_v=Vt, alpha_v=alpha, Phi_v=self.Phi_v, g_v=self.g_v,
+                   beta_v=self.beta_v, T0=T0)  # fmt: skip
+        self.Phi_v += dt * dPhi_v
+        self.g_v += dt * dg_v
+        self.beta_v += dt * dbeta_v
+        # ----- attitude loop: distributed synchronisation error (25) ------------------------
+        err, rate = attitude_error(s, ref)
+        l1, l2 = g.lambda1, g.lambda2
+        e_phi = [l1 * err[k] for k in range(3)]
+        nb_rate = [0.0, 0.0, 0.0]  # sum_j a_ij phi~_j'
+        for j, a in self.nbr.items():
+            m = neighbours.get(j)
+            ej, rj = (m.err, m.err_rate) if m is not None else (err, rate)  # not heard yet: no coupling
+            for k in range(3):
+                e_phi[k] += l2 * a * (err[k] - ej[k])
+                nb_rate[k] += a * rj[k]
+        lam = self.lam
+        rr = (ref.phi, ref.theta, ref.psi)
+        rd = (ref.phi_dot, ref.theta_dot, ref.psi_dot)
+        xi_p, eta_p, mu_p = [0.0] * 3, [0.0] * 3, [0.0] * 3
+        names = ("e_phi", "e_theta", "e_psi")
+        for k in range(3):
+            # E13: bounds on e_phi equal lambda_i times the state bounds about the reference
+            Fa, Fb = lam * (self.att_max[k] + rr[k]), lam * (self.att_max[k] - rr[k])
+            xi_p[k], eta_p[k], mu_p[k] = scale(e_phi[k], Fa, Fb, lam * rd[k], -lam * rd[k], names[k])
+        # body rates (28), (29) with constant bounds
+        xi_w, eta_w, K1 = [0.0] * 3, [0.0] * 3, [0.0] * 3
+        for k, nm in enumerate(("p", "q", "r")):
+            xi_w[k], eta_w[k], _ = scale(om[k], self.w_max[k], self.w_max[k], 0.0, 0.0, nm)
+            K1[k] = (self.w_max[k] + om[k]) * (self.w_max[k] - om[k])  # E9
+        mu_w = [0.0, 0.0, 0.0]
+        # virtual control (54)
+        K2, K3 = self._gain("K2", t), self._gain("K3", t)
+        n_xp = norm(xi_p)
+        t2 = powvec(xi_p, n_xp, 2 * g.p_phi - 2)
+        t3 = powvec(xi_p, n_xp, 2 * g.q_phi - 2)
+        inner = [
+            (K2[k] * t2[k] + K3[k] * t3[k]) / eta_p[k] + mu_p[k] / eta_p[k] - lam * rd[k] - l2 * nb_rate[k]
+            for k in range(3)
+        ]
+        tt = st / ct
+        R2 = ((1.0, 0.0, -st), (0.0, cf, sf * ct), (0.0, -sf, cf * ct))
+        R2inv = ((1.0, sf * tt, cf * tt), (0.0, cf, -sf), (0.0, sf / ct, cf / ct))
+        R2i = matvec(R2, inner)
+        xi_wc = [-R2i[k] / (K1[k] * lam) for k in range(3)]
+        # fixed-time filter (55), E8: y = xi_wd - xi_wc, r1 = 2q - 1, r2 = 2p - 1
+        if self.xi_wd is None:
+            self.xi_wd = list(xi_wc)
+        r1, r2 = 2 * g.q_phi - 1, 2 * g.p_phi - 1
+        y = [self.xi_wd[k] - xi_wc[k] for k in range(3)]
+        ny = norm(y)
+        ya, yb = powvec(y, ny, r1 - 1), powvec(y, ny, r2 - 1)
+        xi_wd_dot = [-g.kappa_filter * (ya[k] + yb[k]) for k in range(3)]
+        e_w = [xi_w[k] - self.xi_wd[k] for k in range(3)]
+        # zeta_w of (34)
+        K4, K5 = self._gain("K4", t), self._gain("K5", t)
+        n_e = norm(e_w)
+        t4, t5 = powvec(e_w, n_e, 2 * g.p_phi - 2), powvec(e_w, n_e, 2 * g.q_phi - 2)
+        cross = matTvec(R2inv, [eta_p[k] * xi_p[k] for k in range(3)])  # (R2^-1)' eta_phi' xi_phi
+        Jw = matvec(self.J0, om)
+        gyro = matvec(self.J0inv, [-(om[1] * Jw[2] - om[2] * Jw[1]), -(om[2] * Jw[0] - om[0] * Jw[2]),
+                                   -(om[0] * Jw[1] - om[1] * Jw[0])])  # fmt: skip  # E4
+        aero = matvec(self.J0inv, [Lc0, Mc0, Nc0])  # J0^-1 N0 (moments without control)
+        theta_w = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *self.delta_f]
+        ss_w = rbf_sq_norm(theta_w, self.cw, g.rbf_width_w)
+        Xi_w = [e_w[k] * eta_w[k] * ss_w for k in range(3)]
+        zeta_w = [
+            K4[k] * t4[k]
+            + K5[k] * t5[k]
+            + lam * K1[k] * cross[k]
+            + eta_w[k] * gyro[k]
+            + eta_w[k] * aero[k]
+            + self.Phi_w * eta_w[k] * Xi_w[k] / (2 * g.h_w1**2)
+            + eta_w[k] * eta_w[k] * e_w[k] / (2 * g.h_w2**2)
+            + mu_w[k]
+            - xi_wd_dot[k]
+            for k in range(3)
+        ]
+        # control (34), E11
+        qbar = 0.5 * rho * V2
+        B = matmul(self.J0inv, control_effectiveness(self.af, qbar))  # J0^-1 C0
+        ez = [e_w[k] / eta_w[k] for k in range(3)]
+        Bt_e = matTvec(B, ez)
+        zz = sum(x * x for x in zeta_w)
+        ee = n_e * n_e
+        bw2 = self.beta_w * self.beta_w
+        gain = bw2 * zz / math.sqrt(bw2 * ee * zz + g.eps_w)
+        delta0 = [-self.W[k] * Bt_e[k] * gain for k in range(3)]
+        # adaptive laws (35), (36)
+        gw1, gw2 = g.gamma_w
+        sw1, sw2 = g.sigma_w
+        dPhi_w = gw1 * sum(e_w[k] * eta_w[k] * Xi_w[k] for k in range(3)) / (2 * g.h_w1**2) - sw1 * gw1 * self.Phi_w
+        dbeta_w = gw2 * sum(e_w[k] * zeta_w[k] for k in range(3)) - sw2 * gw2 * self.beta_w
+        for k, nm in enumerate(("phi", "theta", "psi")):
+            tel[f"e_{nm}"] = e_phi[k]
+            tel[f"xi_{nm}"] = xi_p[k]
+            tel[f"eta_{nm}"] = eta_p[k]
+            tel[f"mu_{nm}"] = mu_p[k]
+        for k, nm in enumerate(("p", "q", "r")):
+            tel[f"xi_w_{nm}"] = xi_w[k]
+            tel[f"eta_w_{nm}"] = eta_w[k]
+            tel[f"mu_w_{nm}"] = mu_w[k]
+            tel[f"xi_wc_{nm}"] = xi_wc[k]
+            tel[f"xi_wd_{nm}"] = self.xi_wd[k]
+            tel[f"e_w_{nm}"] = e_w[k]
+            tel[f"zeta_w_{nm}"] = zeta_w[k]
+        for k, nm in enumerate(("aileron", "elevator", "rudder")):
+            tel[f"delta0_{nm}"] = delta0[k]
+            tel[f"delta_f_{nm}"] = self.delta_f[k]
+        tel.update(Phi_w=self.Phi_w, beta_w=self.beta_w, lambda_i=lam, **self.tmax)
+        # integrate the filters and estimates to t + dt
+        self.xi_wd = [xi_wc[k] + yk for k, yk in enumerate(filter_step(y, g.kappa_filter, r1, r2, dt))]
+        self.Phi_w += dt * dPhi_w
+        self.beta_w += dt * dbeta_w
+        a = dt / (g.delta_filter_tau_s + dt)  # Remark 2: low-pass on delta_0 for the RBF input
+        self.delta_f = [self.delta_f[k] + a * (delta0[k] - self.delta_f[k]) for k in range(3)]
+        self.last_delta = delta0
+        return Command(T0, delta0[0], delta0[1], delta0[2])
+
+    def telemetry(self) -> dict[str, float]:
+        return self._tel
+
+
+def _lambda_min_sym(M) -> float:
+    """Smallest eigenvalue of a symmetric 3x3 matrix (closed form, Smith 1961)."""
+    import numpy as np
+
+    return float(np.linalg.eigvalsh(np.array(M, dtype=float))[0])

@@ -1,0 +1,208 @@
+"""The paper's controller, term by term: scalings (23)-(29), the filter (55), adaptive laws
+(31)-(36), and the distributed structure (25)."""
+
+import dataclasses
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import controllers
+from controllers._scaling import scale, sig
+from controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains, filter_step, settling_bound
+from flightsim.airframe import load_airframe
+from flightsim.atmosphere import isa_density
+from flightsim.control import Bounds, ControllerContext, Message
+from flightsim.errors import ConstraintViolation
+from flightsim.plants.base import State
+from flightsim.reference import PiecewiseReference
+from flightsim.trim import trim
+
+bound = st.floats(0.01, 100.0)
+
+
+@given(bound, bound, st.floats(0.0, 1.0, exclude_max=True))
+def test_scaling_finite_inside_and_grows_at_the_bounds(F1, F2, frac):
+    x = -F1 + frac * (F1 + F2)  # anywhere in [-F1, F2)
+    if x <= -F1:
+        with pytest.raises(ConstraintViolation):
+            scale(x, F1, F2)
+        return
+    xi, eta, mu = scale(x, F1, F2)
+    assert math.isfinite(xi) and eta > 0 and mu == 0.0
+    assert (xi > 0) == (x > 0)
+
+
+@given(bound, bound)
+def test_scaling_unbounded_at_the_bounds_and_undefined_beyond(F1, F2):
+    big = [abs(scale(F2 * (1 - 10.0**-k), F1, F2)[0]) for k in (2, 4, 6)]
+    assert big[0] < big[1] < big[2] and big[2] > 1e5 / (F1 + F2)
+    for x in (F2, F2 * 1.01 + 1e-9, -F1, -F1 * 1.01 - 1e-9):
+        with pytest.raises(ConstraintViolation):
+            scale(x, F1, F2)
+
+
+def test_eta_and_mu_match_finite_differences_along_a_trajectory():
+    """xi' = eta x' + mu (24), (27), (29) with time-varying bounds (erratum E16: mu's sign)."""
+
+    def x(t):
+        return 0.8 * math.sin(1.3 * t)
+
+    def F1(t):
+        return 2.0 + 0.5 * math.cos(0.7 * t)
+
+    def F2(t):
+        return 1.5 + 0.3 * math.sin(0.9 * t)
+
+    def d(f, t, h=1e-6):
+        return (f(t + h) - f(t - h)) / (2 * h)
+
+    for t in [0.1 * k for k in range(60)]:
+        xi, eta, mu = scale(x(t), F1(t), F2(t), d(F1, t), d(F2, t))
+        xi_dot = d(lambda s: scale(x(s), F1(s), F2(s))[0], t)
+        assert xi_dot == pytest.approx(eta * d(x, t) + mu, rel=1e-6, abs=1e-9)
+        # eta alone is the partial derivative in x (E5: numerator F1 F2 + x^2)
+        f1, f2 = F1(t), F2(t)
+        assert eta == pytest.approx(d(lambda s, f1=f1, f2=f2: scale(s, f1, f2)[0], x(t)), rel=1e-6)
+
+
+def test_sig():
+    assert sig(-4.0, 0.5) == -2.0 and sig(4.0, 0.5) == 2.0 and sig(0.0, 0.6) == 0.0
+
+
+@settings(max_examples=40)
+@given(st.lists(st.floats(-50, 50), min_size=3, max_size=3), st.floats(0.5, 50.0))
+def test_fixed_time_filter_converges_from_any_start(y0, kappa):
+    """y' = -kappa (y|y|^(r1-1) + y|y|^(r2-1)) reaches 0 within the fixed-time bound
+    1/(kappa (1 - r1)) + 1/(kappa (r2 - 1)), whatever y0, and never overshoots."""
+    r1, r2, dt = 0.6, 1.4, 0.002
+    y = list(y0)
+    bound_s = 1 / (kappa * (1 - r1)) + 1 / (kappa * (r2 - 1))
+    n0 = math.sqrt(sum(v * v for v in y))
+    t = 0.0
+    while t < bound_s + dt:
+        y_new = filter_step(y, kappa, r1, r2, dt)
+        for a, b in zip(y, y_new):
+            assert a * b >= 0  # same direction, no sign change
+        y = y_new
+        t += dt
+    assert math.sqrt(sum(v * v for v in y)) <= 1e-12 * max(1.0, n0)
+
+
+# --- a controller instance -------------------------------------------------------------------
+
+
+def ctx(index=1, neighbours=None, **extra):
+    af = load_airframe("aerosonde")
+    rho = isa_density(150.0)
+    tp = trim(af, 40.0, rho)
+    r = math.radians
+    b = Bounds(0.0, 100.0, r(60), r(60), r(180), r(10), r(10), r(5))
+    return ControllerContext(index, 0.002, af, b, neighbours or {}, 1.0, tp, rho, extra)
+
+
+def state(tp, **kw):
+    s = dict(t=0.0, north=0, east=0, down=-150, h=150, u=tp.u, v=0.0, w=tp.w, V=tp.V, alpha=tp.alpha, beta=0.0,
+             phi=0.0, theta=tp.theta, psi=0.0, p=0.0, q=0.0, r=0.0)  # fmt: skip
+    s.update(kw)
+    return State(**s)
+
+
+REF = PiecewiseReference([0.0], [(40.0, 0.0, 0.0, 0.0)], (40.0, 0.0, 0.0, 0.0), (1.0, 1.3, 1.3, 1.3))
+
+
+def test_registered_and_gains_validated():
+    assert controllers.get("fixed-time-ftc") is FixedTimeFTC
+    with pytest.raises(ValueError):
+        FixedTimeGains.model_validate({"p_v": 0.9})  # p > 1
+    with pytest.raises(ValueError):
+        FixedTimeGains.model_validate({"K4": [1, 2]})
+
+
+def test_distributed_error_uses_only_neighbours_messages():
+    c = ctx(index=2, neighbours={1: 1.0})
+    s = state(c.trim, phi=0.02)
+    ref = REF(0.0)
+    msg1 = Message(1, 0.0, (0.05, 0.0, 0.0), (0.0, 0.0, 0.0))
+    msg3 = Message(3, 0.0, (-0.3, 0.2, 0.1), (0.0, 0.0, 0.0))  # UAV 3 is not a neighbour
+    g = FixedTimeGains()
+    a = FixedTimeFTC(c, g)
+    a.update(0.0, s, ref, {1: msg1})
+    b = FixedTimeFTC(c, g)
+    b.update(0.0, s, ref, {1: msg1, 3: msg3})
+    assert a.telemetry()["e_phi"] == b.telemetry()["e_phi"]
+    # (25): e = lambda1 phi~ + lambda2 a_21 (phi~_2 - phi~_1)
+    assert a.telemetry()["e_phi"] == pytest.approx(g.lambda1 * 0.02 + g.lambda2 * (0.02 - 0.05))
+    assert a.telemetry()["lambda_i"] == g.lambda1 + g.lambda2 * 1.0
+
+
+def test_a_uav_without_links_gets_no_coupling_term():
+    c = ctx(index=1, neighbours={})
+    s = state(c.trim, phi=0.02, theta=c.trim.theta + 0.01)
+    f = FixedTimeFTC(c, FixedTimeGains())
+    f.update(0.0, s, REF(0.0), {2: Message(2, 0.0, (0.3, 0.3, 0.3), (0.1, 0.1, 0.1))})
+    tel = f.telemetry()
+    assert tel["e_phi"] == pytest.approx(FixedTimeGains().lambda1 * 0.02)
+    assert tel["lambda_i"] == FixedTimeGains().lambda1
+
+
+def test_controller_stops_at_a_constraint_boundary():
+    c = ctx()
+    f = FixedTimeFTC(c, FixedTimeGains())
+    with pytest.raises(ConstraintViolation, match="q"):
+        f.update(0.0, state(c.trim, q=math.radians(10.0)), REF(0.0), {})
+    with pytest.raises(ConstraintViolation, match="V - V_r"):
+        f.update(0.0, state(c.trim, V=100.0, u=100.0), REF(0.0), {})
+
+
+def _rates(f, s, ref):
+    """Adaptive-law rates, from two consecutive estimates."""
+    names = ("Phi_v", "g_v", "beta_v", "Phi_w", "beta_w")
+    before = [getattr(f, n) for n in names]
+    f.update(0.0, s, ref, {})
+    return {n: (getattr(f, n) - b) / f.ctx.dt for n, b in zip(names, before)}
+
+
+def test_adaptive_laws_signs_and_leakage():
+    c = ctx()
+    g = FixedTimeGains(gamma_v=[2.0, 3.0, 4.0], sigma_v=[0.1, 0.2, 0.3], gamma_w=[2.0, 5.0], sigma_w=[0.1, 0.2])
+    ref = REF(0.0)
+    # (32): g^' = gamma2 |xi eta| zeta - gamma2 sigma2 g^ : grows with any speed error, from 0
+    f = FixedTimeFTC(c, g)
+    r = _rates(f, state(c.trim, V=38.0, u=38.0 * math.cos(c.trim.alpha)), ref)
+    tel = f.telemetry()
+    assert r["g_v"] > 0 and r["Phi_v"] >= 0
+    zeta = 38.0 * math.cos(c.trim.alpha) / (c.airframe.mass_kg * 38.0)
+    assert r["g_v"] == pytest.approx(3.0 * abs(tel["xi_v"] * tel["eta_v"]) * zeta, rel=1e-9)
+    # (33): beta^' = gamma3 (xi eta alpha - sigma3 beta^)
+    assert r["beta_v"] == pytest.approx(4.0 * (tel["xi_v"] * tel["eta_v"] * tel["alpha_v"] - 0.3 * 1.0), rel=1e-9)
+    # pure leakage at zero error: each estimate decays at gamma sigma
+    g2 = FixedTimeGains(gamma_v=[2.0, 3.0, 4.0], sigma_v=[0.1, 0.2, 0.3], Phi_v0=5.0, g_v0=2.0, beta_v0=1.5,
+                        gamma_w=[2.0, 5.0], sigma_w=[0.1, 0.2], Phi_w0=3.0, beta_w0=1.2, rbf_width_v=1e-3,
+                        rbf_width_w=1e-3)  # fmt: skip
+    f = FixedTimeFTC(c, g2)
+    s0 = state(c.trim)
+    f.update(0.0, s0, ref, {})  # first tick sets the filter state
+    r = _rates(f, s0, ref)
+    assert r["g_v"] == pytest.approx(-3.0 * 0.2 * f.g_v / (1 - 3.0 * 0.2 * 0.002), rel=1e-3)
+    assert r["Phi_v"] == pytest.approx(-2.0 * 0.1 * 5.0, rel=1e-2)
+    assert r["Phi_w"] == pytest.approx(-2.0 * 0.1 * 3.0, rel=1e-2)
+
+
+def test_settling_bound_of_lemma_1():
+    g = FixedTimeGains(c_v1=2.0, c_v2=3.0, sigma_v=[10.0, 10.0, 10.0], p_v=1.5, q_v=0.5, tmax_phi=0.5)
+    T = settling_bound(g)["T_max_v"]
+    chi1, chi2 = 2.0 * 2**1.5, 3.0 * 2**0.5
+    assert T == pytest.approx(1 / (chi1 * 0.5 * 0.5) + 1 / (chi2 * 0.5 * 0.5))
+
+
+def test_controller_sees_only_its_own_state():
+    """The update signature carries one state; the context holds no plant or other UAV."""
+    import inspect
+
+    params = list(inspect.signature(FixedTimeFTC.update).parameters)
+    assert params == ["self", "t", "state", "reference", "neighbours"]
+    c = ctx(index=2, neighbours={1: 1.0, 3: 1.0})
+    for f in dataclasses.fields(c):
+        assert f.name not in ("plants", "states", "simulation")
