@@ -105,6 +105,10 @@ class FixedTimeGains(Gains):
     # "none" is the printed law (W = I); "equalise" sets W = diag(1 / (B B')_ll) at the trim point so
     # that every axis gets the same loop gain instead of one proportional to its squared effectiveness.
     input_weighting: Literal["none", "equalise"] = "none"
+    # What the controller treats as the known moment N0 of (18), (34): "aero" is the nominal model's
+    # aerodynamic moment without control; "none" treats all of it as the uncertainty Delta_w that the
+    # RBF network and the robust terms handle (the paper leaves the split to the designer).
+    nominal_moment: Literal["aero", "none"] = "aero"
     # RBF networks (19), (20): centres over Theta = [u v w, phi theta psi, p q r, da de dr]
     rbf_centres_v: list[list[float]] = Field(default_factory=list)
     rbf_width_v: float = Field(10.0, gt=0)
@@ -351,7 +355,10 @@ class FixedTimeFTC(Controller):
         Jw = matvec(self.J0, om)
         gyro = matvec(self.J0inv, [-(om[1] * Jw[2] - om[2] * Jw[1]), -(om[2] * Jw[0] - om[0] * Jw[2]),
                                    -(om[0] * Jw[1] - om[1] * Jw[0])])  # fmt: skip  # E4
-        aero = matvec(self.J0inv, [Lc0, Mc0, Nc0])  # J0^-1 N0 (moments without control)
+        if g.nominal_moment == "aero":
+            aero = matvec(self.J0inv, [Lc0, Mc0, Nc0])  # J0^-1 N0 (moments without control)
+        else:
+            aero = [0.0, 0.0, 0.0]
         theta_w = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *self.delta_f]
         ss_w = rbf_sq_norm(theta_w, self.cw, g.rbf_width_w)
         Xi_w = [e_w[k] * eta_w[k] * ss_w for k in range(3)]

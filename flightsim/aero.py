@@ -73,7 +73,7 @@ def forces_moments(
     # (7): F = qS R3^T [-C_D, C_Y, -C_L]
     fx = qS * (-ca * cb * CD - ca * sb * CY + sa * CL)
     fy = qS * (-sb * CD + cb * CY)
-    fz = qS * (-sa * cb * CD + sa * sb * CY - ca * CL)
+    fz = qS * (-sa * cb * CD - sa * sb * CY - ca * CL)
     Cl = a.C_l0 + a.C_lb * beta + a.C_lp * bq * p + a.C_lr * bq * r + a.C_lda * da + a.C_ldr * dr
     Cm = a.C_m0 + a.C_ma * alpha + a.C_mq * cq * q + a.C_mde * de
     Cn = a.C_n0 + a.C_nb * beta + a.C_np * bq * p + a.C_nr * bq * r + a.C_nda * da + a.C_ndr * dr

@@ -101,8 +101,14 @@ class Airframe:
 
 
 def aircraft_root() -> Path:
-    """Folder holding the shipped aircraft (``aircraft/`` of the installed package)."""
-    return Path(str(files("aircraft")))
+    """Folder holding the shipped aircraft: the ``aircraft`` package installed beside ``flightsim``
+    (the same folder in a source tree, an editable and a regular install). Found through
+    ``flightsim``'s own location, never by importing ``aircraft``, so a folder named ``aircraft`` in
+    the working directory cannot shadow it."""
+    here = Path(__file__).resolve().parent.parent / "aircraft"
+    if (here / "__init__.py").is_file():
+        return here
+    return Path(str(files("aircraft")))  # unusual layouts: fall back to the import system
 
 
 def aircraft_dir(name: str) -> Path:

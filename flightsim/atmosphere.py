@@ -14,7 +14,9 @@ _EXP = -G0 / (LAPSE * R_AIR)  # ~5.2559
 
 
 def isa_density(altitude_m: float) -> float:
-    """Air density (kg/m^3) at geopotential altitude ``altitude_m`` (m above mean sea level)."""
+    """Air density (kg/m^3) at ``altitude_m`` (m above mean sea level). The ISA formula is in
+    geopotential altitude; geometric altitude is passed (the difference is 0.016 % of the height,
+    under 0.2 m below 1 km, negligible for density)."""
     T = T0 + LAPSE * altitude_m
     return P0 * (T / T0) ** _EXP / (R_AIR * T)
 

@@ -86,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="check scenario files without flying them")
     v.add_argument("scenarios", nargs="+")
     v.set_defaults(func=cmd_validate)
+    from flightsim.bench import add_parser as add_bench
+
+    add_bench(sub)
     return ap
 
 

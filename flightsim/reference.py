@@ -88,10 +88,11 @@ class PiecewiseReference:
             prev = val
 
     def step_value(self, t: float) -> tuple[float, ...]:
-        """The unsmoothed segment value active at t (segment k covers [t_k, t_k+1))."""
+        """The unsmoothed segment value active at t: segment k covers (t_k, t_k+1] as the paper
+        writes its windows ("5 s < t <= 15 s"), the first one also t = 0."""
         k = 0
         for i, t0 in enumerate(self.times):
-            if t >= t0:
+            if t > t0:
                 k = i
         return self.values[k]
 

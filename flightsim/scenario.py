@@ -429,6 +429,9 @@ def _check(sc: Scenario, src: str) -> list[str]:
                     parse_expression(ex)
                 except ExpressionError as e:
                     bad(f"{p}.{fld}[{j}]", str(e))
+    tb = sc.environment.turbulence
+    if tb.model == "dryden" and tb.severity == 0:
+        bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
     # log
     for topic in sc.log.decimation:
         if not topic.startswith("/"):

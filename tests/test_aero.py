@@ -76,3 +76,23 @@ def test_control_effectiveness_is_moment_per_deflection():
         dm = [moved[3 + i] - base[3 + i] for i in range(3)]
         for i in range(3):
             assert dm[i] == pytest.approx(C[i][k] * 0.01, abs=1e-9)
+
+
+@pytest.mark.parametrize("alpha,beta", [(0.05, 0.08), (-0.1, 0.2), (0.3, -0.15)])
+def test_forces_are_R3_transpose_of_wind_coefficients(alpha, beta):
+    """(7): F = qS R3(alpha, beta)^T [-C_D, C_Y, -C_L], checked with the matrix of flightsim.frames."""
+    import numpy as np
+
+    from flightsim.aero import drag_coefficient_alpha
+    from flightsim.frames import R3
+
+    af = load_airframe("aerosonde")
+    a = af.aero
+    V, rho = 35.0, 1.2
+    u, v, w = V * math.cos(alpha) * math.cos(beta), V * math.sin(beta), V * math.sin(alpha) * math.cos(beta)
+    f = forces_moments(af, u, v, w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho)[:3]
+    qS = 0.5 * rho * V * V * af.S_m2
+    CL = lift_coefficient_alpha(a, alpha)
+    CD = drag_coefficient_alpha(a, alpha, af.aspect_ratio)
+    CY = a.C_Yb * beta
+    np.testing.assert_allclose(f, qS * R3(alpha, beta).T @ np.array([-CD, CY, -CL]), rtol=1e-12, atol=1e-12)

@@ -55,6 +55,13 @@ def test_prefilter_starts_at_rest_at_its_initial_value():
     assert r.V_step == 60.0
 
 
+def test_step_windows_are_left_open_right_closed():
+    """Segment k holds on (t_k, t_k+1], as the paper's "5 s < t <= 15 s"."""
+    ref = make_ref()
+    assert ref(5.0).theta_step == 0.0 and ref(5.0 + 1e-9).theta_step == -0.17
+    assert ref(12.0).theta_step == -0.17 and ref(12.001).theta_step == 0.0
+
+
 def test_prefilter_derivatives_are_exact():
     ref = make_ref()
     h = 1e-5
@@ -70,7 +77,7 @@ def test_prefilter_derivatives_are_exact():
 def test_prefilter_solves_its_ode():
     """x'' = wn^2 (r - x) - 2 wn x' holds at every instant (critically damped 2nd order)."""
     ref = make_ref()
-    for t in np.linspace(0.0, 18.0, 37):
+    for t in np.linspace(0.01, 17.99, 37):  # away from the step instants, where the input jumps
         r = ref(t)
         assert r.theta_ddot == pytest.approx(1.5**2 * (r.theta_step - r.theta) - 2 * 1.5 * r.theta_dot, abs=1e-12)
         assert r.V_ddot == pytest.approx(0.8**2 * (r.V_step - r.V) - 2 * 0.8 * r.V_dot, abs=1e-12)

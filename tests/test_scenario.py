@@ -143,3 +143,8 @@ def test_not_yaml_and_missing_file(tmp_path):
     p.write_text("- 1\n- 2\n")
     with pytest.raises(ScenarioError, match=r"\(top level\): expected a mapping"):
         load_scenario(p)
+
+
+def test_dryden_needs_a_severity(tmp_path, base_scenario):
+    base_scenario["environment"] = {"turbulence": {"model": "dryden", "wind_speed_at_6m_mps": 5.0, "severity": 0}}
+    assert "environment.turbulence.severity: expected 1..7" in error_of(tmp_path, base_scenario)

@@ -22,7 +22,7 @@ STATE_DOC = {
     "north": "position north of the origin, NED (m)",
     "east": "position east of the origin, NED (m)",
     "down": "position below the origin, NED (m)",
-    "h": "height above the origin's ground plane (m)",
+    "h": "height above the origin's altitude (m)",
     "u": "air-relative velocity, body x (m/s)",
     "v": "air-relative velocity, body y (m/s)",
     "w": "air-relative velocity, body z (m/s)",

@@ -13,7 +13,9 @@ class State:
     """State record of one UAV (log topic ``/uav{i}/state``).
 
     Positions in the local NED frame about the scenario origin (m); ``h`` height above the origin's
-    ground plane (m). ``u, v, w``: air-relative velocity in body FRD axes (m/s; equal to the
+    altitude (m): -down on the flat-Earth analytic plant, the geodetic height difference on JSBSim
+    (they differ by the Earth's curvature, 0.03 mm at 20 m, 7.8 m at 10 km from the origin).
+    ``u, v, w``: air-relative velocity in body FRD axes (m/s; equal to the
     ground-relative one without wind); ``V`` airspeed (m/s); ``alpha, beta`` (rad); Z-Y-X Euler
     angles ``phi, theta, psi`` (rad, psi in [-pi, pi)); body rates ``p, q, r`` (rad/s).
     """
@@ -112,6 +114,11 @@ class Plant(Protocol):
     @property
     def actuator(self) -> Command:
         """Actuator outputs (thrust N, deflections rad) acting on the airframe over the last step."""
+        ...
+
+    @property
+    def saturated(self) -> dict[str, bool]:
+        """Per channel: whether the actuator output sits at a position limit."""
         ...
 
     def close(self) -> None: ...

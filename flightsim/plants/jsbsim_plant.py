@@ -1,0 +1,553 @@
+"""The JSBSim plant: one ``jsbsim.FGFDMExec`` per UAV, stepped at dt, read and written through
+JSBSim properties (cached property nodes in the step; no string look-ups in the hot path).
+
+The aircraft is ``aircraft/<name>/<name>.xml`` of the installed ``aircraft`` package, generated from
+the airframe file by :mod:`flightsim.jsbsim_model`. Every JSBSim property the plant uses is listed in
+:data:`PROPERTIES` and checked to exist right after loading: JSBSim silently creates a misspelled
+property, so a wrong name would otherwise read 0 forever.
+
+Frames and units. JSBSim integrates a rotating WGS84 Earth with J2 gravity; the plant maps its state
+to the analytic plant's :class:`~flightsim.plants.base.State` (SI, rad):
+
+- position: JSBSim's ECEF position converted exactly (WGS84 with JSBSim's own semi-axes) to the
+  local tangent-plane NED frame at the scenario origin (geodetic latitude, longitude, altitude);
+  ``h`` is the geodetic height above the origin's altitude (JSBSim's terrain elevation is set to
+  the origin's altitude, so ``h`` is ``position/h-agl-ft``). Over a distance d the tangent-plane
+  ``-down`` and ``h`` differ by the Earth's curvature, about d^2 / (2 R): 8 mm at 320 m, 7.8 m at 10 km.
+- ``u, v, w``: air-relative body velocity ``velocities/{u,v,w}-aero-fps`` (wind and turbulence
+  removed), ``V`` = ``velocities/vt-fps``, ``alpha``/``beta`` = ``aero/alpha-rad``/``aero/beta-rad``
+  (atan2(w, u) and asin(v / V), the analytic plant's definitions).
+- ``phi, theta, psi``: JSBSim's Euler angles of the body relative to the local NED frame at the
+  aircraft (``attitude/*-rad``); psi wrapped to [-pi, pi). The local frame turns against the
+  origin's frame by d / R (0.09 deg per 10 km).
+- ``p, q, r``: ``velocities/{p,q,r}-rad_sec``, the body rates relative to the Earth-fixed (ECEF)
+  frame in body axes: the analytic model's body rates relative to its non-rotating flat Earth.
+  (``velocities/p-aero-rad_sec`` also removes turbulence rotation; ``pi-rad_sec`` adds the Earth's
+  rotation, 7.3e-5 rad/s.)
+
+Timing. ``step(applied, d)`` writes the commands and the disturbance, then calls ``run()`` once.
+JSBSim's ``run()`` first integrates with the derivatives of the previous frame, then runs the
+actuators and the forces: the state after step k was integrated with the actuator outputs (and
+disturbance) of step k - 1. Against the analytic plant this is a one-frame (dt) delay of every input.
+``actuator`` reports the actuator outputs computed from the last command. The state's ``t`` is
+k dt (step count times dt), not JSBSim's accumulated float time.
+
+Integrators: :data:`INTEGRATORS` (see docs/jsbsim.md for the measured choice).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Callable
+
+import jsbsim
+
+from flightsim.airframe import CHANNELS, Airframe, aircraft_root
+from flightsim.errors import AircraftError
+from flightsim.frames import R1, wrap_pi
+from flightsim.jsbsim_model import ACT, CMD, DIST_FORCE, DIST_MOMENT, FT_M, LBF_N, LBFFT_NM
+from flightsim.plants.base import Command, Disturbance, InitialCondition, State
+
+log = logging.getLogger(__name__)
+
+# -- WGS84 as JSBSim uses it (FGInertial: semi-axes in ft) -----------------------------------------
+WGS84_A_M = 20925646.32546 * FT_M  #: semi-major axis (m), JSBSim's value
+WGS84_B_M = 20855486.5951 * FT_M  #: semi-minor axis (m), JSBSim's value
+_E2 = 1.0 - (WGS84_B_M / WGS84_A_M) ** 2  # first eccentricity squared
+
+#: JSBSim integrator codes (FGPropagate::eIntegrateType).
+RECT_EULER, TRAPEZOIDAL, AB2, AB3, AB4 = 1, 2, 3, 4, 5
+#: Integrators selected after loading (JSBSim's defaults: rect. Euler, AB2, rect. Euler, AB3).
+INTEGRATORS: dict[str, int] = {
+    "simulation/integrator/rate/rotational": AB3,
+    "simulation/integrator/rate/translational": AB3,
+    "simulation/integrator/position/rotational": AB3,
+    "simulation/integrator/position/translational": AB3,
+}
+
+#: MIL-F-8785C / MIL-HDBK-1797 Dryden turbulence (FGWinds::tType: 0 none, 1 standard, 2 Culp,
+#: 3 Milspec, 4 Tustin).
+TURB_NONE, TURB_MILSPEC = 0, 3
+
+#: Every JSBSim property the plant reads or writes, with its role and unit. Checked after loading.
+PROPERTIES: dict[str, str] = {
+    # initial condition (written by reset)
+    "ic/terrain-elevation-ft": "reset: ground (= origin altitude) above the WGS84 ellipsoid (ft)",
+    "ic/long-gc-rad": "reset: longitude (rad)",
+    "ic/lat-geod-rad": "reset: geodetic latitude (rad)",
+    "ic/h-agl-ft": "reset: geodetic height above the terrain, i.e. above the origin altitude (ft)",
+    "ic/phi-rad": "reset: roll angle (rad)",
+    "ic/theta-rad": "reset: pitch angle (rad)",
+    "ic/psi-true-rad": "reset: yaw angle (rad)",
+    "ic/p-rad_sec": "reset: body roll rate relative to the Earth (rad/s)",
+    "ic/q-rad_sec": "reset: body pitch rate relative to the Earth (rad/s)",
+    "ic/r-rad_sec": "reset: body yaw rate relative to the Earth (rad/s)",
+    "ic/vw-mag-fps": "reset: horizontal steady wind speed (ft/s)",
+    "ic/vw-dir-deg": "reset: direction the horizontal wind blows towards (deg from north)",
+    "ic/u-fps": "reset: Earth-relative body velocity x (ft/s)",
+    "ic/v-fps": "reset: Earth-relative body velocity y (ft/s)",
+    "ic/w-fps": "reset: Earth-relative body velocity z (ft/s)",
+    # environment (written by reset)
+    "atmosphere/gust-down-fps": "reset: vertical steady wind (ft/s, down); the IC cannot carry it",
+    "atmosphere/turb-type": "reset: turbulence model (0 none, 3 MIL-spec Dryden)",
+    "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps": "reset: wind at 20 ft for the Dryden intensities",
+    "atmosphere/turbulence/milspec/severity": "reset: probability-of-exceedance index (1..7; 0 turns it off)",
+    "simulation/randomseed": "reset: seed of JSBSim's random generator (turbulence)",
+    **{k: "reset: integrator code" for k in INTEGRATORS},
+    f"external_reactions/{DIST_FORCE}/magnitude": "reset: 1 (the components carry the force)",
+    f"external_reactions/{DIST_MOMENT}/magnitude-lbsft": "reset: 1 (the components carry the moment)",
+    # commands and disturbances (written every step)
+    **{CMD[ch]: f"step: {ch} command ({'N' if ch == 'thrust' else 'rad'})" for ch in CHANNELS},
+    f"external_reactions/{DIST_FORCE}/x": "step: disturbance force m d_v, body x (lbf)",
+    f"external_reactions/{DIST_FORCE}/y": "step: disturbance force m d_v, body y (lbf)",
+    f"external_reactions/{DIST_FORCE}/z": "step: disturbance force m d_v, body z (lbf)",
+    f"external_reactions/{DIST_MOMENT}/l": "step: disturbance moment J d_w, body x (lbf ft)",
+    f"external_reactions/{DIST_MOMENT}/m": "step: disturbance moment J d_w, body y (lbf ft)",
+    f"external_reactions/{DIST_MOMENT}/n": "step: disturbance moment J d_w, body z (lbf ft)",
+    # state (read every step)
+    "position/ecef-x-ft": "state: ECEF position x (ft)",
+    "position/ecef-y-ft": "state: ECEF position y (ft)",
+    "position/ecef-z-ft": "state: ECEF position z (ft)",
+    "position/h-agl-ft": "state: geodetic height above the terrain (= origin altitude) (ft)",
+    "velocities/u-aero-fps": "state: air-relative body velocity x (ft/s)",
+    "velocities/v-aero-fps": "state: air-relative body velocity y (ft/s)",
+    "velocities/w-aero-fps": "state: air-relative body velocity z (ft/s)",
+    "velocities/vt-fps": "state: airspeed (ft/s)",
+    "aero/alpha-rad": "state: angle of attack (rad)",
+    "aero/beta-rad": "state: sideslip (rad)",
+    "attitude/phi-rad": "state: roll angle to the local NED frame (rad)",
+    "attitude/theta-rad": "state: pitch angle (rad)",
+    "attitude/psi-rad": "state: yaw angle (rad, [0, 2 pi))",
+    "velocities/p-rad_sec": "state: body roll rate relative to the Earth (rad/s)",
+    "velocities/q-rad_sec": "state: body pitch rate relative to the Earth (rad/s)",
+    "velocities/r-rad_sec": "state: body yaw rate relative to the Earth (rad/s)",
+    **{ACT[ch]: f"actuator output: {ch} ({'N' if ch == 'thrust' else 'rad'})" for ch in CHANNELS},
+    # checked once after reset
+    "atmosphere/wind-north-fps": "check: steady wind north (ft/s) after run_ic",
+    "atmosphere/wind-east-fps": "check: steady wind east (ft/s) after run_ic",
+    "atmosphere/wind-down-fps": "check: steady wind down (ft/s) after run_ic (0: carried by the gust)",
+}
+
+_STATE_PROPS = (
+    "position/ecef-x-ft",
+    "position/ecef-y-ft",
+    "position/ecef-z-ft",
+    "position/h-agl-ft",
+    "velocities/u-aero-fps",
+    "velocities/v-aero-fps",
+    "velocities/w-aero-fps",
+    "velocities/vt-fps",
+    "aero/alpha-rad",
+    "aero/beta-rad",
+    "attitude/phi-rad",
+    "attitude/theta-rad",
+    "attitude/psi-rad",
+    "velocities/p-rad_sec",
+    "velocities/q-rad_sec",
+    "velocities/r-rad_sec",
+)
+
+
+# -- geodesy ---------------------------------------------------------------------------------------
+def geodetic_to_ecef(lat: float, lon: float, h: float) -> tuple[float, float, float]:
+    """Geodetic latitude, longitude (rad) and height above the ellipsoid (m) to ECEF (m)."""
+    sl, cl = math.sin(lat), math.cos(lat)
+    N = WGS84_A_M / math.sqrt(1.0 - _E2 * sl * sl)
+    return ((N + h) * cl * math.cos(lon), (N + h) * cl * math.sin(lon), (N * (1.0 - _E2) + h) * sl)
+
+
+def ecef_to_geodetic(x: float, y: float, z: float) -> tuple[float, float, float]:
+    """ECEF (m) to geodetic latitude, longitude (rad) and height (m); iterated to 1e-14 rad."""
+    lon = math.atan2(y, x)
+    p = math.hypot(x, y)
+    lat = math.atan2(z, p * (1.0 - _E2))
+    h = 0.0
+    for _ in range(10):
+        sl = math.sin(lat)
+        N = WGS84_A_M / math.sqrt(1.0 - _E2 * sl * sl)
+        h = p / math.cos(lat) - N if abs(lat) < 1.0 else z / sl - N * (1.0 - _E2)
+        new = math.atan2(z, p * (1.0 - _E2 * N / (N + h)))
+        if abs(new - lat) < 1e-14:
+            lat = new
+            break
+        lat = new
+    return lat, lon, h
+
+
+def ecef_to_ned_matrix(lat: float, lon: float) -> tuple[tuple[float, float, float], ...]:
+    """Rotation from ECEF to the NED frame at geodetic latitude/longitude (rad)."""
+    sl, cl = math.sin(lat), math.cos(lat)
+    so, co = math.sin(lon), math.cos(lon)
+    return ((-sl * co, -sl * so, cl), (-so, co, 0.0), (-cl * co, -cl * so, -sl))
+
+
+class LocalFrame:
+    """The local tangent-plane NED frame at a geodetic origin (lat, lon in rad, altitude in m)."""
+
+    def __init__(self, lat: float, lon: float, alt: float) -> None:
+        self.lat, self.lon, self.alt = lat, lon, alt
+        self.origin = geodetic_to_ecef(lat, lon, alt)
+        self.R = ecef_to_ned_matrix(lat, lon)
+
+    def to_ned(self, x: float, y: float, z: float) -> tuple[float, float, float]:
+        """ECEF (m) to NED about the origin (m)."""
+        dx, dy, dz = x - self.origin[0], y - self.origin[1], z - self.origin[2]
+        r0, r1, r2 = self.R
+        return (
+            r0[0] * dx + r0[1] * dy + r0[2] * dz,
+            r1[0] * dx + r1[1] * dy + r1[2] * dz,
+            r2[0] * dx + r2[1] * dy + r2[2] * dz,
+        )
+
+    def to_ecef(self, n: float, e: float, d: float) -> tuple[float, float, float]:
+        """NED about the origin (m) to ECEF (m)."""
+        r0, r1, r2 = self.R
+        o = self.origin
+        return (
+            o[0] + r0[0] * n + r1[0] * e + r2[0] * d,
+            o[1] + r0[1] * n + r1[1] * e + r2[1] * d,
+            o[2] + r0[2] * n + r1[2] * e + r2[2] * d,
+        )
+
+    def to_geodetic(self, n: float, e: float, d: float) -> tuple[float, float, float]:
+        """NED about the origin (m) to geodetic latitude, longitude (rad) and height (m)."""
+        return ecef_to_geodetic(*self.to_ecef(n, e, d))
+
+
+# -- JSBSim console output -------------------------------------------------------------------------
+class _CaptureLogger(jsbsim.FGLogger):
+    """Collects JSBSim's log records (level, text) instead of printing them."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.records: list[tuple[int, str]] = []
+        self._level = 0
+        self._parts: list[str] = []
+
+    def set_level(self, level: jsbsim.LogLevel) -> None:
+        self._level = int(level)
+        self._parts = []
+
+    def file_location(self, filename: str, line: int) -> None:
+        self._parts.append(f"{filename}:{line}: ")
+
+    def message(self, message: str) -> None:
+        self._parts.append(message)
+
+    def format(self, format: jsbsim.LogFormat) -> None:
+        pass
+
+    def flush(self) -> None:
+        text = "".join(self._parts).strip()
+        if text:
+            self.records.append((self._level, text))
+        self._parts = []
+
+    def text(self, min_level: int = int(jsbsim.LogLevel.WARN)) -> str:
+        return " | ".join(t for lvl, t in self.records if lvl >= min_level)
+
+
+class _captured:
+    """Context manager: route JSBSim's log to a :class:`_CaptureLogger` (thread-local in JSBSim)."""
+
+    def __enter__(self) -> _CaptureLogger:
+        self._prev = jsbsim.get_logger()
+        self.cap = _CaptureLogger()
+        jsbsim.set_logger(self.cap)
+        return self.cap
+
+    def __exit__(self, *exc: object) -> None:
+        jsbsim.set_logger(self._prev)
+        for lvl, text in self.cap.records:
+            if lvl >= int(jsbsim.LogLevel.WARN):
+                log.warning("JSBSim: %s", text)
+
+
+def _quiet() -> None:
+    """No banner or start-up chatter from JSBSim (a process-wide static)."""
+    jsbsim.FGJSBBase().debug_lvl = 0
+
+
+# -- the plant -------------------------------------------------------------------------------------
+class JSBSimPlant:
+    """JSBSim plant of one UAV (see the module docstring).
+
+    ``origin_*`` is the geodetic origin of the local NED frame (deg, deg, m above the ellipsoid,
+    which JSBSim's standard atmosphere treats as sea level); ``wind_ned_mps`` a steady wind (the air
+    mass velocity, NED, m/s); ``turbulence`` a :class:`flightsim.scenario.Turbulence` (or None);
+    ``seed`` seeds JSBSim's random generator (reduced modulo 2^31).
+    """
+
+    def __init__(
+        self,
+        airframe: Airframe,
+        dt: float,
+        origin_altitude_m: float = 0.0,
+        origin_latitude_deg: float = 0.0,
+        origin_longitude_deg: float = 0.0,
+        wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0),
+        turbulence: object | None = None,
+        seed: int = 0,
+        **_: object,
+    ) -> None:
+        if not dt > 0:
+            raise ValueError(f"dt must be > 0, got {dt}")
+        self.airframe = airframe
+        self.dt = float(dt)
+        lat0, lon0 = math.radians(origin_latitude_deg), math.radians(origin_longitude_deg)
+        self.frame = LocalFrame(lat0, lon0, float(origin_altitude_m))
+        self.wind = tuple(float(w) for w in wind_ned_mps)
+        if len(self.wind) != 3 or not all(math.isfinite(w) for w in self.wind):
+            raise ValueError(f"wind_ned_mps: expected 3 finite numbers, got {wind_ned_mps!r}")
+        self.seed = int(seed) % (2**31)
+        model = getattr(turbulence, "model", "none") if turbulence is not None else "none"
+        if model == "none":
+            self._turb = (TURB_NONE, 0.0, 0)
+        elif model == "dryden":
+            sev = int(getattr(turbulence, "severity", 0))
+            if sev < 1:
+                raise ValueError(
+                    "environment.turbulence: dryden needs severity >= 1; JSBSim's MIL-spec model is off "
+                    "when its probability-of-exceedance index is 0"
+                )
+            self._turb = (TURB_MILSPEC, float(getattr(turbulence, "wind_speed_at_6m_mps", 0.0)) / FT_M, sev)
+        else:
+            raise ValueError(f"environment.turbulence.model: unknown model {model!r} (none or dryden)")
+        self.model_file = aircraft_root() / airframe.name / f"{airframe.name}.xml"
+        m = airframe.mass_kg
+        self._force_scale = m / LBF_N  # (m/s^2) -> lbf
+        self._J = airframe.inertia
+        self._limits = {ch: (airframe.actuators[ch].lo, airframe.actuators[ch].hi) for ch in CHANNELS}
+        self._fdm: jsbsim.FGFDMExec | None = None
+        self._fresh = False
+        self._dv: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self._dw: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self._load()  # fail now (missing file, bad XML, unknown property), not at the first reset
+        self._k = 0
+        self._state: State | None = None
+        self._act_cache: Command | None = None
+
+    # -- loading -------------------------------------------------------------------------------
+    def _load(self) -> None:
+        """A fresh FGFDMExec with the aircraft loaded, properties checked and nodes cached."""
+        self.close()
+        _quiet()
+        path = self.model_file
+        if not path.is_file():
+            raise AircraftError(f"{path}: JSBSim aircraft file not found (python -m flightsim.jsbsim_model makes it)")
+        root = str(aircraft_root().parent)
+        with _captured() as cap:
+            fdm = jsbsim.FGFDMExec(root, None)
+            fdm.disable_output()
+            fdm.set_dt(self.dt)  # before load_model: the actuators read dt when they are built
+            try:
+                ok = fdm.load_model(self.airframe.name)
+            except jsbsim.BaseError as e:
+                raise AircraftError(f"{path}: JSBSim could not load the aircraft: {str(e).strip()}") from None
+            fdm.disable_output()
+        if not ok:
+            raise AircraftError(f"{path}: JSBSim could not load the aircraft: {cap.text() or 'no message'}")
+        pm = fdm.get_property_manager()
+        missing = [name for name in PROPERTIES if not pm.hasNode(name)]
+        if missing:
+            raise AircraftError(
+                f"{path}: JSBSim properties used by the plant do not exist after loading "
+                f"(misspelled, or missing from the model): {', '.join(missing)}"
+            )
+        self._fdm = fdm
+        self._pm = pm
+        node = {name: pm.get_node(name) for name in PROPERTIES}
+        self._node = node
+        self._set_cmd = tuple(node[CMD[ch]].set_double_value for ch in CHANNELS)
+        self._get_act = tuple(node[ACT[ch]].get_double_value for ch in CHANNELS)
+        self._set_f = tuple(node[f"external_reactions/{DIST_FORCE}/{c}"].set_double_value for c in "xyz")
+        self._set_m = tuple(node[f"external_reactions/{DIST_MOMENT}/{c}"].set_double_value for c in "lmn")
+        self._get_state: tuple[Callable[[], float], ...] = tuple(node[n].get_double_value for n in _STATE_PROPS)
+        self._run = fdm.run
+        self._fresh = True
+
+    def read_property(self, name: str) -> float:
+        """Read any existing JSBSim property (diagnostics, tests); unknown names raise KeyError
+        instead of being silently created."""
+        if self._fdm is None or not self._pm.hasNode(name):
+            raise KeyError(f"no JSBSim property {name!r}")
+        return self._pm.get_node(name).get_double_value()
+
+    @property
+    def fdm(self) -> jsbsim.FGFDMExec:
+        """The underlying FGFDMExec (for diagnostics)."""
+        assert self._fdm is not None, "plant is closed"
+        return self._fdm
+
+    # -- interface -----------------------------------------------------------------------------
+    def reset(self, ic: InitialCondition) -> State:
+        """Start at ``ic`` (NED position about the origin, air-relative body velocity, Euler angles,
+        body rates), trimmed: the actuators start exactly at the IC's actuator values."""
+        if not self._fresh:
+            self._load()  # a clean JSBSim (actuators, turbulence filters, random stream, IC object)
+        self._fresh = False
+        node = self._node
+        set_ = lambda name, value: node[name].set_double_value(float(value))  # noqa: E731
+        fr = self.frame
+        # the environment first: the turbulence and seed before run_ic (which already draws from it)
+        for name, code in INTEGRATORS.items():
+            set_(name, code)
+        kind, w20, sev = self._turb
+        set_("atmosphere/turb-type", kind)
+        set_("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", w20)
+        set_("atmosphere/turbulence/milspec/severity", sev)
+        set_("simulation/randomseed", self.seed)
+        wn, we, wd = self.wind
+        set_("atmosphere/gust-down-fps", wd / FT_M)
+        set_(f"external_reactions/{DIST_FORCE}/magnitude", 1.0)
+        set_(f"external_reactions/{DIST_MOMENT}/magnitude-lbsft", 1.0)
+        for s in (*self._set_f, *self._set_m):
+            s(0.0)
+        self._dv = (0.0, 0.0, 0.0)
+        self._dw = (0.0, 0.0, 0.0)
+        # position: NED about the origin -> geodetic (height above the origin altitude = terrain)
+        lat, lon, hgt = fr.to_geodetic(ic.north, ic.east, ic.down)
+        set_("ic/terrain-elevation-ft", fr.alt / FT_M)
+        set_("ic/long-gc-rad", lon)
+        set_("ic/lat-geod-rad", lat)
+        set_("ic/h-agl-ft", (hgt - fr.alt) / FT_M)
+        set_("ic/phi-rad", ic.phi)
+        set_("ic/theta-rad", ic.theta)
+        set_("ic/psi-true-rad", ic.psi)
+        set_("ic/p-rad_sec", ic.p)
+        set_("ic/q-rad_sec", ic.q)
+        set_("ic/r-rad_sec", ic.r)
+        # horizontal wind through the IC (run_ic copies the IC's wind into the atmosphere); the IC
+        # keeps it while the Earth-relative body velocity u_air + R1^T wind is set next
+        wh = math.hypot(wn, we)
+        set_("ic/vw-mag-fps", wh / FT_M)
+        if wh > 0.0:
+            set_("ic/vw-dir-deg", math.degrees(math.atan2(we, wn)))
+        Rt = R1(ic.phi, ic.theta, ic.psi).T  # NED -> body
+        wb = Rt @ (wn, we, wd)
+        set_("ic/u-fps", (ic.u + wb[0]) / FT_M)
+        set_("ic/v-fps", (ic.v + wb[1]) / FT_M)
+        set_("ic/w-fps", (ic.w + wb[2]) / FT_M)
+        # actuators start at the IC's values: trim status makes every actuator pass its input
+        act = ic.actuator
+        for s, val in zip(self._set_cmd, (act.thrust, act.aileron, act.elevator, act.rudder)):
+            s(float(val))
+        fdm = self.fdm
+        with _captured() as cap:
+            fdm.set_trim_status(True)
+            ok = fdm.run_ic()
+            fdm.set_trim_status(False)
+        if not ok:
+            raise RuntimeError(f"JSBSim run_ic failed: {cap.text() or 'no message'}")
+        self._check_start(ic)
+        self._k = 0
+        self._act_cache = None
+        self._state = self._read_state()
+        return self._state
+
+    def _check_start(self, ic: InitialCondition) -> None:
+        """The started state must be the IC (guards against JSBSim IC semantics changing)."""
+        get = self.read_property
+        wn, we, wd = self.wind
+        want = {
+            "velocities/u-aero-fps": ic.u / FT_M,
+            "velocities/v-aero-fps": ic.v / FT_M,
+            "velocities/w-aero-fps": ic.w / FT_M,
+            "atmosphere/wind-north-fps": wn / FT_M,
+            "atmosphere/wind-east-fps": we / FT_M,
+            "atmosphere/wind-down-fps": 0.0,
+        }
+        for name, value in want.items():
+            if abs(get(name) - value) > 1e-6 * max(1.0, abs(value)):
+                raise RuntimeError(f"JSBSim start: {name} = {get(name)!r}, expected {value!r}")
+        a = ic.actuator
+        for ch, g, val in zip(CHANNELS, self._get_act, (a.thrust, a.aileron, a.elevator, a.rudder)):
+            lo, hi = self._limits[ch]
+            if g() != min(max(val, lo), hi):
+                raise RuntimeError(f"JSBSim start: {ch} actuator at {g()!r}, expected {val!r}")
+
+    def step(self, applied: Command, disturbance: Disturbance) -> State:
+        """Write the applied command (N, rad) and the disturbance (d_v m/s^2, d_w rad/s^2, body),
+        run one JSBSim frame, return the state at t + dt."""
+        if self._run is None:
+            raise RuntimeError("JSBSimPlant.step: the plant is closed")
+        sc = self._set_cmd
+        sc[0](applied.thrust)
+        sc[1](applied.aileron)
+        sc[2](applied.elevator)
+        sc[3](applied.rudder)
+        dv, dw = disturbance.dv, disturbance.dw
+        if dv != self._dv:
+            k = self._force_scale
+            sf = self._set_f
+            sf[0](k * dv[0])
+            sf[1](k * dv[1])
+            sf[2](k * dv[2])
+            self._dv = dv
+        if dw != self._dw:
+            J = self._J
+            sm = self._set_m
+            for i in range(3):
+                sm[i]((J[i][0] * dw[0] + J[i][1] * dw[1] + J[i][2] * dw[2]) / LBFFT_NM)
+            self._dw = dw
+        if not self._run():
+            raise RuntimeError("JSBSim run() reported failure")
+        self._k += 1
+        self._act_cache = None
+        self._state = self._read_state()
+        return self._state
+
+    def _read_state(self) -> State:
+        x, y, z, hagl, u, v, w, vt, alpha, beta, phi, theta, psi, p, q, r = [g() for g in self._get_state]
+        n, e, d = self.frame.to_ned(x * FT_M, y * FT_M, z * FT_M)
+        return State(
+            self._k * self.dt,
+            n,
+            e,
+            d,
+            hagl * FT_M,
+            u * FT_M,
+            v * FT_M,
+            w * FT_M,
+            vt * FT_M,
+            alpha,
+            beta,
+            phi,
+            theta,
+            wrap_pi(psi),
+            p,
+            q,
+            r,
+        )
+
+    @property
+    def state(self) -> State:
+        assert self._state is not None, "reset() first"
+        return self._state
+
+    @property
+    def actuator(self) -> Command:
+        """Actuator outputs computed from the last applied command (thrust N, deflections rad)."""
+        if self._act_cache is None:
+            g = self._get_act
+            self._act_cache = Command(g[0](), g[1](), g[2](), g[3]())
+        return self._act_cache
+
+    @property
+    def saturated(self) -> dict[str, bool]:
+        """Per channel: whether the actuator output sits at its clip limit."""
+        a = self.actuator
+        out = {}
+        for ch, val in zip(CHANNELS, (a.thrust, a.aileron, a.elevator, a.rudder)):
+            lo, hi = self._limits[ch]
+            out[ch] = val >= hi or val <= lo
+        return out
+
+    def close(self) -> None:
+        """Release the FGFDMExec and every cached property node (idempotent)."""
+        self._run: Callable[[], bool] | None = None
+        self._node: dict[str, jsbsim.FGPropertyNode] = {}
+        self._set_cmd = self._get_act = self._set_f = self._set_m = self._get_state = ()
+        self._fdm = None
+        self._fresh = False
