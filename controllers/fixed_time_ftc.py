@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
@@ -49,6 +49,9 @@ from flightsim.plants.base import Command, State
 from flightsim.reference import Reference
 
 Three = list[float]
+
+
+PosFloat = Annotated[float, Field(gt=0)]
 
 
 def _three(default: list[float]):
@@ -80,8 +83,8 @@ class FixedTimeGains(Gains):
     eps_v: float = Field(2e-6, gt=0)
     h_v1: float = Field(1.0, gt=0)
     h_v2: float = Field(1.0, gt=0)
-    gamma_v: Three = _three([1.0, 1.0, 1.0])
-    sigma_v: Three = _three([1e-3, 1e-3, 1e-3])
+    gamma_v: list[PosFloat] = _three([1.0, 1.0, 1.0])
+    sigma_v: list[PosFloat] = _three([1e-3, 1e-3, 1e-3])
     Phi_v0: float = 0.0
     g_v0: float = Field(0.0, ge=0)
     beta_v0: float = Field(1.0, gt=0)
@@ -96,8 +99,8 @@ class FixedTimeGains(Gains):
     eps_w: float = Field(0.01, gt=0)
     h_w1: float = Field(1.0, gt=0)
     h_w2: float = Field(1.0, gt=0)
-    gamma_w: list[float] = Field(default_factory=lambda: [1.0, 1e-9], min_length=2, max_length=2)
-    sigma_w: list[float] = Field(default_factory=lambda: [1e-3, 1e-3], min_length=2, max_length=2)
+    gamma_w: list[PosFloat] = Field(default_factory=lambda: [1.0, 1e-9], min_length=2, max_length=2)
+    sigma_w: list[PosFloat] = Field(default_factory=lambda: [1e-3, 1e-3], min_length=2, max_length=2)
     Phi_w0: float = 0.0
     beta_w0: float | None = Field(None, gt=0)  # None: 1 / lambda_min(B0 B0') at the trim point
     delta_filter_tau_s: float = Field(0.02, gt=0)  # Remark 2 low-pass filter on delta_0
@@ -390,6 +393,8 @@ class FixedTimeFTC(Controller):
         dPhi_w = gw1 * sum(e_w[k] * eta_w[k] * Xi_w[k] for k in range(3)) / (2 * g.h_w1**2) - sw1 * gw1 * self.Phi_w
         dbeta_w = gw2 * sum(e_w[k] * zeta_w[k] for k in range(3)) - sw2 * gw2 * self.beta_w
         for k, nm in enumerate(("phi", "theta", "psi")):
+            tel[f"net_{nm}"] = e_phi[k] - l1 * err[k]  # network input lambda2 sum_j a_ij (phi~_i - phi~_j)
+            tel[f"net_rate_{nm}"] = nb_rate[k]  # sum_j a_ij phi~_j' from the messages
             tel[f"e_{nm}"] = e_phi[k]
             tel[f"xi_{nm}"] = xi_p[k]
             tel[f"eta_{nm}"] = eta_p[k]

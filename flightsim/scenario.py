@@ -300,6 +300,14 @@ def format_validation_error(err: ValidationError, source: str, model: type[BaseM
             msg = "required field is missing"
         else:
             msg = f"{e['msg']} (got {e.get('input')!r})"
+            inp = e.get("input")
+            if isinstance(inp, str):
+                try:
+                    float(inp)
+                except ValueError:
+                    pass
+                else:  # YAML 1.1 reads 1e-6 (no dot) as a string
+                    msg += "; YAML read this number as text: write it with a dot, e.g. 1.0e-6, or unquoted"
         lines.append(f"{source}: {_path(prefix + loc)}: {msg}")
     return "\n".join(lines)
 

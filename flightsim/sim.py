@@ -374,7 +374,10 @@ class Simulation:
                     states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t))
                     tp = topics[i]
                     if k % dec[tp["actuator"]] == 0:
-                        sink.write(tp["actuator"], t, {"t": t, **plants[idx].actuator.as_dict()})
+                        rec = {"t": t, **plants[idx].actuator.as_dict()}
+                        for ch, on in plants[idx].saturated.items():
+                            rec[f"{ch}_saturated"] = 1.0 if on else 0.0
+                        sink.write(tp["actuator"], t, rec)
                 if progress is not None and k % 250 == 0:
                     progress(k)
         except KeyboardInterrupt:

@@ -53,7 +53,29 @@ constraints:
   on_breach: stop
 
 controller:
-  name: pid
+  name: fixed-time-ftc
+  gains:
+    # Tuned for this airframe on both paper tasks and both plants; how: docs/controller.md.
+    fixed-time-ftc:
+      c_v1: 300
+      c_v2: 0.05
+      eps_v: 1.0e-6
+      gamma_v: [1, 1, 1.0e+6]
+      sigma_v: [0.001, 0.001, 1.0e-8]
+      lambda1: 1.0
+      lambda2: 0.5
+      K2: [0.65, 0.65, 0.65]
+      K3: [1.8, 1.8, 1.8]
+      K4: [33, 33, 33]
+      K5: [44, 44, 44]
+      kappa_filter: 6.0
+      eps_w: 400
+      h_w1: 1000
+      h_w2: 1000
+      gamma_w: [1.0e-6, 1.0e-7]
+      sigma_w: [0.001, 0.001]
+      input_weighting: equalise
+      nominal_moment: none
 
 disturbances:
   - uav: 3

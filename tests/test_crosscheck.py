@@ -289,7 +289,8 @@ def test_task1_closed_loop_on_jsbsim_tracks_like_the_analytic_plant():
     runs = {}
     for kind in ("jsbsim", "analytic"):
         sink = MemorySink()
-        res = Simulation(_decimated(SCENARIOS / "paper_task1_penetration.yaml"), sink, plant=kind).run()
+        task1 = _decimated(SCENARIOS / "paper_task1_penetration.yaml")
+        res = Simulation(task1, sink, plant=kind, controller="pid").run()
         assert res.ok, res.message
         runs[kind] = sink
     for i in (1, 2, 3):
@@ -309,6 +310,7 @@ def test_task1_closed_loop_on_jsbsim_tracks_like_the_analytic_plant():
 
 
 def test_task2_closed_loop_flies_to_the_end_on_jsbsim():
-    res = Simulation(load_scenario(SCENARIOS / "paper_task2_turn_climb.yaml"), NullSink(), plant="jsbsim").run()
+    sc = load_scenario(SCENARIOS / "paper_task2_turn_climb.yaml")
+    res = Simulation(sc, NullSink(), plant="jsbsim", controller="pid").run()
     assert res.ok, res.message
     assert res.t_end == 24.0 and min(res.min_margin.values()) > 0.0

@@ -248,3 +248,19 @@ def test_console_script_runs_in_a_subprocess(tmp_path, base_scenario):
     assert sorted(x.name for x in tmp_path.iterdir()) == ["out.mcap", "s.yaml"]
     assert read_log(tmp_path / "out.mcap").metadata["result"]["reason"] == "finished"
     json.dumps(read_log(tmp_path / "out.mcap").metadata)
+
+
+def test_saturated_actuators_are_logged_as_such(tmp_path, base_scenario):
+    """A command beyond the 30 deg limit (a stuck-at-45-deg fault) is clipped by the actuator, and
+    the clip is flagged on /uav{i}/actuator, never hidden."""
+    base_scenario["faults"] = [{"uav": 1, "channel": "elevator", "kind": "stuck", "value_deg": 45.0,
+                                "start_s": 0.1, "end_s": 0.3}]  # fmt: skip
+    base_scenario["constraints"] = {"on_breach": "log"}
+    sink = MemorySink()
+    Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink).run()
+    act = sink.records["/uav1/actuator"]
+    sat = [(t, r) for t, r in act if r["elevator_saturated"] == 1.0]
+    assert sat and all(0.1 < t <= 0.4 for t, _ in sat)  # lag and 250 deg/s rate limit: reached at 0.21 s
+    assert all(r["elevator"] == pytest.approx(math.radians(30.0)) for _, r in sat)
+    assert max(r["elevator"] for _, r in act) <= math.radians(30.0) + 1e-12
+    assert all(r["elevator_saturated"] == 0.0 for _, r in sink.records["/uav2/actuator"])

@@ -148,3 +148,13 @@ def test_not_yaml_and_missing_file(tmp_path):
 def test_dryden_needs_a_severity(tmp_path, base_scenario):
     base_scenario["environment"] = {"turbulence": {"model": "dryden", "wind_speed_at_6m_mps": 5.0, "severity": 0}}
     assert "environment.turbulence.severity: expected 1..7" in error_of(tmp_path, base_scenario)
+
+
+def test_yaml_exponent_without_dot_gets_a_hint(tmp_path, base_scenario):
+    p = tmp_path / "s.yaml"
+    import yaml
+
+    text = yaml.safe_dump(base_scenario, sort_keys=False).replace("dt_s: 0.002", "dt_s: 2e-3")
+    p.write_text(text)
+    with pytest.raises(ScenarioError, match="dt_s: .*write it with a dot"):
+        load_scenario(p)

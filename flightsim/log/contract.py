@@ -61,6 +61,14 @@ COMMAND_DOC = {
     "rudder": "rudder deflection (rad)",
 }
 
+ACTUATOR_DOC = {
+    **COMMAND_DOC,
+    **{
+        f"{ch}_saturated": f"1 when the {ch} actuator output sits at a position limit, else 0"
+        for ch in ("thrust", "aileron", "elevator", "rudder")
+    },
+}
+
 MARGINS_DOC = {
     "t": "simulation time (s)",
     "V_min": "V - V_min (m/s)",
@@ -79,7 +87,7 @@ _UAV_TOPICS = {
     "reference": ("flightsim.Reference", "Reference signals (SI)", REFERENCE_DOC),
     "command": ("flightsim.Command", "Controller command (before faults)", COMMAND_DOC),
     "applied": ("flightsim.Command", "Command after faults, entering the actuators", COMMAND_DOC),
-    "actuator": ("flightsim.Command", "Actuator outputs reaching the airframe", COMMAND_DOC),
+    "actuator": ("flightsim.Actuator", "Actuator outputs reaching the airframe", ACTUATOR_DOC),
     "margins": ("flightsim.Margins", "Margins to the state constraints (> 0 inside)", MARGINS_DOC),
 }
 

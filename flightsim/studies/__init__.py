@@ -1,0 +1,1 @@
+"""Studies behind the documentation's tables (run with ``python -m flightsim.studies.<name>``)."""

@@ -1,0 +1,124 @@
+"""The committed gains on scenarios they were not tuned on.
+
+Seeded random cases: 2 to 6 UAVs on a random connected undirected graph (a random spanning tree
+plus extra edges, random weights in [0.5, 1.5]) with one to two leader links; random initial states
+(speed 35-55 m/s, attitude within +-5 deg, heading within +-10 deg, positions 20-40 m apart); a
+random reference of two attitude steps (each angle within +-10 deg) and a speed step (35-60 m/s).
+Measured per case: how the run ended, the smallest normalised constraint margin, the largest
+tracking error in the last 3 s of each segment against the step reference, and the attitude
+spread across UAVs there (synchronisation).
+
+    python -m flightsim.studies.robustness [--plant analytic|jsbsim] [--cases 10] [--seed 0]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+
+import numpy as np
+
+from flightsim.studies.common import fly, paper_gains, series
+
+
+def random_case(rng: random.Random, k: int, gains: dict) -> dict:
+    n = rng.randint(2, 6)
+    A = [[0.0] * n for _ in range(n)]
+    order = list(range(n))
+    rng.shuffle(order)
+    for idx in range(1, n):  # a random spanning tree: each node links to an earlier one
+        b, j = order[idx], rng.choice(order[:idx])
+        A[b][j] = A[j][b] = round(rng.uniform(0.5, 1.5), 2)
+    for _ in range(rng.randint(0, n)):
+        i, j = rng.sample(range(n), 2)
+        w = round(rng.uniform(0.5, 1.5), 2)
+        A[i][j] = A[j][i] = w
+    leader = [0.0] * n
+    for i in rng.sample(range(n), rng.randint(1, min(2, n))):
+        leader[i] = 1.0
+    uavs = []
+    for i in range(n):
+        uavs.append({"initial": {
+            "position_m": {"north": 30.0 * i, "east": rng.uniform(-40, 40), "height": rng.uniform(300, 600)},
+            "speed_mps": round(rng.uniform(35, 55), 2),
+            "attitude_deg": {"phi": round(rng.uniform(-5, 5), 2), "theta": round(rng.uniform(-5, 5), 2),
+                             "psi": round(rng.uniform(-10, 10), 2)},
+        }})  # fmt: skip
+
+    def att():
+        return {c: round(rng.uniform(-10, 10), 1) for c in ("phi", "theta", "psi")}
+
+    V1, V2 = round(rng.uniform(35, 60), 1), round(rng.uniform(35, 60), 1)
+    segs = [{"start_s": 0.0, "speed_mps": V1, "attitude_deg": {"phi": 0, "theta": 0, "psi": 0}},
+            {"start_s": 8.0, "speed_mps": V1, "attitude_deg": att()},
+            {"start_s": 16.0, "speed_mps": V2, "attitude_deg": att()}]  # fmt: skip
+    return {
+        "name": f"robustness_{k}",
+        "duration_s": 24.0,
+        "seed": k,
+        "uavs": uavs,
+        "graph": {"adjacency": A, "leader": leader},
+        "reference": {
+            "prefilter": {
+                "speed_natural_frequency_radps": 2.0,
+                "speed_max_rate_mps2": 3.0,
+                "attitude_natural_frequency_radps": 5.0,
+                "attitude_max_rate_degps": 4.5,
+            },
+            "segments": segs,
+        },  # fmt: skip
+        "constraints": {"on_breach": "stop"},
+        "controller": {"name": "fixed-time-ftc", "gains": {"fixed-time-ftc": gains}},
+    }
+
+
+def measure(data: dict, plant: str) -> dict:
+    res, sink = fly(data, plant)
+    n = len(data["uavs"])
+    A = data["graph"]["adjacency"]
+    out = {"name": data["name"], "uavs": n, "edges": sum(1 for i in range(n) for j in range(i) if A[i][j] > 0),
+           "end": res.reason.value, "t_end": round(res.t_end, 3), "message": res.message,
+           "min_margin": round(min(res.min_margin.values()), 4)}  # fmt: skip
+    if res.reason.value != "finished":
+        return out
+    t = series(sink, "/uav1/state", "t")
+    windows = [(5.0, 8.0), (13.0, 16.0), (21.0, 24.0)]
+    worst = {"V": 0.0, "phi": 0.0, "theta": 0.0, "psi": 0.0}
+    spread = 0.0
+    for lo, hi in windows:
+        m = (t > lo) & (t <= hi)
+        angles = {c: [] for c in ("phi", "theta", "psi")}
+        for i in range(1, n + 1):
+            for c in worst:
+                x = series(sink, f"/uav{i}/state", c)[: len(t)]
+                r = series(sink, f"/uav{i}/reference", c + "_step")
+                k = min(len(x), len(r), len(t))
+                e = x[:k] - r[:k]
+                mk = m[:k]
+                if c != "V":
+                    e = np.degrees((e + np.pi) % (2 * np.pi) - np.pi)
+                    angles[c].append(np.degrees(x[:k][mk]))
+                worst[c] = max(worst[c], float(np.max(np.abs(e[mk]))))
+        for rows in angles.values():
+            arr = np.array(rows)
+            spread = max(spread, float(np.max(arr.max(0) - arr.min(0))))
+    out.update({f"max_err_{c}": round(v, 3) for c, v in worst.items()})
+    out["max_spread_deg"] = round(spread, 3)
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--plant", default="analytic", choices=("analytic", "jsbsim"))
+    ap.add_argument("--cases", type=int, default=10)
+    ap.add_argument("--seed", type=int, default=0)
+    a = ap.parse_args()
+    rng = random.Random(a.seed)
+    gains = paper_gains()
+    for k in range(a.cases):
+        print(json.dumps(measure(random_case(rng, k, gains), a.plant)), flush=True)
+
+
+if __name__ == "__main__":
+    main()
