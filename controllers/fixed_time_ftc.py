@@ -112,6 +112,10 @@ class FixedTimeGains(Gains):
     # aerodynamic moment without control; "none" treats all of it as the uncertainty Delta_w that the
     # RBF network and the robust terms handle (the paper leaves the split to the designer).
     nominal_moment: Literal["aero", "none"] = "aero"
+    # Rate-command shaping (an extension, docs/controller.md): the body rate that (54) asks for,
+    # w_c = K1 xi_wc, is passed through s F tanh(w_c / (s F)) with F the rate bound, so the virtual
+    # control never asks for a rate outside the constraint. None is the printed (54).
+    rate_command_fraction: float | None = Field(None, gt=0, le=1)
     # RBF networks (19), (20): centres over Theta = [u v w, phi theta psi, p q r, da de dr]
     rbf_centres_v: list[list[float]] = Field(default_factory=list)
     rbf_width_v: float = Field(10.0, gt=0)
@@ -340,7 +344,12 @@ class FixedTimeFTC(Controller):
         R2 = ((1.0, 0.0, -st), (0.0, cf, sf * ct), (0.0, -sf, cf * ct))
         R2inv = ((1.0, sf * tt, cf * tt), (0.0, cf, -sf), (0.0, sf / ct, cf / ct))
         R2i = matvec(R2, inner)
-        xi_wc = [-R2i[k] / (K1[k] * lam) for k in range(3)]
+        w_c = [-R2i[k] / lam for k in range(3)]  # the body rate (54) asks for, K1 xi_wc
+        if g.rate_command_fraction is not None:
+            for k in range(3):
+                lim = g.rate_command_fraction * self.w_max[k]
+                w_c[k] = lim * math.tanh(w_c[k] / lim)
+        xi_wc = [w_c[k] / K1[k] for k in range(3)]
         # fixed-time filter (55), E8: y = xi_wd - xi_wc, r1 = 2q - 1, r2 = 2p - 1
         if self.xi_wd is None:
             self.xi_wd = list(xi_wc)

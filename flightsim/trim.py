@@ -70,7 +70,7 @@ def trim(
 
     sol = root(residual, [0.05, 0.0, 0.1 * m * g], method="hybr", options={"xtol": 1e-13})
     res = max(abs(r) for r in residual(list(sol.x)))
-    if not sol.success or res > 1e-9:
+    if res > 1e-9:  # judged by the residual: hybr may report "no progress" at an exact root
         raise TrimError(f"{af.name}: no trim at V = {V} m/s ({sol.message}; residual {res:.2e})")
     alpha, de, T = (float(x) for x in sol.x)
     th = theta if theta is not None else alpha + gamma
