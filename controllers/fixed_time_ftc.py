@@ -116,6 +116,9 @@ class FixedTimeGains(Gains):
     # w_c = K1 xi_wc, is passed through s F tanh(w_c / (s F)) with F the rate bound, so the virtual
     # control never asks for a rate outside the constraint. None is the printed (54).
     rate_command_fraction: float | None = Field(None, gt=0, le=1)
+    # Initial filter state of (55): "filter_at_virtual_control" (y = 0) or "trim" (bumpless: (34)
+    # starts at the trim deflections of the UAV's initial condition; see _initial_filter_state).
+    start: Literal["filter_at_virtual_control", "trim"] = "filter_at_virtual_control"
     # RBF networks (19), (20): centres over Theta = [u v w, phi theta psi, p q r, da de dr]
     rbf_centres_v: list[list[float]] = Field(default_factory=list)
     rbf_width_v: float = Field(10.0, gt=0)
@@ -350,19 +353,8 @@ class FixedTimeFTC(Controller):
                 lim = g.rate_command_fraction * self.w_max[k]
                 w_c[k] = lim * math.tanh(w_c[k] / lim)
         xi_wc = [w_c[k] / K1[k] for k in range(3)]
-        # fixed-time filter (55), E8: y = xi_wd - xi_wc, r1 = 2q - 1, r2 = 2p - 1
-        if self.xi_wd is None:
-            self.xi_wd = list(xi_wc)
-        r1, r2 = 2 * g.q_phi - 1, 2 * g.p_phi - 1
-        y = [self.xi_wd[k] - xi_wc[k] for k in range(3)]
-        ny = norm(y)
-        ya, yb = powvec(y, ny, r1 - 1), powvec(y, ny, r2 - 1)
-        xi_wd_dot = [-g.kappa_filter * (ya[k] + yb[k]) for k in range(3)]
-        e_w = [xi_w[k] - self.xi_wd[k] for k in range(3)]
-        # zeta_w of (34)
+        # terms of zeta_w (34) that do not depend on the filter state
         K4, K5 = self._gain("K4", t), self._gain("K5", t)
-        n_e = norm(e_w)
-        t4, t5 = powvec(e_w, n_e, 2 * g.p_phi - 2), powvec(e_w, n_e, 2 * g.q_phi - 2)
         cross = matTvec(R2inv, [eta_p[k] * xi_p[k] for k in range(3)])  # (R2^-1)' eta_phi' xi_phi
         Jw = matvec(self.J0, om)
         gyro = matvec(self.J0inv, [-(om[1] * Jw[2] - om[2] * Jw[1]), -(om[2] * Jw[0] - om[0] * Jw[2]),
@@ -373,29 +365,40 @@ class FixedTimeFTC(Controller):
             aero = [0.0, 0.0, 0.0]
         theta_w = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *self.delta_f]
         ss_w = rbf_sq_norm(theta_w, self.cw, g.rbf_width_w)
-        Xi_w = [e_w[k] * eta_w[k] * ss_w for k in range(3)]
-        zeta_w = [
-            K4[k] * t4[k]
-            + K5[k] * t5[k]
-            + lam * K1[k] * cross[k]
-            + eta_w[k] * gyro[k]
-            + eta_w[k] * aero[k]
-            + self.Phi_w * eta_w[k] * Xi_w[k] / (2 * g.h_w1**2)
-            + eta_w[k] * eta_w[k] * e_w[k] / (2 * g.h_w2**2)
-            + mu_w[k]
-            - xi_wd_dot[k]
-            for k in range(3)
-        ]
-        # control (34), E11
+        fixed = [lam * K1[k] * cross[k] + eta_w[k] * gyro[k] + eta_w[k] * aero[k] + mu_w[k] for k in range(3)]
         qbar = 0.5 * rho * V2
         B = matmul(self.J0inv, control_effectiveness(self.af, qbar))  # J0^-1 C0
-        ez = [e_w[k] / eta_w[k] for k in range(3)]
-        Bt_e = matTvec(B, ez)
-        zz = sum(x * x for x in zeta_w)
-        ee = n_e * n_e
+        r1, r2 = 2 * g.q_phi - 1, 2 * g.p_phi - 1
         bw2 = self.beta_w * self.beta_w
-        gain = bw2 * zz / math.sqrt(bw2 * ee * zz + g.eps_w)
-        delta0 = [-self.W[k] * Bt_e[k] * gain for k in range(3)]
+
+        def control(xi_wd: list[float]):
+            """(55) at y = xi_wd - xi_wc, e_w, Xi_w, zeta_w and delta_0 of (34) for a filter state."""
+            y = [xi_wd[k] - xi_wc[k] for k in range(3)]
+            ny = norm(y)
+            ya, yb = powvec(y, ny, r1 - 1), powvec(y, ny, r2 - 1)
+            xi_wd_dot = [-g.kappa_filter * (ya[k] + yb[k]) for k in range(3)]
+            e_w = [xi_w[k] - xi_wd[k] for k in range(3)]
+            n_e = norm(e_w)
+            t4, t5 = powvec(e_w, n_e, 2 * g.p_phi - 2), powvec(e_w, n_e, 2 * g.q_phi - 2)
+            Xi_w = [e_w[k] * eta_w[k] * ss_w for k in range(3)]
+            zeta_w = [
+                K4[k] * t4[k]
+                + K5[k] * t5[k]
+                + fixed[k]
+                + self.Phi_w * eta_w[k] * Xi_w[k] / (2 * g.h_w1**2)
+                + eta_w[k] * eta_w[k] * e_w[k] / (2 * g.h_w2**2)
+                - xi_wd_dot[k]
+                for k in range(3)
+            ]
+            Bt_e = matTvec(B, [e_w[k] / eta_w[k] for k in range(3)])
+            zz = sum(x * x for x in zeta_w)
+            gain = bw2 * zz / math.sqrt(bw2 * n_e * n_e * zz + g.eps_w)  # (34), E11
+            delta0 = [-self.W[k] * Bt_e[k] * gain for k in range(3)]
+            return y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0
+
+        if self.xi_wd is None:
+            self.xi_wd = self._initial_filter_state(xi_w, xi_wc, B, eta_w, control)
+        y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0 = control(self.xi_wd)
         # adaptive laws (35), (36)
         gw1, gw2 = g.gamma_w
         sw1, sw2 = g.sigma_w
@@ -431,6 +434,45 @@ class FixedTimeFTC(Controller):
 
     def telemetry(self) -> dict[str, float]:
         return self._tel
+
+    def _initial_filter_state(self, xi_w, xi_wc, B, eta_w, control) -> list[float]:
+        """Initial state of the filter (55), which the paper leaves open.
+
+        ``start: filter_at_virtual_control`` starts at xi_wd = xi_wc (y = 0). ``start: trim`` (bumpless)
+        picks xi_wd = xi_w - e* with e* such that (34) commands the trim deflections of the UAV's initial
+        condition: delta_0 points along -W B' eta^-1 e, so e* = s u with u = -(W B' eta^-1)^-1 delta_trim
+        (normalised) and the scalar s found by bisection. The filter then hands the offset over to the
+        attitude loop within about 1/kappa."""
+        if self.gains.start == "filter_at_virtual_control":
+            return list(xi_wc)
+        d_trim = [0.0, self.ctx.trim.elevator, 0.0]
+        M = [[self.W[i] * B[k][i] / eta_w[k] for k in range(3)] for i in range(3)]  # delta0 = -M e gain
+        try:
+            u = matvec(inv3(M), d_trim)
+        except ZeroDivisionError:
+            return list(xi_wc)
+        nu = norm(u)
+        if nu == 0.0:
+            return list(xi_wc)
+        u = [-x / nu for x in u]
+
+        def mismatch(s_: float) -> float:
+            xi_wd = [xi_w[k] - s_ * u[k] for k in range(3)]
+            d = control(xi_wd)[5]
+            return sum(d[k] * d_trim[k] for k in range(3)) / sum(x * x for x in d_trim) - 1.0
+
+        lo, hi = 0.0, 1.0
+        while mismatch(hi) < 0.0 and hi < 1e6:
+            hi *= 2.0
+        if mismatch(hi) < 0.0:
+            return list(xi_wc)
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            if mismatch(mid) < 0.0:
+                lo = mid
+            else:
+                hi = mid
+        return [xi_w[k] - hi * u[k] for k in range(3)]
 
 
 def _lambda_min_sym(M) -> float:

@@ -1,7 +1,12 @@
-"""Discrete actuator model of the analytic plant: first-order lag, rate limit, position limit.
+"""Discrete actuator model of the analytic plant: command limit, first-order lag, rate limit,
+position limit.
 
-It follows the order and discretisation of JSBSim's ``<actuator>`` component (FGActuator: lag
-with the Tustin transform, then rate limit, then clip) so the two plants see the same actuator.
+The command is first limited to the actuator's range, as a servo's input is (JSBSim: a
+``<pure_gain>`` with ``<clipto>`` before the ``<actuator>``). Then it follows the order and
+discretisation of JSBSim's ``<actuator>`` component (FGActuator: lag with the Tustin transform, then
+rate limit, then clip), so the two plants see the same actuator. Without the command limit the lag
+and rate-limiter states wind up beyond the clip: a command far beyond the limit would hold the
+output at the limit for seconds after it reversed.
 """
 
 from __future__ import annotations
@@ -32,6 +37,8 @@ class ActuatorChannel:
         self.saturated = False
 
     def update(self, command: float) -> float:
+        limited = command > self.hi or command < self.lo
+        command = min(max(command, self.lo), self.hi)  # command limit (no wind-up)
         lag = self.ca * (command + self.prev_in) + self.cb * self.prev_lag
         self.prev_in = command
         self.prev_lag = lag
@@ -49,7 +56,7 @@ class ActuatorChannel:
         elif y < self.lo:
             y, sat = self.lo, True
         self.out = y
-        self.saturated = sat
+        self.saturated = sat or limited  # commanded beyond the range, or the output at a limit
         return y
 
 

@@ -53,6 +53,7 @@ JSBSIM_SLUGTOLB = 32.174049
 #: JSBSim property names the generated model declares (commands, actuator outputs, coefficients).
 CMD = {"thrust": "fcs/thrust-cmd-n", **{s: f"fcs/{s}-cmd-rad" for s in SURFACES}}
 ACT = {"thrust": "fcs/thrust-act-n", **{s: f"fcs/{s}-act-rad" for s in SURFACES}}
+LIM = {"thrust": "fcs/thrust-cmd-limited-n", **{s: f"fcs/{s}-cmd-limited-rad" for s in SURFACES}}
 CL_ALPHA = "aero/coefficient/CL_alpha"
 CD_ALPHA = "aero/coefficient/CD_alpha"
 THRUST_FORCE = "thrust"
@@ -265,9 +266,20 @@ def generate_xml(airframe: Airframe) -> str:
     for ch in ("thrust", *SURFACES):
         spec = af.actuators[ch]
         unit = "N, N/s" if ch == "thrust" else "rad, rad/s"
+        # the command is limited to the actuator's range before its dynamics, as a servo's input is;
+        # without it the lag and rate-limiter states wind up beyond the clip (flightsim.actuators)
+        x.open("pure_gain", name=f"fcs/{ch}-command-limiter")
+        x.leaf("input", CMD[ch])
+        x.leaf("gain", "1.0")
+        x.open("clipto")
+        x.leaf("min", _f(spec.lo))
+        x.leaf("max", _f(spec.hi))
+        x.close("clipto")
+        x.leaf("output", LIM[ch])
+        x.close("pure_gain")
         x.open("actuator", name=f"fcs/{ch}-actuator")
         x.leaf("description", f"{ch}: first-order lag (rad/s), rate limit, clip ({unit})")
-        x.leaf("input", CMD[ch])
+        x.leaf("input", LIM[ch])
         x.leaf("lag", _f(spec.bandwidth_radps))
         x.leaf("rate_limit", _f(spec.rate_limit))
         x.open("clipto")

@@ -259,8 +259,9 @@ def test_saturated_actuators_are_logged_as_such(tmp_path, base_scenario):
     sink = MemorySink()
     Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink).run()
     act = sink.records["/uav1/actuator"]
-    sat = [(t, r) for t, r in act if r["elevator_saturated"] == 1.0]
-    assert sat and all(0.1 < t <= 0.4 for t, _ in sat)  # lag and 250 deg/s rate limit: reached at 0.21 s
-    assert all(r["elevator"] == pytest.approx(math.radians(30.0)) for _, r in sat)
-    assert max(r["elevator"] for _, r in act) <= math.radians(30.0) + 1e-12
+    sat = [t for t, r in act if r["elevator_saturated"] == 1.0]
+    assert sat[0] == pytest.approx(0.102) and sat[-1] == pytest.approx(0.3)  # the fault window (0.1, 0.3]
+    assert len(sat) == 100
+    top = max(r["elevator"] for _, r in act)
+    assert math.radians(29.9) < top <= math.radians(30.0)  # the limit, approached through lag and rate limit
     assert all(r["elevator_saturated"] == 0.0 for _, r in sink.records["/uav2/actuator"])

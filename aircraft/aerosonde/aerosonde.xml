@@ -101,9 +101,18 @@
     <property value="0.0">fcs/elevator-cmd-rad</property>
     <property value="0.0">fcs/rudder-cmd-rad</property>
     <channel name="actuators">
+      <pure_gain name="fcs/thrust-command-limiter">
+        <input>fcs/thrust-cmd-n</input>
+        <gain>1.0</gain>
+        <clipto>
+          <min>0.0</min>
+          <max>120.0</max>
+        </clipto>
+        <output>fcs/thrust-cmd-limited-n</output>
+      </pure_gain>
       <actuator name="fcs/thrust-actuator">
         <description>thrust: first-order lag (rad/s), rate limit, clip (N, N/s)</description>
-        <input>fcs/thrust-cmd-n</input>
+        <input>fcs/thrust-cmd-limited-n</input>
         <lag>10.0</lag>
         <rate_limit>400.0</rate_limit>
         <clipto>
@@ -112,9 +121,18 @@
         </clipto>
         <output>fcs/thrust-act-n</output>
       </actuator>
+      <pure_gain name="fcs/aileron-command-limiter">
+        <input>fcs/aileron-cmd-rad</input>
+        <gain>1.0</gain>
+        <clipto>
+          <min>-0.5235987755982988</min>
+          <max>0.5235987755982988</max>
+        </clipto>
+        <output>fcs/aileron-cmd-limited-rad</output>
+      </pure_gain>
       <actuator name="fcs/aileron-actuator">
         <description>aileron: first-order lag (rad/s), rate limit, clip (rad, rad/s)</description>
-        <input>fcs/aileron-cmd-rad</input>
+        <input>fcs/aileron-cmd-limited-rad</input>
         <lag>50.0</lag>
         <rate_limit>4.363323129985824</rate_limit>
         <clipto>
@@ -123,9 +141,18 @@
         </clipto>
         <output>fcs/aileron-act-rad</output>
       </actuator>
+      <pure_gain name="fcs/elevator-command-limiter">
+        <input>fcs/elevator-cmd-rad</input>
+        <gain>1.0</gain>
+        <clipto>
+          <min>-0.5235987755982988</min>
+          <max>0.5235987755982988</max>
+        </clipto>
+        <output>fcs/elevator-cmd-limited-rad</output>
+      </pure_gain>
       <actuator name="fcs/elevator-actuator">
         <description>elevator: first-order lag (rad/s), rate limit, clip (rad, rad/s)</description>
-        <input>fcs/elevator-cmd-rad</input>
+        <input>fcs/elevator-cmd-limited-rad</input>
         <lag>50.0</lag>
         <rate_limit>4.363323129985824</rate_limit>
         <clipto>
@@ -134,9 +161,18 @@
         </clipto>
         <output>fcs/elevator-act-rad</output>
       </actuator>
+      <pure_gain name="fcs/rudder-command-limiter">
+        <input>fcs/rudder-cmd-rad</input>
+        <gain>1.0</gain>
+        <clipto>
+          <min>-0.5235987755982988</min>
+          <max>0.5235987755982988</max>
+        </clipto>
+        <output>fcs/rudder-cmd-limited-rad</output>
+      </pure_gain>
       <actuator name="fcs/rudder-actuator">
         <description>rudder: first-order lag (rad/s), rate limit, clip (rad, rad/s)</description>
-        <input>fcs/rudder-cmd-rad</input>
+        <input>fcs/rudder-cmd-limited-rad</input>
         <lag>50.0</lag>
         <rate_limit>4.363323129985824</rate_limit>
         <clipto>

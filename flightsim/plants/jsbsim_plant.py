@@ -443,6 +443,7 @@ class JSBSimPlant:
         self._check_start(ic)
         self._k = 0
         self._act_cache = None
+        self._applied = None
         self._state = self._read_state()
         return self._state
 
@@ -473,6 +474,7 @@ class JSBSimPlant:
         if self._run is None:
             raise RuntimeError("JSBSimPlant.step: the plant is closed")
         sc = self._set_cmd
+        self._applied = applied
         sc[0](applied.thrust)
         sc[1](applied.aileron)
         sc[2](applied.elevator)
@@ -536,12 +538,15 @@ class JSBSimPlant:
 
     @property
     def saturated(self) -> dict[str, bool]:
-        """Per channel: whether the actuator output sits at its clip limit."""
+        """Per channel: the applied command lies outside the actuator's range (the command limiter
+        clips it) or the output sits at its limit; the definition of flightsim.actuators."""
         a = self.actuator
+        c = getattr(self, "_applied", None)
         out = {}
-        for ch, val in zip(CHANNELS, (a.thrust, a.aileron, a.elevator, a.rudder)):
+        for k, (ch, val) in enumerate(zip(CHANNELS, (a.thrust, a.aileron, a.elevator, a.rudder))):
             lo, hi = self._limits[ch]
-            out[ch] = val >= hi or val <= lo
+            cmd = None if c is None else (c.thrust, c.aileron, c.elevator, c.rudder)[k]
+            out[ch] = val >= hi or val <= lo or (cmd is not None and (cmd > hi or cmd < lo))
         return out
 
     def close(self) -> None:
