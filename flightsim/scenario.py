@@ -390,6 +390,9 @@ def _check(sc: Scenario, src: str) -> list[str]:
         inside_speed("reference.initial.speed_mps", ri.speed_mps)
     if ri.attitude_deg is not None:
         inside_att("reference.initial.attitude_deg", ri.attitude_deg)
+    # the smoothed reference must be flyable within the rate bounds: omega_r = R2(phi_r, theta_r) Euler_r'
+    if not errs:
+        errs.extend(_check_reference_rates(sc, src))
     # controller
     import controllers
 
@@ -445,6 +448,40 @@ def _check(sc: Scenario, src: str) -> list[str]:
         if not topic.startswith("/"):
             bad(f"log.decimation.{topic}", "expected a topic name starting with '/'")
     return errs
+
+
+def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
+    """The body rates the prefiltered reference itself needs, omega_r = R2(phi_r, theta_r) Euler_r'
+    (paper (3)), must stay inside the rate bounds, or no controller can track it without breaching
+    them. Sampled every 10 ms over the run."""
+    from flightsim.sim import build_reference  # the loop's own reference, not a copy
+
+    ref = build_reference(sc)
+    c = sc.constraints.rates_degps
+    lim = {"p": c.p, "q": c.q, "r": c.r}
+    worst = {"p": (0.0, 0.0), "q": (0.0, 0.0), "r": (0.0, 0.0)}
+    n = int(sc.duration_s / 0.01) + 1
+    for k in range(n):
+        t = k * 0.01
+        r = ref(t)
+        sf, cf = math.sin(r.phi), math.cos(r.phi)
+        st, ct = math.sin(r.theta), math.cos(r.theta)
+        rates = {
+            "p": r.phi_dot - st * r.psi_dot,
+            "q": cf * r.theta_dot + sf * ct * r.psi_dot,
+            "r": -sf * r.theta_dot + cf * ct * r.psi_dot,
+        }
+        for a, v in rates.items():
+            if abs(math.degrees(v)) > worst[a][0]:
+                worst[a] = (abs(math.degrees(v)), t)
+    out = []
+    for a, (v, t) in worst.items():
+        if v >= lim[a]:
+            out.append(
+                f"{src}: reference.prefilter: the smoothed reference needs |{a}| = {v:.2f} deg/s at t = {t:.2f} s, "
+                f"expected below constraints.rates_degps.{a} = {lim[a]} deg/s (slow the prefilter or the steps)"
+            )
+    return out
 
 
 def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:

@@ -70,11 +70,13 @@ controller:
       kappa_filter: 6.0
       eps_w: 400
       h_w1: 1000
-      h_w2: 1000
+      h_w2: 30
       gamma_w: [1.0e-6, 1.0e-7]
       sigma_w: [0.001, 0.001]
       input_weighting: equalise
       nominal_moment: none
+      rate_command_fraction: 0.8
+      start: trim
 
 faults:
   - uav: 2

@@ -158,3 +158,16 @@ def test_yaml_exponent_without_dot_gets_a_hint(tmp_path, base_scenario):
     p.write_text(text)
     with pytest.raises(ScenarioError, match="dt_s: .*write it with a dot"):
         load_scenario(p)
+
+
+def test_reference_that_needs_rates_beyond_the_bounds_is_rejected(tmp_path, base_scenario):
+    """A 10 deg yaw step through a fast prefilter needs r = 10 deg x 3 / e = 11 deg/s > 5 deg/s."""
+    base_scenario["reference"] = {
+        "prefilter": {"attitude_natural_frequency_radps": 3.0},
+        "segments": [{"start_s": 0.0, "speed_mps": 40.0},
+                     {"start_s": 0.5, "speed_mps": 40.0, "attitude_deg": {"psi": 10.0}}],
+    }  # fmt: skip
+    msg = error_of(tmp_path, base_scenario)
+    assert "reference.prefilter: the smoothed reference needs |r| = 11.0" in msg
+    base_scenario["reference"]["prefilter"] = {"attitude_natural_frequency_radps": 5.0, "attitude_max_rate_degps": 4.0}
+    load_scenario(write_scenario(tmp_path, base_scenario))  # ramped at 4 deg/s: feasible

@@ -6,7 +6,7 @@ the constraint bounds. Measured: the time after which the error stays inside a b
 0.5 deg), the minimum normalised constraint margin, and the bounds T_max of Lemma 1 computed from
 the gains (`controllers.fixed_time_ftc.settling_bound`).
 
-    python -m flightsim.studies.fixed_time [--plant analytic|jsbsim] [--json]
+    python -m flightsim.studies.fixed_time [--plant analytic|jsbsim] [--json] [--gains JSON]
 """
 
 from __future__ import annotations
@@ -45,8 +45,7 @@ def case(kind: str, size: float, gains: dict, duration: float = 20.0) -> dict:
     return data
 
 
-def run(plant: str) -> list[dict]:
-    gains = paper_gains()
+def run(plant: str, gains: dict) -> list[dict]:
     rows = []
     sizes = {"V": [-20.0, -10.0, -5.0, -1.0, 1.0, 5.0, 10.0, 20.0, 30.0], "phi": [1.0, 5.0, 10.0, 20.0, 40.0, 55.0],
              "theta": [1.0, 5.0, 10.0, 20.0, 30.0], "psi": [1.0, 5.0, 10.0, 30.0, 90.0, 170.0]}  # fmt: skip
@@ -70,9 +69,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--plant", default="analytic", choices=("analytic", "jsbsim"))
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--gains", default="{}", help="JSON object overriding the committed fixed-time-ftc gains")
     a = ap.parse_args()
-    rows = run(a.plant)
-    bound = settling_bound(FixedTimeGains.model_validate(paper_gains()))
+    gains = {**paper_gains(), **json.loads(a.gains)}
+    rows = run(a.plant, gains)
+    bound = settling_bound(FixedTimeGains.model_validate(gains))
     if a.json:
         print(json.dumps({"plant": a.plant, "T_max": bound, "rows": rows}, indent=1))
         return

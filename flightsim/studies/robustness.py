@@ -3,12 +3,14 @@
 Seeded random cases: 2 to 6 UAVs on a random connected undirected graph (a random spanning tree
 plus extra edges, random weights in [0.5, 1.5]) with one to two leader links; random initial states
 (speed 35-55 m/s, attitude within +-5 deg, heading within +-10 deg, positions 20-40 m apart); a
-random reference of two attitude steps (each angle within +-10 deg) and a speed step (35-60 m/s).
+random reference of two attitude steps (each angle within +-10 deg, ramped at 3 deg/s so that the
+reference itself needs |r| well below 5 deg/s: validation rejects references that need rates beyond
+the bounds) and a speed step (35-60 m/s).
 Measured per case: how the run ended, the smallest normalised constraint margin, the largest
 tracking error in the last 3 s of each segment against the step reference, and the attitude
 spread across UAVs there (synchronisation).
 
-    python -m flightsim.studies.robustness [--plant analytic|jsbsim] [--cases 10] [--seed 0]
+    python -m flightsim.studies.robustness [--plant analytic|jsbsim] [--cases 10] [--seed 0] [--gains JSON]
 """
 
 from __future__ import annotations
@@ -64,7 +66,7 @@ def random_case(rng: random.Random, k: int, gains: dict) -> dict:
                 "speed_natural_frequency_radps": 2.0,
                 "speed_max_rate_mps2": 3.0,
                 "attitude_natural_frequency_radps": 5.0,
-                "attitude_max_rate_degps": 4.5,
+                "attitude_max_rate_degps": 3.0,
             },
             "segments": segs,
         },  # fmt: skip
@@ -113,9 +115,10 @@ def main() -> None:
     ap.add_argument("--plant", default="analytic", choices=("analytic", "jsbsim"))
     ap.add_argument("--cases", type=int, default=10)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--gains", default="{}", help="JSON object overriding the committed fixed-time-ftc gains")
     a = ap.parse_args()
     rng = random.Random(a.seed)
-    gains = paper_gains()
+    gains = {**paper_gains(), **json.loads(a.gains)}
     for k in range(a.cases):
         print(json.dumps(measure(random_case(rng, k, gains), a.plant)), flush=True)
 
