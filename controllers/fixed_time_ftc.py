@@ -18,6 +18,7 @@ Attitude loop (output delta_0 = [aileron, elevator, rudder]):
     e_phi = lambda1 phi~_i + lambda2 sum_j a_ij (phi~_i - phi~_j)                      (25)
     xi_phi, eta_phi, mu_phi per axis, bounds from the state bounds (E13)               (26), (27)
     xi_w, eta_w, mu_w of the body rates, K1 = diag((F1 + w)(F2 - w)) (E9)               (28), (29)
+    (all bounds may vary in time: F and F' come from the scenario's constraints, ctx.bounds_at)
     xi_wc virtual control                                                              (54)
     xi_wd' = -kappa (y |y|^(r1-1) + y |y|^(r2-1)), y = xi_wd - xi_wc (E8)                (55)
     e_w = xi_w - xi_wd; zeta_w; delta_0 = -(J0^-1 C0)' eta_w^-1 e beta^2 |zeta|^2 /
@@ -225,9 +226,6 @@ class FixedTimeFTC(Controller):
         self.m = af.mass_kg
         self.J0 = [list(r) for r in af.inertia]
         self.J0inv = inv3(self.J0)
-        b = ctx.bounds
-        self.w_max = (b.p_max, b.q_max, b.r_max)
-        self.att_max = (b.phi_max, b.theta_max, b.psi_max)
         self.nbr = dict(ctx.neighbours)
         self.lam = gains.lambda1 + gains.lambda2 * sum(self.nbr.values())
         self.cv = gains.rbf_centres_v or default_centres(ctx.trim.V)
@@ -264,7 +262,10 @@ class FixedTimeFTC(Controller):
 
     # -- the control law ---------------------------------------------------------------------
     def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
-        g, dt, b = self.gains, self.ctx.dt, self.ctx.bounds
+        g, dt = self.gains, self.ctx.dt
+        b, bd = self.ctx.bounds_at(t)  # the state bounds and their time derivatives
+        w_max, w_max_d = (b.p_max, b.q_max, b.r_max), (bd.p_max, bd.q_max, bd.r_max)
+        att_max, att_max_d = (b.phi_max, b.theta_max, b.psi_max), (bd.phi_max, bd.theta_max, bd.psi_max)
         s, ref = state, reference
         rho = self.ctx.rho_nominal
         u, v, w, V = s.u, s.v, s.w, s.V
@@ -276,7 +277,7 @@ class FixedTimeFTC(Controller):
         # ----- speed loop ------------------------------------------------------------------
         Vt = V - ref.V
         F1, F2 = ref.V - b.V_min, b.V_max - ref.V
-        xi, eta, mu = scale(Vt, F1, F2, ref.V_dot, -ref.V_dot, "V - V_r")
+        xi, eta, mu = scale(Vt, F1, F2, ref.V_dot - bd.V_min, bd.V_max - ref.V_dot, "V - V_r")
         zeta = u / (self.m * V)
         sf, cf, st, ct = math.sin(s.phi), math.cos(s.phi), math.sin(s.theta), math.cos(s.theta)
         gb = (-G0 * st, G0 * sf * ct, G0 * cf * ct)  # R1' g in body axes
@@ -326,14 +327,15 @@ class FixedTimeFTC(Controller):
         names = ("e_phi", "e_theta", "e_psi")
         for k in range(3):
             # E13: bounds on e_phi equal lambda_i times the state bounds about the reference
-            Fa, Fb = lam * (self.att_max[k] + rr[k]), lam * (self.att_max[k] - rr[k])
-            xi_p[k], eta_p[k], mu_p[k] = scale(e_phi[k], Fa, Fb, lam * rd[k], -lam * rd[k], names[k])
-        # body rates (28), (29) with constant bounds
-        xi_w, eta_w, K1 = [0.0] * 3, [0.0] * 3, [0.0] * 3
+            Fa, Fb = lam * (att_max[k] + rr[k]), lam * (att_max[k] - rr[k])
+            Fad, Fbd = lam * (att_max_d[k] + rd[k]), lam * (att_max_d[k] - rd[k])
+            xi_p[k], eta_p[k], mu_p[k] = scale(e_phi[k], Fa, Fb, Fad, Fbd, names[k])
+        # body rates (28), (29)
+        xi_w, eta_w, mu_w, K1 = [0.0] * 3, [0.0] * 3, [0.0] * 3, [0.0] * 3
         for k, nm in enumerate(("p", "q", "r")):
-            xi_w[k], eta_w[k], _ = scale(om[k], self.w_max[k], self.w_max[k], 0.0, 0.0, nm)
-            K1[k] = (self.w_max[k] + om[k]) * (self.w_max[k] - om[k])  # E9
-        mu_w = [0.0, 0.0, 0.0]
+            F, Fd = w_max[k], w_max_d[k]
+            xi_w[k], eta_w[k], mu_w[k] = scale(om[k], F, F, Fd, Fd, nm)
+            K1[k] = (F + om[k]) * (F - om[k])  # E9
         # virtual control (54)
         K2, K3 = self._gain("K2", t), self._gain("K3", t)
         n_xp = norm(xi_p)
@@ -350,7 +352,7 @@ class FixedTimeFTC(Controller):
         w_c = [-R2i[k] / lam for k in range(3)]  # the body rate (54) asks for, K1 xi_wc
         if g.rate_command_fraction is not None:
             for k in range(3):
-                lim = g.rate_command_fraction * self.w_max[k]
+                lim = g.rate_command_fraction * w_max[k]
                 w_c[k] = lim * math.tanh(w_c[k] / lim)
         xi_wc = [w_c[k] / K1[k] for k in range(3)]
         # terms of zeta_w (34) that do not depend on the filter state

@@ -35,7 +35,8 @@ class Message:
 
 @dataclass(frozen=True, slots=True)
 class Bounds:
-    """Constant state bounds of the paper (SI): V_min < V < V_max, |phi| < phi_max, ... ."""
+    """State bounds of the paper at one instant (SI): V_min < V < V_max, |phi| < phi_max, ... ;
+    the same record holds their time derivatives (see :class:`BoundsSchedule`)."""
 
     V_min: float
     V_max: float
@@ -47,13 +48,39 @@ class Bounds:
     r_max: float
 
 
+BOUND_FIELDS = ("V_min", "V_max", "phi_max", "theta_max", "psi_max", "p_max", "q_max", "r_max")
+
+
+class BoundsSchedule:
+    """Constant or time-varying state bounds: ``at(t)`` gives (bounds, their time derivatives).
+
+    ``pairs`` maps each of :data:`BOUND_FIELDS` to (f, f'), functions of t (s) in SI units.
+    """
+
+    def __init__(self, pairs: Mapping[str, tuple[Any, Any]], constant: bool) -> None:
+        self.pairs = dict(pairs)
+        self.constant = constant
+        self._const: tuple[Bounds, Bounds] | None = None
+        if constant:
+            self._const = self._eval(0.0)
+
+    def _eval(self, t: float) -> tuple[Bounds, Bounds]:
+        vals = [self.pairs[k][0](t) for k in BOUND_FIELDS]
+        ders = [0.0 if self.constant else self.pairs[k][1](t) for k in BOUND_FIELDS]
+        return Bounds(*vals), Bounds(*ders)
+
+    def at(self, t: float) -> tuple[Bounds, Bounds]:
+        return self._const if self._const is not None else self._eval(t)
+
+
 @dataclass(frozen=True)
 class ControllerContext:
     """Everything a controller may know besides its own state and its neighbours' messages.
 
     ``index`` is the UAV's 1-based id; ``neighbours`` maps neighbour ids to adjacency weights a_ij;
     ``leader_weight`` is h_i; ``airframe`` is the nominal model; ``trim`` the trim of the UAV's
-    initial condition; ``dt`` the control period (s); ``bounds`` the state constraints.
+    initial condition; ``dt`` the control period (s); ``bounds`` the state constraints at t = 0 and
+    ``schedule`` (when not None) the constraints over time: use :meth:`bounds_at`.
     """
 
     index: int
@@ -65,6 +92,16 @@ class ControllerContext:
     trim: TrimPoint
     rho_nominal: float
     extra: Mapping[str, Any] = field(default_factory=dict)
+    schedule: BoundsSchedule | None = None
+
+    def bounds_at(self, t: float) -> tuple[Bounds, Bounds]:
+        """(bounds, their time derivatives) at time t (s), SI."""
+        if self.schedule is None:
+            return self.bounds, _ZERO_BOUNDS
+        return self.schedule.at(t)
+
+
+_ZERO_BOUNDS = Bounds(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 class Gains(BaseModel):

@@ -83,3 +83,52 @@ def parse_expression(src: str | float | int) -> Expr:
     except SyntaxError as e:
         raise ExpressionError(f"cannot parse {src!r}: {e.msg}") from None
     return _compile(tree, src)
+
+
+Pair = tuple[Expr, Expr]
+
+
+def _d(node: ast.AST, src: str) -> Pair:
+    """(f, f') of a validated expression tree: exact symbolic derivative in t. step and window
+    are piecewise constant: their derivative is taken as 0 (the jump itself is not differentiable)."""
+    if isinstance(node, ast.Expression):
+        return _d(node.body, src)
+    if isinstance(node, ast.Constant) or (isinstance(node, ast.Name) and node.id == "pi"):
+        f = _compile(node, src)
+        return f, lambda t: 0.0
+    if isinstance(node, ast.Name):  # t
+        return (lambda t: t), (lambda t: 1.0)
+    if isinstance(node, ast.UnaryOp):
+        f, df = _d(node.operand, src)
+        if isinstance(node.op, ast.USub):
+            return (lambda t: -f(t)), (lambda t: -df(t))
+        return f, df
+    if isinstance(node, ast.BinOp):
+        (a, da), (b, db) = _d(node.left, src), _d(node.right, src)
+        op = node.op
+        if isinstance(op, ast.Add):
+            return (lambda t: a(t) + b(t)), (lambda t: da(t) + db(t))
+        if isinstance(op, ast.Sub):
+            return (lambda t: a(t) - b(t)), (lambda t: da(t) - db(t))
+        if isinstance(op, ast.Mult):
+            return (lambda t: a(t) * b(t)), (lambda t: da(t) * b(t) + a(t) * db(t))
+        if isinstance(op, ast.Div):
+            return (lambda t: a(t) / b(t)), (lambda t: (da(t) * b(t) - a(t) * db(t)) / b(t) ** 2)
+        c = b(0.0)  # Pow: constant exponent (checked by _compile)
+        return (lambda t: a(t) ** c), (lambda t: c * a(t) ** (c - 1.0) * da(t))
+    assert isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+    name = node.func.id
+    if name in ("sin", "cos"):
+        g, dg = _d(node.args[0], src)
+        if name == "sin":
+            return (lambda t: math.sin(g(t))), (lambda t: math.cos(g(t)) * dg(t))
+        return (lambda t: math.cos(g(t))), (lambda t: -math.sin(g(t)) * dg(t))
+    return _compile(node, src), (lambda t: 0.0)  # step, window
+
+
+def parse_expression_with_derivative(src: str | float | int) -> Pair:
+    """Compile ``src`` to (f, f') with the exact derivative f' = df/dt (see :func:`_d`)."""
+    f = parse_expression(src)  # validates, with the same messages
+    if not isinstance(src, str):
+        return f, lambda t: 0.0
+    return _d(ast.parse(src.strip(), mode="eval"), src)

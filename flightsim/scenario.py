@@ -111,25 +111,30 @@ class ReferenceSpec(Strict):
     initial: ReferenceStart = ReferenceStart()
 
 
+#: A bound: a number, or an expression in t (s) for a time-varying bound (flightsim.expressions),
+#: in the field's unit. Its exact derivative is used by controllers (the mu terms of (24)-(29)).
+BoundValue = Annotated[Finite | str, Field(union_mode="left_to_right")]
+
+
 class SpeedBound(Strict):
-    min: NonNeg = 0.0
-    max: Positive = 100.0
+    min: BoundValue = 0.0
+    max: BoundValue = 100.0
 
 
 class AttitudeBound(Strict):
-    """Symmetric bounds |angle| < value (deg)."""
+    """Symmetric bounds |angle| < value (deg); theta below 90, psi at most 180."""
 
-    phi: Positive = 60.0
-    theta: Annotated[float, Field(gt=0, lt=90)] = 60.0
-    psi: Annotated[float, Field(gt=0, le=180)] = 180.0
+    phi: BoundValue = 60.0
+    theta: BoundValue = 60.0
+    psi: BoundValue = 180.0
 
 
 class RateBound(Strict):
     """Symmetric bounds |rate| < value (deg/s)."""
 
-    p: Positive = 10.0
-    q: Positive = 10.0
-    r: Positive = 5.0
+    p: BoundValue = 10.0
+    q: BoundValue = 10.0
+    r: BoundValue = 5.0
 
 
 class Constraints(Strict):
@@ -349,30 +354,73 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("graph.leader", f"expected {n} leader weights (one per UAV), got {len(h)}")
     elif not any(x > 0 for x in h):
         bad("graph.leader", "expected at least one UAV linked to the leader (Assumption 1)")
-    # constraints
+    # constraints: parse, then sample over the run (every 10 ms) for positivity and order
     c = sc.constraints
-    if not c.speed_mps.max > c.speed_mps.min:
-        bad("constraints.speed_mps", "expected max > min")
+    fns: dict[str, Any] = {}
+    for path, val in (("speed_mps.min", c.speed_mps.min), ("speed_mps.max", c.speed_mps.max),
+                      ("attitude_deg.phi", c.attitude_deg.phi), ("attitude_deg.theta", c.attitude_deg.theta),
+                      ("attitude_deg.psi", c.attitude_deg.psi), ("rates_degps.p", c.rates_degps.p),
+                      ("rates_degps.q", c.rates_degps.q), ("rates_degps.r", c.rates_degps.r)):  # fmt: skip
+        try:
+            fns[path] = parse_expression(val)
+        except ExpressionError as e:
+            bad(f"constraints.{path}", str(e))
+    if len(fns) == 8:
+        n_samples = int(sc.duration_s / 0.01) + 1
+        ok = True
+        for k in range(n_samples):
+            t = k * 0.01
+            lo, hi = fns["speed_mps.min"](t), fns["speed_mps.max"](t)
+            msgs = []
+            if not (0.0 <= lo < hi):
+                msgs.append(("speed_mps", f"expected 0 <= min < max, got min {lo:.6g}, max {hi:.6g} at t = {t:.2f} s"))
+            for key, top in (("attitude_deg.phi", math.inf), ("attitude_deg.theta", 90.0),
+                             ("attitude_deg.psi", 180.0), ("rates_degps.p", math.inf),
+                             ("rates_degps.q", math.inf), ("rates_degps.r", math.inf)):  # fmt: skip
+                v = fns[key](t)
+                if not (0.0 < v <= top) or (key == "attitude_deg.theta" and v >= 90.0):
+                    msgs.append((key, f"expected a bound in (0, {top:g}{')' if key.endswith('theta') else ']'},"
+                                      f" got {v:.6g} at t = {t:.2f} s"))  # fmt: skip
+            for key, m in msgs:
+                bad(f"constraints.{key}", m)
+                ok = False
+            if not ok:
+                break
+        if not ok:
+            fns = {}
+    else:
+        fns = {}  # a bound did not parse: the checks that need bounds are skipped (already an error)
 
-    def inside_speed(path: str, V: float) -> None:
-        if not (c.speed_mps.min < V < c.speed_mps.max):
-            bad(path, f"expected {c.speed_mps.min} < speed < {c.speed_mps.max} m/s (constraints.speed_mps), got {V}")
+    def bound(key: str, t: float) -> float:
+        return fns[key](t)
 
-    def inside_att(path: str, att: Attitude) -> None:
+    def inside_speed(path: str, V: float, t: float = 0.0) -> None:
+        if not fns:
+            return
+        lo, hi = bound("speed_mps.min", t), bound("speed_mps.max", t)
+        if not (lo < V < hi):
+            bad(path, f"expected {lo:g} < speed < {hi:g} m/s (constraints.speed_mps at t = {t:g} s), got {V}")
+
+    def inside_att(path: str, att: Attitude, t: float = 0.0) -> None:
+        if not fns:
+            return
         for k in ("phi", "theta", "psi"):
-            lim = getattr(c.attitude_deg, k)
+            lim = bound(f"attitude_deg.{k}", t)
             val = getattr(att, k)
             if not abs(val) < lim:
-                bad(f"{path}.{k}", f"expected |{k}| < {lim} deg (constraints.attitude_deg.{k}), got {val}")
+                where = f"constraints.attitude_deg.{k} at t = {t:g} s"
+                bad(f"{path}.{k}", f"expected |{k}| < {lim:g} deg ({where}), got {val}")
 
     for i, u in enumerate(sc.uavs):
         p = f"uavs[{i}].initial"
         inside_speed(f"{p}.speed_mps", u.initial.speed_mps)
         inside_att(f"{p}.attitude_deg", u.initial.attitude_deg)
         for k in ("p", "q", "r"):
-            lim, val = getattr(c.rates_degps, k), getattr(u.initial.rates_degps, k)
+            if not fns:
+                break
+            lim, val = bound(f"rates_degps.{k}", 0.0), getattr(u.initial.rates_degps, k)
             if not abs(val) < lim:
-                bad(f"{p}.rates_degps.{k}", f"expected |{k}| < {lim} deg/s (constraints.rates_degps.{k}), got {val}")
+                bad(f"{p}.rates_degps.{k}", f"expected |{k}| < {lim:g} deg/s (constraints.rates_degps.{k}), got {val}")
         if u.initial.position_m.height <= 0:
             bad(f"{p}.position_m.height", "expected a height above the ground (> 0 m)")
     # reference
@@ -382,9 +430,14 @@ def _check(sc: Scenario, src: str) -> list[str]:
     for k in range(1, len(segs)):
         if not segs[k].start_s > segs[k - 1].start_s:
             bad(f"reference.segments[{k}].start_s", "expected start times in increasing order")
-    for k, s in enumerate(segs):
-        inside_speed(f"reference.segments[{k}].speed_mps", s.speed_mps)
-        inside_att(f"reference.segments[{k}].attitude_deg", s.attitude_deg)
+    for k, s in enumerate(segs):  # each step value inside the bounds over its whole segment
+        t_end = segs[k + 1].start_s if k + 1 < len(segs) else sc.duration_s
+        n_before = len(errs)
+        for t in [s.start_s + j * 0.01 for j in range(int(max(t_end - s.start_s, 0.0) / 0.01) + 1)]:
+            inside_speed(f"reference.segments[{k}].speed_mps", s.speed_mps, t)
+            inside_att(f"reference.segments[{k}].attitude_deg", s.attitude_deg, t)
+            if len(errs) > n_before:
+                break
     ri = sc.reference.initial
     if ri.speed_mps is not None:
         inside_speed("reference.initial.speed_mps", ri.speed_mps)
@@ -458,8 +511,8 @@ def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
 
     ref = build_reference(sc)
     c = sc.constraints.rates_degps
-    lim = {"p": c.p, "q": c.q, "r": c.r}
-    worst = {"p": (0.0, 0.0), "q": (0.0, 0.0), "r": (0.0, 0.0)}
+    lim_f = {a: parse_expression(getattr(c, a)) for a in ("p", "q", "r")}
+    worst = {"p": (0.0, 0.0), "q": (0.0, 0.0), "r": (0.0, 0.0)}  # worst ratio |rate| / bound, at t
     n = int(sc.duration_s / 0.01) + 1
     for k in range(n):
         t = k * 0.01
@@ -472,14 +525,17 @@ def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
             "r": -sf * r.theta_dot + cf * ct * r.psi_dot,
         }
         for a, v in rates.items():
-            if abs(math.degrees(v)) > worst[a][0]:
-                worst[a] = (abs(math.degrees(v)), t)
+            ratio = abs(math.degrees(v)) / lim_f[a](t)
+            if ratio > worst[a][0]:
+                worst[a] = (ratio, t)
     out = []
-    for a, (v, t) in worst.items():
-        if v >= lim[a]:
+    for a, (ratio, t) in worst.items():
+        if ratio >= 1.0:
+            lim = lim_f[a](t)
             out.append(
-                f"{src}: reference.prefilter: the smoothed reference needs |{a}| = {v:.2f} deg/s at t = {t:.2f} s, "
-                f"expected below constraints.rates_degps.{a} = {lim[a]} deg/s (slow the prefilter or the steps)"
+                f"{src}: reference.prefilter: the smoothed reference needs |{a}| = {ratio * lim:.2f} deg/s at "
+                f"t = {t:.2f} s, expected below constraints.rates_degps.{a} = {lim:g} deg/s (slow the prefilter "
+                "or the steps)"
             )
     return out
 

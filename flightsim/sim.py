@@ -19,10 +19,10 @@ import controllers
 from flightsim import __version__
 from flightsim.airframe import Airframe, load_airframe
 from flightsim.atmosphere import isa_density
-from flightsim.control import Bounds, Controller, ControllerContext
+from flightsim.control import Bounds, BoundsSchedule, Controller, ControllerContext
 from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
 from flightsim.errors import ConstraintViolation
-from flightsim.expressions import parse_expression
+from flightsim.expressions import parse_expression, parse_expression_with_derivative
 from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.contract import uav_topic
 from flightsim.log.sink import LogSink
@@ -66,19 +66,25 @@ class RunResult:
         return self.reason is EndReason.FINISHED
 
 
-def bounds_of(sc: Scenario) -> Bounds:
+def bounds_of(sc: Scenario) -> BoundsSchedule:
+    """The scenario's state bounds over time in SI (rad, rad/s), with exact time derivatives."""
     c = sc.constraints
-    r = math.radians
-    return Bounds(
-        V_min=c.speed_mps.min,
-        V_max=c.speed_mps.max,
-        phi_max=r(c.attitude_deg.phi),
-        theta_max=r(c.attitude_deg.theta),
-        psi_max=r(c.attitude_deg.psi),
-        p_max=r(c.rates_degps.p),
-        q_max=r(c.rates_degps.q),
-        r_max=r(c.rates_degps.r),
-    )
+    deg = math.pi / 180.0
+    raw = {
+        "V_min": (c.speed_mps.min, 1.0),
+        "V_max": (c.speed_mps.max, 1.0),
+        "phi_max": (c.attitude_deg.phi, deg),
+        "theta_max": (c.attitude_deg.theta, deg),
+        "psi_max": (c.attitude_deg.psi, deg),
+        "p_max": (c.rates_degps.p, deg),
+        "q_max": (c.rates_degps.q, deg),
+        "r_max": (c.rates_degps.r, deg),
+    }
+    pairs = {}
+    for key, (val, k) in raw.items():
+        f, df = parse_expression_with_derivative(val)
+        pairs[key] = ((lambda t, f=f, k=k: k * f(t)), (lambda t, df=df, k=k: k * df(t)))
+    return BoundsSchedule(pairs, constant=all(not isinstance(v, str) for v, _ in raw.values()))
 
 
 def margins(s: State, b: Bounds) -> dict[str, float]:
@@ -214,7 +220,8 @@ class Simulation:
         self.dt = sc.dt_s
         self.ticks = int(round(sc.duration_s / sc.dt_s))
         self.airframe = load_airframe(sc.aircraft)
-        self.bounds = bounds_of(sc)
+        self.schedule = bounds_of(sc)
+        self.bounds = self.schedule.at(0.0)[0]
         self.reference = build_reference(sc)
         A = sc.graph.adjacency
         self.ids = list(range(1, self.n + 1))
@@ -248,6 +255,7 @@ class Simulation:
                     dt=self.dt,
                     airframe=self.airframe,
                     bounds=self.bounds,
+                    schedule=None if self.schedule.constant else self.schedule,
                     neighbours={j: A[i - 1][j - 1] for j in nbrs[i]},
                     leader_weight=sc.graph.leader[i - 1],
                     trim=tp,
@@ -298,7 +306,7 @@ class Simulation:
         """Run to the end (or to the first stop). The sink is closed in every case, so a run cut
         short by an error or Ctrl-C still leaves a readable log; the error is then re-raised
         (KeyboardInterrupt is turned into EndReason.INTERRUPTED)."""
-        sink, dt, b = self.sink, self.dt, self.bounds
+        sink, dt, sched = self.sink, self.dt, self.schedule
         ids, plants, ctrls, net = self.ids, self.plants, self.controllers, self.network
         faults, dists = self.faults, self.disturbances
         stop_on_breach = self.sc.constraints.on_breach == "stop"
@@ -318,6 +326,7 @@ class Simulation:
             for k in range(self.ticks + 1):
                 t = k * dt
                 ref = self.reference(t)
+                b = sched.at(t)[0]
                 ref_rec = None
                 # -- checks on the state at t -------------------------------------------------
                 for idx, i in enumerate(ids):

@@ -147,3 +147,14 @@ def test_expressions_evaluate_like_python_math(t):
 def test_expressions_reject_everything_else(src):
     with pytest.raises(ExpressionError):
         parse_expression(src)
+
+
+@given(st.floats(-20, 20))
+def test_expression_derivative_is_exact(t):
+    from flightsim.expressions import parse_expression_with_derivative
+
+    f, df = parse_expression_with_derivative("3 + 2*sin(0.5*t)*cos(t) - t**2/8 + 1/(2 + cos(t))")
+    h = 1e-6
+    assert df(t) == pytest.approx((f(t + h) - f(t - h)) / (2 * h), rel=1e-6, abs=1e-7)
+    g, dg = parse_expression_with_derivative(4.5)
+    assert g(t) == 4.5 and dg(t) == 0.0

@@ -265,3 +265,20 @@ def test_saturated_actuators_are_logged_as_such(tmp_path, base_scenario):
     top = max(r["elevator"] for _, r in act)
     assert math.radians(29.9) < top <= math.radians(30.0)  # the limit, approached through lag and rate limit
     assert all(r["elevator_saturated"] == 0.0 for _, r in sink.records["/uav2/actuator"])
+
+
+def test_time_varying_bounds_reach_the_loop_and_the_controller(tmp_path, base_scenario):
+    """The loop's margins use the bound at t, and the paper's controller gets F(t) and F'(t)."""
+    base_scenario["constraints"] = {"rates_degps": {"p": "10 + 5*sin(2*t)"}, "on_breach": "log"}
+    base_scenario["controller"] = {"name": "fixed-time-ftc"}
+    base_scenario["duration_s"] = 0.5
+    sink = MemorySink()
+    Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink).run()
+    for t, r in sink.records["/uav2/margins"][::50]:
+        p = [s for tt, s in sink.records["/uav2/state"] if tt == t][0]["p"]
+        assert r["p"] == pytest.approx(math.radians(10 + 5 * math.sin(2 * t)) - abs(p), abs=1e-12)
+    # mu_w of (29) with F = F(t): -w [F' F + F F'] / ((F + w)^2 (F - w)^2) (both bounds equal)
+    for t, r in sink.records["/uav2/controller"][10::60]:
+        p = [s for tt, s in sink.records["/uav2/state"] if tt == t][0]["p"]
+        F, Fd = math.radians(10 + 5 * math.sin(2 * t)), math.radians(10 * math.cos(2 * t))
+        assert r["mu_w_p"] == pytest.approx(-p * 2 * F * Fd / ((F + p) ** 2 * (F - p) ** 2), rel=1e-9, abs=1e-15)

@@ -78,10 +78,10 @@ def test_initial_state_outside_constraints(tmp_path, base_scenario):
     assert "uavs[1].initial.attitude_deg.phi: expected |phi| < 60" in error_of(tmp_path, base_scenario)
     base_scenario["uavs"][1]["initial"]["attitude_deg"] = {}
     base_scenario["uavs"][0]["initial"]["rates_degps"] = {"r": 6.0}
-    assert "uavs[0].initial.rates_degps.r: expected |r| < 5.0 deg/s" in error_of(tmp_path, base_scenario)
+    assert "uavs[0].initial.rates_degps.r: expected |r| < 5 deg/s" in error_of(tmp_path, base_scenario)
     base_scenario["uavs"][0]["initial"]["rates_degps"] = {}
     base_scenario["uavs"][0]["initial"]["speed_mps"] = 120.0
-    assert "uavs[0].initial.speed_mps: expected 0.0 < speed < 100.0" in error_of(tmp_path, base_scenario)
+    assert "uavs[0].initial.speed_mps: expected 0 < speed < 100 m/s" in error_of(tmp_path, base_scenario)
 
 
 def test_reference_outside_bounds(tmp_path, base_scenario):
@@ -171,3 +171,14 @@ def test_reference_that_needs_rates_beyond_the_bounds_is_rejected(tmp_path, base
     assert "reference.prefilter: the smoothed reference needs |r| = 11.0" in msg
     base_scenario["reference"]["prefilter"] = {"attitude_natural_frequency_radps": 5.0, "attitude_max_rate_degps": 4.0}
     load_scenario(write_scenario(tmp_path, base_scenario))  # ramped at 4 deg/s: feasible
+
+
+def test_time_varying_bounds_are_checked_over_the_run(tmp_path, base_scenario):
+    base_scenario["constraints"] = {"rates_degps": {"p": "10 - 12*window(0.5, 0.7)"}}
+    msg = error_of(tmp_path, base_scenario)
+    assert "constraints.rates_degps.p: expected a bound in (0, inf], got -2 at t = 0.51 s" in msg
+    base_scenario["constraints"] = {"speed_mps": {"min": 0, "max": "45 - 10*t"}}
+    msg = error_of(tmp_path, base_scenario)
+    assert "reference.segments[0].speed_mps: expected 0 < speed < 40" in msg  # at t = 0.5 s, V_max = 40
+    base_scenario["constraints"] = {"attitude_deg": {"phi": "exp(t)"}}
+    assert "constraints.attitude_deg.phi: function 'exp'" in error_of(tmp_path, base_scenario)
