@@ -328,6 +328,13 @@ def _check(sc: Scenario, src: str) -> list[str]:
         errs.append(f"{src}: {path}: {msg}")
 
     n = len(sc.uavs)
+    from flightsim.airframe import aircraft_dir
+    from flightsim.errors import AircraftError
+
+    try:
+        aircraft_dir(sc.aircraft)
+    except AircraftError as e:
+        bad("aircraft", str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
     if sc.duration_s < sc.dt_s:
         bad("duration_s", f"expected at least one step of dt_s = {sc.dt_s} s")
     if sc.dt_s > 0.05:

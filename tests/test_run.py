@@ -282,3 +282,25 @@ def test_time_varying_bounds_reach_the_loop_and_the_controller(tmp_path, base_sc
         p = [s for tt, s in sink.records["/uav2/state"] if tt == t][0]["p"]
         F, Fd = math.radians(10 + 5 * math.sin(2 * t)), math.radians(10 * math.cos(2 * t))
         assert r["mu_w_p"] == pytest.approx(-p * 2 * F * Fd / ((F + p) ** 2 * (F - p) ** 2), rel=1e-9, abs=1e-15)
+
+
+def test_sigint_to_the_cli_leaves_a_log_that_opens(tmp_path, base_scenario):
+    """Ctrl-C (a real SIGINT to the process) ends the run with 'interrupted' and exit code 130;
+    the log written so far opens and has its result record."""
+    import signal
+    import time
+
+    base_scenario["duration_s"] = 600.0  # far longer than the test waits
+    p = write_scenario(tmp_path, base_scenario)
+    out = tmp_path / "cut.mcap"
+    proc = subprocess.Popen([sys.executable, "-m", "flightsim", "run", str(p), "-o", str(out), "-q"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    deadline = time.monotonic() + 60
+    while (not out.exists() or out.stat().st_size < 200_000) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    L = read_log(out)
+    assert L.metadata["result"]["reason"] == "interrupted"
+    assert 0 < len(L["/uav1/state"]["t"]) < 600 / 0.002

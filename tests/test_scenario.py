@@ -182,3 +182,8 @@ def test_time_varying_bounds_are_checked_over_the_run(tmp_path, base_scenario):
     assert "reference.segments[0].speed_mps: expected 0 < speed < 40" in msg  # at t = 0.5 s, V_max = 40
     base_scenario["constraints"] = {"attitude_deg": {"phi": "exp(t)"}}
     assert "constraints.attitude_deg.phi: function 'exp'" in error_of(tmp_path, base_scenario)
+
+
+def test_unknown_aircraft(tmp_path, base_scenario):
+    base_scenario["aircraft"] = "cessna"
+    assert "aircraft: expected one of ['aerosonde']" in error_of(tmp_path, base_scenario)
