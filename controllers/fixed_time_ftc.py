@@ -271,8 +271,7 @@ class FixedTimeFTC(Controller):
         u, v, w, V = s.u, s.v, s.w, s.V
         om = [s.p, s.q, s.r]
         delta_prev = self.last_delta
-        Fx, Fy, Fz, L0, M0, N0 = forces_moments(self.af, u, v, w, s.p, s.q, s.r, *delta_prev, rho)
-        _, _, _, Lc0, Mc0, Nc0 = forces_moments(self.af, u, v, w, s.p, s.q, s.r, 0.0, 0.0, 0.0, rho)
+        Fx, Fy, Fz, _, _, _ = forces_moments(self.af, u, v, w, s.p, s.q, s.r, *delta_prev, rho)  # F0 of (30)
         tel = self._tel
         # ----- speed loop ------------------------------------------------------------------
         Vt = V - ref.V
@@ -361,8 +360,9 @@ class FixedTimeFTC(Controller):
         Jw = matvec(self.J0, om)
         gyro = matvec(self.J0inv, [-(om[1] * Jw[2] - om[2] * Jw[1]), -(om[2] * Jw[0] - om[0] * Jw[2]),
                                    -(om[0] * Jw[1] - om[1] * Jw[0])])  # fmt: skip  # E4
-        if g.nominal_moment == "aero":
-            aero = matvec(self.J0inv, [Lc0, Mc0, Nc0])  # J0^-1 N0 (moments without control)
+        if g.nominal_moment == "aero":  # J0^-1 N0: the nominal moment without control
+            N0 = forces_moments(self.af, u, v, w, s.p, s.q, s.r, 0.0, 0.0, 0.0, rho)[3:]
+            aero = matvec(self.J0inv, list(N0))
         else:
             aero = [0.0, 0.0, 0.0]
         theta_w = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *self.delta_f]

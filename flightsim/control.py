@@ -134,7 +134,6 @@ class Controller(ABC):
     def __init__(self, ctx: ControllerContext, gains: Gains) -> None:
         self.ctx = ctx
         self.gains = gains
-        self._msg: Message | None = None
 
     def reset(self, state: State, reference: Reference) -> None:
         """Called once before the first ``update`` with the initial state and reference."""

@@ -573,8 +573,3 @@ def load_scenario(path: str | Path) -> LoadedScenario:
     except yaml.YAMLError as e:
         raise ScenarioError(f"{p}: not valid YAML: {e}") from None
     return LoadedScenario(parse_scenario(data, str(p)), p, text)
-
-
-def deg(x: float) -> float:
-    """Degrees to radians (boundary helper)."""
-    return math.radians(x)

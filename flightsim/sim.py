@@ -33,6 +33,9 @@ from flightsim.reference import PiecewiseReference
 from flightsim.scenario import LoadedScenario, Scenario
 from flightsim.trim import TrimPoint, trim
 
+#: The per-UAV topics the loop writes (``/uav{i}/<name>``, flightsim.log.contract).
+UAV_TOPICS = ("state", "reference", "command", "applied", "actuator", "margins", "controller")
+
 #: A state beyond these is "diverged" (the models are meaningless there).
 DIVERGED_SPEED_MPS = 340.0
 DIVERGED_RATE_RADPS = 50.0
@@ -271,7 +274,7 @@ class Simulation:
         dec = sc.log.decimation
         self._decimation: dict[str, int] = {}
         for i in self.ids:
-            for name in ("state", "reference", "command", "applied", "actuator", "margins", "controller"):
+            for name in UAV_TOPICS:
                 topic = uav_topic(i, name)
                 self._decimation[topic] = dec.get(topic, dec.get(f"/uav{{i}}/{name}", 1))
 
@@ -321,7 +324,7 @@ class Simulation:
         ref0 = self.reference(0.0)
         for c, s in zip(ctrls, states):
             c.reset(s, ref0)
-        topics = {i: {n: uav_topic(i, n) for n in dec_names()} for i in ids}
+        topics = {i: {n: uav_topic(i, n) for n in UAV_TOPICS} for i in ids}
         try:
             for k in range(self.ticks + 1):
                 t = k * dt
@@ -414,10 +417,6 @@ class Simulation:
         if error is not None:
             raise error
         return RunResult(reason, t, k, msg, min_margin)
-
-
-def dec_names() -> tuple[str, ...]:
-    return ("state", "reference", "command", "applied", "actuator", "margins", "controller")
 
 
 def _check_state(s: State) -> tuple[EndReason, str] | None:

@@ -35,15 +35,22 @@ def make_ramped_ref():
     )
 
 
-def test_ramped_prefilter_derivatives_are_exact_and_rate_limited():
-    ref = make_ramped_ref()
-    h = 1e-5
-    for t in np.linspace(0.01, 23.9, 120):
+def assert_exact_derivatives(ref, times, h=1e-5):
+    """First and second derivatives of every channel against central differences; returns the samples."""
+    out = []
+    for t in times:
         a, b, c = ref(t - h), ref(t), ref(t + h)
         for ch in ("V", "phi", "theta", "psi"):
             assert getattr(b, ch + "_dot") == pytest.approx((getattr(c, ch) - getattr(a, ch)) / (2 * h), abs=1e-6)
             fdd = (getattr(c, ch + "_dot") - getattr(a, ch + "_dot")) / (2 * h)
             assert getattr(b, ch + "_ddot") == pytest.approx(fdd, abs=1e-5)
+        out.append(b)
+    return out
+
+
+def test_ramped_prefilter_derivatives_are_exact_and_rate_limited():
+    ref = make_ramped_ref()
+    for b in assert_exact_derivatives(ref, np.linspace(0.01, 23.9, 120)):
         assert abs(b.theta_dot) <= 0.08 + 1e-12 and abs(b.V_dot) <= 1.5 + 1e-12
     assert ref(14.9).theta == pytest.approx(0.17, abs=1e-6)  # settled at the step value
     assert ref(23.9).psi == pytest.approx(0.17, abs=1e-12)
@@ -63,15 +70,7 @@ def test_step_windows_are_left_open_right_closed():
 
 
 def test_prefilter_derivatives_are_exact():
-    ref = make_ref()
-    h = 1e-5
-    for t in np.linspace(0.01, 17.9, 60):
-        a, b, c = ref(t - h), ref(t), ref(t + h)
-        for ch in ("V", "phi", "theta", "psi"):
-            fd = (getattr(c, ch) - getattr(a, ch)) / (2 * h)
-            fdd = (getattr(c, ch + "_dot") - getattr(a, ch + "_dot")) / (2 * h)
-            assert getattr(b, ch + "_dot") == pytest.approx(fd, abs=1e-6)
-            assert getattr(b, ch + "_ddot") == pytest.approx(fdd, abs=1e-5)
+    assert len(assert_exact_derivatives(make_ref(), np.linspace(0.01, 17.9, 60))) == 60
 
 
 def test_prefilter_solves_its_ode():
