@@ -120,8 +120,8 @@ def control_effectiveness_k(A, qbar, C):
 
 # -- layouts -------------------------------------------------------------------------------------
 X_PHI_V, X_G_V, X_BETA_V, X_PHI_W, X_BETA_W = 0, 1, 2, 3, 4
-X_XI_WD, X_DELTA_F, X_LAST_DELTA, X_W = 5, 8, 11, 14  # 3 each
-X_SIZE = 17
+X_XI_WD, X_DELTA_F, X_LAST_DELTA, X_W, X_D = 5, 8, 11, 14, 17  # 3 each
+X_SIZE = 20
 
 IN_STATE = 0  # u v w V phi theta psi p q r
 IN_REF = 10  # V V_dot phi theta psi phi_dot theta_dot psi_dot
@@ -138,7 +138,7 @@ P_NAMES = (
     "p_phi2", "q_phi2", "r1", "r2", "r1m1", "r2m1", "kappa", "eps_w", "c2h_w1", "c2h_w2",
     "gw1", "gw2", "sw1", "sw2", "a_lp", "substeps",
     "nominal_moment", "weighting", "rate_fraction",  # codes below; rate_fraction <= 0: None
-    "sideslip_k",
+    "sideslip_k", "vector_shaping", "gD", "sD", "Dmax",
 )  # fmt: skip
 (
     P_M,
@@ -183,6 +183,10 @@ P_NAMES = (
     P_WEIGHTING,
     P_RATE_FRACTION,
     P_SIDESLIP_K,
+    P_VECTOR_SHAPING,
+    P_GD,
+    P_SD,
+    P_DMAX,
 ) = range(len(P_NAMES))
 NM_AERO, NM_NONE, NM_CANCEL_TRIM = 0, 1, 2
 W_NONE, W_EQUALISE, W_SCHEDULED = 0, 1, 2
@@ -194,13 +198,14 @@ TEL_KEYS = (
     + tuple(f"{f}_{a}" for a in AXES for f in ("net", "net_rate", "e", "xi", "eta", "mu"))
     + tuple(f"{f}_{a}" for a in RATES for f in ("xi_w", "eta_w", "mu_w", "xi_wc", "xi_wd", "e_w", "zeta_w"))
     + tuple(f"{f}_{c}" for c in SURF for f in ("delta0", "delta_f", "delta_ff"))
-    + ("Phi_w", "beta_w", "lambda_i", "T_max_v", "T_max_w", "T_max_v_error", "T_max_w_error")
+    + ("Phi_w", "beta_w", "D_hat_p", "D_hat_q", "D_hat_r")
+    + ("lambda_i", "T_max_v", "T_max_w", "T_max_v_error", "T_max_w_error")
 )
 T_SPEED = 0
 T_ATT = 9  # 6 per axis
 T_RATE = 27  # 7 per axis
 T_SURF = 48  # 3 per surface
-T_TAIL = 57  # Phi_w, beta_w, then constants (lambda_i, T_max_*) the caller fills once
+T_TAIL = 57  # Phi_w, beta_w, D_hat[3], then constants (lambda_i, T_max_*) the caller fills once
 N_TEL = len(TEL_KEYS)
 
 ERR_NAMES = ("", "V - V_r", "e_phi", "e_theta", "e_psi", "p", "q", "r")
@@ -252,6 +257,22 @@ def _powvec(v, n, expo, out):
 def _matvec(M, v, out):
     for i in range(3):
         out[i] = M[i, 0] * v[0] + M[i, 1] * v[1] + M[i, 2] * v[2]
+
+
+@jit
+def _inv3(M, out):
+    """controllers._scaling.inv3 of the 3x3 array M into out; False if M is singular."""
+    a, b, c = M[0, 0], M[0, 1], M[0, 2]
+    d, e, f = M[1, 0], M[1, 1], M[1, 2]
+    g, h, i = M[2, 0], M[2, 1], M[2, 2]
+    A, B_, C = e * i - f * h, -(d * i - f * g), d * h - e * g
+    det = a * A + b * B_ + c * C
+    if det == 0.0:
+        return False
+    out[0, 0], out[0, 1], out[0, 2] = A / det, -(b * i - c * h) / det, (b * f - c * e) / det
+    out[1, 0], out[1, 1], out[1, 2] = B_ / det, (a * i - c * g) / det, -(a * f - c * d) / det
+    out[2, 0], out[2, 1], out[2, 2] = C / det, -(a * h - b * g) / det, (a * e - b * d) / det
+    return True
 
 
 @jit
@@ -434,12 +455,24 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
     _matvec(R2, inner, R2i)
     frac = P_[P_RATE_FRACTION]
     xi_wc = np.empty(3)
-    for k in range(3):
-        w_c = -R2i[k] / lam  # the body rate (54) asks for, K1 xi_wc
-        if frac > 0.0:
-            lim = frac * IN[IN_B + 5 + k]
-            w_c = lim * math.tanh(w_c / lim)
-        xi_wc[k] = w_c / K1[k]
+    if frac > 0.0 and P_[P_VECTOR_SHAPING] > 0.0:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
+        wv = np.empty(3)
+        n = 0.0
+        for k in range(3):
+            wv[k] = -R2i[k] / lam
+            x = abs(wv[k]) / (frac * IN[IN_B + 5 + k])
+            if k == 0 or x > n:
+                n = x
+        f = math.tanh(n) / n if n > 0.0 else 1.0
+        for k in range(3):
+            xi_wc[k] = wv[k] * f / K1[k]
+    else:
+        for k in range(3):
+            w_c = -R2i[k] / lam  # the body rate (54) asks for, K1 xi_wc
+            if frac > 0.0:
+                lim = frac * IN[IN_B + 5 + k]
+                w_c = lim * math.tanh(w_c / lim)
+            xi_wc[k] = w_c / K1[k]
     # terms of zeta_w (34) that do not depend on the filter state
     tmp = np.empty(3)
     for k in range(3):
@@ -472,17 +505,9 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
             forces_moments_k(AF, u, v, w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho, fb)
             for k in range(3):
                 fm[3 + k] = fm[3 + k] + kb * (fb[3 + k] - fm[3 + k])
-        a, b, c = C0[0, 0], C0[0, 1], C0[0, 2]  # inv3
-        d, e, f = C0[1, 0], C0[1, 1], C0[1, 2]
-        g, h, i = C0[2, 0], C0[2, 1], C0[2, 2]
-        A, B_, C = e * i - f * h, -(d * i - f * g), d * h - e * g
-        det = a * A + b * B_ + c * C
-        if det == 0.0:
-            return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
         Ci = np.empty((3, 3))
-        Ci[0, 0], Ci[0, 1], Ci[0, 2] = A / det, -(b * i - c * h) / det, (b * f - c * e) / det
-        Ci[1, 0], Ci[1, 1], Ci[1, 2] = B_ / det, (a * i - c * g) / det, -(a * f - c * d) / det
-        Ci[2, 0], Ci[2, 1], Ci[2, 2] = C / det, -(a * h - b * g) / det, (a * e - b * d) / det
+        if not _inv3(C0, Ci):
+            return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
         _matvec(Ci, fm[3:], tmp)
         for k in range(3):
             d_ff[k] = -tmp[k]
@@ -503,6 +528,15 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
             for l in range(3):
                 acc += abs(Bm[l, k]) ** two
             X[X_W + k] = 1.0 / acc
+    gD = P_[P_GD]
+    if gD > 0.0:  # cancel the estimated moment: B d_D = -D^
+        Bi = np.empty((3, 3))
+        if not _inv3(Bm, Bi):
+            return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
+        dD = np.empty(3)
+        _matvec(Bi, X[X_D : X_D + 3], dD)
+        for k in range(3):
+            d_ff[k] = d_ff[k] + -dD[k]
     r1, r2, kappa = P_[P_R1], P_[P_R2], P_[P_KAPPA]
     Phi_w, beta_w = X[X_PHI_W], X[X_BETA_W]
     bw2 = beta_w * beta_w
@@ -562,7 +596,19 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
         o = T_SURF + 3 * k
         OUT[o], OUT[o + 1], OUT[o + 2] = delta0[k], X[X_DELTA_F + k], d_ff[k]
     OUT[T_TAIL], OUT[T_TAIL + 1] = Phi_w, beta_w
+    OUT[T_TAIL + 2], OUT[T_TAIL + 3], OUT[T_TAIL + 4] = X[X_D], X[X_D + 1], X[X_D + 2]
     # integrate the filters and estimates to t + dt
+    if gD > 0.0:  # the moment estimate, projected onto |D^_k| <= D_max (min(max(.)) as Python does it)
+        Dm, sD = P_[P_DMAX], P_[P_SD]
+        for k in range(3):
+            Dk = X[X_D + k]
+            rate = gD * (om[k] - K1[k] * X[X_XI_WD + k]) - gD * sD * Dk
+            x = Dk + dt * rate
+            if -Dm > x:
+                x = -Dm
+            if Dm < x:
+                x = Dm
+            X[X_D + k] = x
     _filter_step(y, kappa, r1, r2, dt, P_[P_SUBSTEPS], tmp)
     for k in range(3):
         X[X_XI_WD + k] = xi_wc[k] + tmp[k]

@@ -145,6 +145,18 @@ class FixedTimeGains(Gains):
     # w_c = K1 xi_wc, is passed through s F tanh(w_c / (s F)) with F the rate bound, so the virtual
     # control never asks for a rate outside the constraint. None is the printed (54).
     rate_command_fraction: float | None = Field(None, gt=0, le=1)
+    # How the shaping caps the command: "axis" shapes each axis on its own (the saturation turns
+    # the command: a large heading demand leaks -sin(theta) psi_c' into p); "vector" scales the
+    # whole w_c by tanh(n)/n, n = max_k |w_c,k| / (s F_k), which keeps its direction (docs/controller.md).
+    rate_command_shaping: Literal["axis", "vector"] = "axis"
+    # Adaptive estimate of a constant share of the moment uncertainty Delta_w (an extension,
+    # docs/controller.md): per axis D^ (rad/s^2), D^' = gamma_D (w - K1 xi_wd) - gamma_D sigma_D D^,
+    # with projection onto |D^_k| <= D_max; cancelled by the deflection -(J0^-1 C0)^-1 D^ added to
+    # delta_0 of (34). 0 (the default) is the printed law.
+    moment_estimate_gain: float = Field(0.0, ge=0)
+
+    moment_estimate_leakage: float = Field(0.0, ge=0)
+    moment_estimate_max_radps2: float = Field(10.0, gt=0)
     # Initial filter state of (55): "filter_at_virtual_control" (y = 0) or "trim" (bumpless: (34)
     # starts at the trim deflections of the UAV's initial condition; see _initial_filter_state).
     start: Literal["filter_at_virtual_control", "trim"] = "filter_at_virtual_control"
@@ -247,8 +259,8 @@ def settling_bound(gains: FixedTimeGains) -> dict[str, float]:
 
 # -- the persistent state: one float64 array X, shared with the compiled kernel ------------------
 # layout (controllers/_ftc_kernel.py repeats it): Phi_v, g_v, beta_v, Phi_w, beta_w, xi_wd[3],
-# delta_f[3], last_delta[3], W[3]
-_X_SIZE = 17
+# delta_f[3], last_delta[3], W[3], D^[3]
+_X_SIZE = 20
 
 
 class _Scalar:
@@ -308,7 +320,7 @@ class FixedTimeFTC(Controller):
 
     Phi_v, g_v, beta_v, Phi_w, beta_w = (_Scalar(i) for i in range(5))
     xi_wd = _FilterState(5)
-    delta_f, last_delta, W = _Vec3(8), _Vec3(11), _Vec3(14)
+    delta_f, last_delta, W, D_hat = _Vec3(8), _Vec3(11), _Vec3(14), _Vec3(17)
 
     def __init__(self, ctx: ControllerContext, gains: FixedTimeGains) -> None:
         super().__init__(ctx, gains)
@@ -346,6 +358,7 @@ class FixedTimeFTC(Controller):
         self.xi_wd: list[float] | None = None
         self.delta_f = [0.0, self.ctx.trim.elevator, 0.0]
         self.last_delta = [0.0, self.ctx.trim.elevator, 0.0]
+        self.D_hat = [0.0, 0.0, 0.0]
 
     def reset(self, state: State, reference: Reference) -> None:
         self.reset_estimates()
@@ -394,7 +407,9 @@ class FixedTimeFTC(Controller):
             "weighting": {"none": K.W_NONE, "equalise": K.W_EQUALISE, "equalise_scheduled": K.W_SCHEDULED}[
                 g.input_weighting],
             "rate_fraction": -1.0 if g.rate_command_fraction is None else g.rate_command_fraction,
-            "sideslip_k": g.sideslip_cancel_fraction,
+            "sideslip_k": g.sideslip_cancel_fraction, "vector_shaping": float(g.rate_command_shaping == "vector"),
+            "gD": g.moment_estimate_gain,
+            "sD": g.moment_estimate_leakage, "Dmax": g.moment_estimate_max_radps2,
         }  # fmt: skip
         self._P = np.array([consts[k] for k in K.P_NAMES], dtype=np.float64)
         self._AF = K.pack_airframe(self.af)
@@ -414,8 +429,8 @@ class FixedTimeFTC(Controller):
         if not self._scheduled:
             self._IN[K.IN_K : K.IN_K + 12] = self._gains_values(0.0)
         self._OUT = np.zeros(K.N_TEL)
-        tail = [self.lam, *(self.tmax[k] for k in K.TEL_KEYS[K.T_TAIL + 3 :])]
-        self._OUT[K.T_TAIL + 2 :] = tail
+        tail = [self.lam, *(self.tmax[k] for k in K.TEL_KEYS[K.T_TAIL + 6 :])]
+        self._OUT[K.T_TAIL + 5 :] = tail
         self._INFO = np.zeros(3)
         self._tel_keys = K.TEL_KEYS
 
@@ -548,7 +563,12 @@ class FixedTimeFTC(Controller):
         R2, R2inv = euler_matrices(s.phi, s.theta)
         R2i = matvec(R2, inner)
         w_c = [-R2i[k] / lam for k in range(3)]  # the body rate (54) asks for, K1 xi_wc
-        w_c = shape_rate_command(w_c, w_max, g.rate_command_fraction)
+        if g.rate_command_shaping == "vector" and g.rate_command_fraction is not None:
+            n = max(abs(w_c[k]) / (g.rate_command_fraction * w_max[k]) for k in range(3))
+            f = math.tanh(n) / n if n > 0.0 else 1.0
+            w_c = [x * f for x in w_c]
+        else:
+            w_c = shape_rate_command(w_c, w_max, g.rate_command_fraction)
         xi_wc = [w_c[k] / K1[k] for k in range(3)]
         # terms of zeta_w (34) that do not depend on the filter state
         K4, K5 = self._gain("K4", t), self._gain("K5", t)
@@ -579,6 +599,10 @@ class FixedTimeFTC(Controller):
         if g.input_weighting == "equalise_scheduled":
             W = [1.0 / sum(B[l][k] ** 2 for l in range(3)) for k in range(3)]
             X[14:17] = W
+        D_hat = X[17:20].tolist()
+        if g.moment_estimate_gain > 0.0:  # cancel the estimated moment: B d_D = -D^
+            d_D = [-x for x in matvec(inv3(B), D_hat)]
+            d_ff = [d_ff[k] + d_D[k] for k in range(3)]
         r1, r2 = 2 * g.q_phi - 1, 2 * g.p_phi - 1
         bw2 = beta_w * beta_w
 
@@ -636,10 +660,17 @@ class FixedTimeFTC(Controller):
             tel[f"delta0_{nm}"] = delta0[k]
             tel[f"delta_f_{nm}"] = delta_f[k]
             tel[f"delta_ff_{nm}"] = d_ff[k]
-        tel.update(Phi_w=Phi_w, beta_w=beta_w, lambda_i=lam, **self.tmax)
+        tel.update(Phi_w=Phi_w, beta_w=beta_w, D_hat_p=D_hat[0], D_hat_q=D_hat[1], D_hat_r=D_hat[2], lambda_i=lam,
+                   **self.tmax)  # fmt: skip
         # integrate the filters and estimates to t + dt
         X[5:8] = [xi_wc[k] + yk for k, yk in enumerate(filter_step(y, g.kappa_filter, r1, r2, dt))]
         X[3:5] = (Phi_w + dt * dPhi_w, beta_w + dt * dbeta_w)
+        gD = g.moment_estimate_gain
+        if gD > 0.0:
+            Dm = g.moment_estimate_max_radps2
+            for k in range(3):
+                dD = gD * (om[k] - K1[k] * xi_wd[k]) - gD * g.moment_estimate_leakage * D_hat[k]
+                X[17 + k] = min(max(D_hat[k] + dt * dD, -Dm), Dm)
         a = dt / (g.delta_filter_tau_s + dt)  # Remark 2: low-pass on delta_0 for the RBF input
         X[8:11] = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]
         X[11:14] = delta0

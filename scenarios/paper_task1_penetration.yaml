@@ -77,7 +77,10 @@ controller:
       input_weighting: equalise_scheduled
       nominal_moment: cancel_trim
       sideslip_cancel_fraction: 0.5
-      rate_command_fraction: 0.8
+      rate_command_fraction: 0.7
+      rate_command_shaping: vector
+      moment_estimate_gain: 150
+      moment_estimate_max_radps2: 100
       start: trim
 
 disturbances:

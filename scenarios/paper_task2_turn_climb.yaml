@@ -33,16 +33,16 @@ graph:
   leader: [1, 0, 0]
 
 reference:
-  # Steps are ramped (3 m/s^2, 4 deg/s) then smoothed by a critically damped 2nd-order filter
-  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s. 4 deg/s is
-  # the yaw rate fixed-time-ftc commands at most (rate_command_fraction 0.8 x 5 deg/s), so the
+  # Steps are ramped (3 m/s^2, 3.5 deg/s) then smoothed by a critically damped 2nd-order filter
+  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s. 3.5 deg/s is
+  # the yaw rate fixed-time-ftc commands at most (rate_command_fraction 0.7 x 5 deg/s), so the
   # reference never asks for a heading rate the controller will not command; wn = 10 rad/s keeps
   # the smoothing of the ramp's corners short (docs/controller.md).
   prefilter:
     speed_natural_frequency_radps: 2.0
     speed_max_rate_mps2: 3.0
     attitude_natural_frequency_radps: 10.0
-    attitude_max_rate_degps: 4.0
+    attitude_max_rate_degps: 3.5
   segments:
     - {start_s: 0.0, speed_mps: 40.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
     - {start_s: 5.0, speed_mps: 40.0, attitude_deg: {phi: 10, theta: 10, psi: 10}}
@@ -79,7 +79,10 @@ controller:
       input_weighting: equalise_scheduled
       nominal_moment: cancel_trim
       sideslip_cancel_fraction: 0.5
-      rate_command_fraction: 0.8
+      rate_command_fraction: 0.7
+      rate_command_shaping: vector
+      moment_estimate_gain: 150
+      moment_estimate_max_radps2: 100
       start: trim
 
 faults:

@@ -141,3 +141,13 @@ def test_committed_bands_have_a_reason_and_a_cross_check_each():
         for key, b in bands["tasks"][task]["metrics"].items():
             assert b["why"].strip() and "\n" not in b["why"], key
             assert "diff" in b or "diff_rel" in b, key  # the JSBSim-vs-analytic band
+
+
+@pytest.mark.parametrize("x", [2e-05, 1.9e-05, 7.9e-05, 0.5, 0.051, 3.0, 123.0, 6.8e4, 1.2e-12])
+def test_proposed_numbers_read_back_as_floats(x):
+    """PyYAML (YAML 1.1) reads "2e-05" as a string; the generator must spell every number as a number."""
+    import yaml
+
+    s = B._yaml_num(x)
+    v = yaml.safe_load(f"v: {s}")["v"]
+    assert isinstance(v, (int, float)) and not isinstance(v, bool) and v == pytest.approx(x, rel=5e-3)

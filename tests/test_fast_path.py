@@ -129,7 +129,7 @@ def _fly_pair(gains: dict, ctx: ControllerContext, ticks: int = 60) -> None:
         bad = {key: (ta[key], tb[key]) for key in ta if not _same(ta[key], tb[key])}
         assert not bad, (k, bad)
         assert py.X.tolist() == nb.X.tolist(), k
-    for name in ("Phi_v", "g_v", "beta_v", "Phi_w", "beta_w", "xi_wd", "delta_f", "last_delta", "W"):
+    for name in ("Phi_v", "g_v", "beta_v", "Phi_w", "beta_w", "xi_wd", "delta_f", "last_delta", "W", "D_hat"):
         assert getattr(py, name) == getattr(nb, name)
 
 
@@ -139,6 +139,9 @@ OPTIONS = [
     dict(SHIPPED),
     {**SHIPPED, "sideslip_cancel_fraction": 0.0},
     {**SHIPPED, "sideslip_cancel_fraction": 1.0},
+    {**SHIPPED, "moment_estimate_gain": 0.0, "rate_command_shaping": "axis"},
+    {**SHIPPED, "rate_command_shaping": "vector", "rate_command_fraction": 0.3},
+    {**SHIPPED, "moment_estimate_gain": 400.0, "moment_estimate_leakage": 0.5, "moment_estimate_max_radps2": 0.05},
     {**SHIPPED, "nominal_moment": "none", "input_weighting": "equalise"},
     {**SHIPPED, "nominal_moment": "aero", "input_weighting": "none", "rate_command_fraction": None},
     {**SHIPPED, "start": "filter_at_virtual_control", "rate_command_fraction": 0.5},

@@ -248,3 +248,88 @@ def test_sideslip_cancel_fraction_blends_the_sideslip_moment_linearly():
     assert abs(ff[1.0][0]) > 1e-4 and abs(ff[1.0][2]) > 1e-4
     for j in range(3):
         assert ff[0.5][j] == pytest.approx(0.5 * (ff[0.0][j] + ff[1.0][j]), rel=1e-9, abs=1e-15)
+
+
+# --- extensions: the moment estimate and the direction-keeping rate shaping ----------------------
+
+
+def test_moment_estimate_integrates_the_rate_error_with_leakage_and_projection():
+    """D^' = gamma_D (w - K1 xi_wd) - gamma_D sigma_D D^ (explicit Euler at dt), projected onto
+    |D^_k| <= D_max: it grows towards a rate above the filtered command and stops at the bound."""
+    c = ctx()
+    g = FixedTimeGains(moment_estimate_gain=10.0, moment_estimate_leakage=0.5, moment_estimate_max_radps2=0.3)
+    f = FixedTimeFTC(c, g)
+    s = state(c.trim, p=0.05, q=-0.02, r=0.01)
+    f.update(0.0, s, REF(0.0), {})  # sets the filter state
+    D_prev = [0.2, -0.1, 0.0]
+    f.D_hat = D_prev
+    xi_wd = f.xi_wd
+    f.update(0.002, s, REF(0.002), {})
+    tel = f.telemetry()
+    assert [tel["D_hat_p"], tel["D_hat_q"], tel["D_hat_r"]] == D_prev  # logged: the estimate in use
+    F = (c.bounds.p_max, c.bounds.q_max, c.bounds.r_max)
+    for k, w in enumerate((s.p, s.q, s.r)):
+        rate = 10.0 * (w - (F[k] + w) * (F[k] - w) * xi_wd[k]) - 10.0 * 0.5 * D_prev[k]
+        want = min(max(D_prev[k] + 0.002 * rate, -0.3), 0.3)
+        assert f.D_hat[k] == pytest.approx(want, rel=1e-12, abs=1e-15)
+    # without leakage, a roll rate held above its command: the estimate of an unmodelled roll
+    # acceleration grows monotonically, up to D_max exactly
+    f = FixedTimeFTC(c, g.model_copy(update={"moment_estimate_leakage": 0.0}))
+    s = state(c.trim, p=0.15)
+    seen = [0.0]
+    for k in range(3000):
+        f.update(0.002 * k, s, REF(0.002 * k), {})
+        assert f.D_hat[0] >= seen[-1]
+        seen.append(f.D_hat[0])
+    assert seen[1] > 0.0 and f.D_hat[0] == 0.3
+
+
+def test_moment_estimate_is_cancelled_through_the_control_effectiveness():
+    """The estimate adds the deflection d_D with (J0^-1 C0) d_D = -D^ to delta_0 (checked with numpy
+    against flightsim.aero's C0, independent of the controller's 3x3 helpers)."""
+    import numpy as np
+
+    from flightsim.aero import control_effectiveness
+
+    c = ctx()
+    s = state(c.trim, p=0.01)
+    ff = {}
+    for D in ([0.0, 0.0, 0.0], [0.4, -0.3, 0.2]):
+        f = FixedTimeFTC(c, FixedTimeGains(nominal_moment="cancel_trim", moment_estimate_gain=1.0))
+        f.update(0.0, s, REF(0.0), {})
+        f.D_hat = D
+        f.update(0.002, s, REF(0.002), {})
+        tel = f.telemetry()
+        ff[tuple(D)] = np.array([tel[f"delta_ff_{n}"] for n in ("aileron", "elevator", "rudder")])
+    d_D = ff[(0.4, -0.3, 0.2)] - ff[(0.0, 0.0, 0.0)]
+    C0 = np.array(control_effectiveness(c.airframe, 0.5 * c.rho_nominal * s.V**2))
+    B = np.linalg.inv(np.array(c.airframe.inertia)) @ C0
+    assert B @ d_D == pytest.approx([-0.4, 0.3, -0.2], rel=1e-9)
+
+
+def test_vector_rate_shaping_keeps_the_direction_of_the_virtual_control():
+    """rate_command_shaping vector scales the whole body-rate command of (54) by tanh(n)/n, so a
+    large heading demand at a pitch angle does not leak into a roll command (axis shaping turns it)."""
+    c = ctx()
+    s = state(c.trim, theta=math.radians(8.0), phi=math.radians(3.0))
+    ref = PiecewiseReference([0.0], [(40.0, 0.0, math.radians(8.0), 2.5)], (40.0, 0.0, math.radians(8.0), 2.5),
+                             (1.0, 1.3, 1.3, 1.3))(0.0)  # fmt: skip
+    F = (c.bounds.p_max, c.bounds.q_max, c.bounds.r_max)
+    wc = {}
+    for name, extra in (("none", {"rate_command_fraction": None}),
+                        ("vector", {"rate_command_fraction": 0.7, "rate_command_shaping": "vector"}),
+                        ("axis", {"rate_command_fraction": 0.7, "rate_command_shaping": "axis"})):  # fmt: skip
+        f = FixedTimeFTC(c, FixedTimeGains(**extra))
+        f.update(0.0, s, ref, {})
+        tel = f.telemetry()
+        wc[name] = [tel[f"xi_wc_{a}"] * F[k] * F[k] for k, a in enumerate("pqr")]  # K1 = F^2 at w = 0
+    n = max(abs(wc["none"][k]) / (0.7 * F[k]) for k in range(3))
+    assert n > 3  # a large demand: the shaping is active
+    for k in range(3):
+        assert wc["vector"][k] == pytest.approx(wc["none"][k] * math.tanh(n) / n, rel=1e-9)
+        assert abs(wc["vector"][k]) <= 0.7 * F[k]
+    # axis shaping caps each axis alone: the roll share of the command is much larger than the
+    # unshaped direction has it
+    ratio = lambda w: abs(w[0]) / abs(w[2])  # noqa: E731
+    assert ratio(wc["axis"]) > 2 * ratio(wc["none"])
+    assert ratio(wc["vector"]) == pytest.approx(ratio(wc["none"]), rel=1e-9)

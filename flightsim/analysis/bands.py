@@ -272,4 +272,10 @@ def _round_down(x: float) -> float:
 
 
 def _yaml_num(x: float) -> str:
-    return f"{x:.3g}" if abs(x) < 1e4 else f"{x:.3e}"
+    """x with 3 significant digits, spelled so that YAML 1.1 (PyYAML) reads a float: its float
+    pattern needs a point in the mantissa ("2e-05" would be read as a string; "2.0e-05" is a float)."""
+    s = f"{x:.3g}" if abs(x) < 1e4 else f"{x:.3e}"
+    mant, e, exp = s.partition("e")
+    if e and "." not in mant:
+        s = f"{mant}.0e{exp}"
+    return s

@@ -6,6 +6,13 @@ the constraint bounds. Measured: the time after which the error stays inside a b
 0.5 deg), the minimum normalised constraint margin, and the bounds T_max of Lemma 1 computed from
 the gains (`controllers.fixed_time_ftc.settling_bound`).
 
+For an attitude error E the rate constraint alone sets a floor that no controller can beat: wings
+level (every case here) phi' = p, theta' = q and psi' = r, so E needs at least E / F_rate with
+F_rate the bound on p, q or r (10, 10, 5 deg/s by default). Where that floor is above T_max the
+bound is out of reach by the constraints themselves; those cases are flown long enough to settle
+(2 E / F_rate + 10 s) so their settling time is still measured. The controller commands at most
+s F_rate (``rate_command_fraction`` s), which raises the floor to E / (s F_rate): the "cap floor".
+
     python -m flightsim.studies.fixed_time [--plant analytic|jsbsim] [--json] [--gains JSON]
 """
 
@@ -45,13 +52,29 @@ def case(kind: str, size: float, gains: dict, duration: float = 20.0) -> dict:
     return data
 
 
+#: the default rate bounds (deg/s) that limit each Euler angle in wings-level flight
+RATE_BOUND_DEGPS = {"phi": 10.0, "theta": 10.0, "psi": 5.0}
+DURATION_S = 20.0
+
+
+def rate_floor_s(kind: str, size: float) -> float | None:
+    """The least time (s) the rate constraint allows for an attitude error of ``size`` deg."""
+    return abs(size) / RATE_BOUND_DEGPS[kind] if kind in RATE_BOUND_DEGPS else None
+
+
 def run(plant: str, gains: dict) -> list[dict]:
     rows = []
     sizes = {"V": [-20.0, -10.0, -5.0, -1.0, 1.0, 5.0, 10.0, 20.0, 30.0], "phi": [1.0, 5.0, 10.0, 20.0, 40.0, 55.0],
-             "theta": [1.0, 5.0, 10.0, 20.0, 30.0], "psi": [1.0, 5.0, 10.0, 30.0, 90.0, 170.0]}  # fmt: skip
+             "theta": [1.0, 5.0, 10.0, 20.0, 30.0], "psi": [1.0, 5.0, 10.0, 30.0, 45.0, 90.0, 170.0]}  # fmt: skip
+    T_max = settling_bound(FixedTimeGains.model_validate(gains))["T_max_w_error"]
     for kind, vals in sizes.items():
         for size in vals:
-            res, sink = fly(case(kind, size, gains), plant)
+            floor = rate_floor_s(kind, size)
+            frac = gains.get("rate_command_fraction")
+            cap_floor = None if floor is None or frac is None else floor / frac
+            long = floor is not None and max(floor, cap_floor or 0.0) > T_max
+            duration = max(DURATION_S, 2.0 * floor + 10.0) if long else DURATION_S
+            res, sink = fly(case(kind, size, gains, duration), plant)
             t = series(sink, "/uav1/state", "t")
             x = series(sink, "/uav1/state", kind)
             ref = series(sink, "/uav1/reference", kind + "_step")
@@ -61,7 +84,9 @@ def run(plant: str, gains: dict) -> list[dict]:
                 err = [math.degrees((e + math.pi) % (2 * math.pi) - math.pi) for e in err]
             ts = settling_time(t[:n], err, 0.5)
             rows.append({"channel": kind, "initial_error": size, "unit": "m/s" if kind == "V" else "deg",
-                         "settling_s": ts, "end": res.reason.value, "min_margin": res.min_margin[1]})  # fmt: skip
+                         "settling_s": ts, "rate_floor_s": floor, "cap_floor_s": cap_floor,
+                         "floor_above_T_max": long, "duration_s": duration,
+                         "end": res.reason.value, "min_margin": res.min_margin[1]})  # fmt: skip
     return rows
 
 
@@ -78,11 +103,25 @@ def main() -> None:
         print(json.dumps({"plant": a.plant, "T_max": bound, "rows": rows}, indent=1))
         return
     print(f"plant {a.plant}; T_max (s): " + ", ".join(f"{k} {v:.3g}" for k, v in bound.items()))
-    print("| channel | initial error | settling time to 0.5 (s) | end | min normalised margin |")
-    print("|---|---|---|---|---|")
+    T = bound["T_max_v_error"], bound["T_max_w_error"]
+    print("| channel | initial error | settling to 0.5 (s) | T_max (s) | rate floor (s) | cap floor (s) | verdict "
+          "| end | min margin |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['channel']} | {r['initial_error']:g} {r['unit']} | {r['settling_s']:.2f} | {r['end']} | "
-              f"{r['min_margin']:.3f} |")  # fmt: skip
+        Tm = T[0] if r["channel"] == "V" else T[1]
+        floor = "" if r["rate_floor_s"] is None else f"{r['rate_floor_s']:.1f}"
+        cap = "" if r["cap_floor_s"] is None else f"{r['cap_floor_s']:.1f}"
+        ts = r["settling_s"]
+        if ts <= Tm:
+            verdict = "under T_max"
+        elif r["rate_floor_s"] is not None and r["rate_floor_s"] > Tm:
+            verdict = "out of reach: rate floor > T_max"
+        elif r["cap_floor_s"] is not None and r["cap_floor_s"] > Tm:
+            verdict = "over: cap floor > T_max"
+        else:
+            verdict = "OVER T_max"
+        print(f"| {r['channel']} | {r['initial_error']:g} {r['unit']} | {ts:.2f} | {Tm:.3g} | {floor} | {cap} "
+              f"| {verdict} | {r['end']} | {r['min_margin']:.3f} |")  # fmt: skip
 
 
 if __name__ == "__main__":
