@@ -13,7 +13,7 @@ bound is out of reach by the constraints themselves; those cases are flown long 
 (2 E / F_rate + 10 s) so their settling time is still measured. The controller commands at most
 s F_rate (``rate_command_fraction`` s), which raises the floor to E / (s F_rate): the "cap floor".
 
-    python -m flightsim.studies.fixed_time [--plant analytic|jsbsim] [--json] [--gains JSON]
+    python -m flightsim.studies.fixed_time [--plant analytic|jsbsim] [--json] [--gains JSON] [--figure PNG]
 """
 
 from __future__ import annotations
@@ -90,15 +90,59 @@ def run(plant: str, gains: dict) -> list[dict]:
     return rows
 
 
+def figure(rows: list[dict], bound: dict[str, float], plant: str, path: str) -> None:
+    """Settling time against the initial error, one panel per channel, with T_max of Lemma 1 and,
+    for the attitude, the floors the rate constraint (E / F_rate) and the command cap set."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, axes = plt.subplots(1, 4, figsize=(14, 3.6), constrained_layout=True)
+    for ax, kind in zip(axes, ("V", "phi", "theta", "psi")):
+        rs = [r for r in rows if r["channel"] == kind]
+        x = np.array([abs(r["initial_error"]) for r in rs])
+        y = np.array([r["settling_s"] for r in rs])
+        Tm = bound["T_max_v_error"] if kind == "V" else bound["T_max_w_error"]
+        unit = "m/s" if kind == "V" else "deg"
+        if kind == "V":
+            neg = np.array([r["initial_error"] < 0 for r in rs])
+            ax.plot(x[~neg], y[~neg], "o-", label="settling, V0 above")
+            ax.plot(x[neg], y[neg], "s-", label="settling, V0 below")
+            ax.set_ylim(0, max(10.0, float(np.nanmax(y)) * 1.2))
+            ax.set_title(f"V (T_max,v = {Tm:.3g} s, off the plot)")
+        else:
+            ax.plot(x, y, "o-", label="settling to 0.5 deg")
+            ax.axhline(Tm, color="k", ls="--", lw=1, label=f"T_max,w = {Tm:.3g} s")
+            xs = np.linspace(0.0, float(x.max()), 100)
+            F = RATE_BOUND_DEGPS[kind]
+            ax.plot(xs, xs / F, color="r", lw=1, label=f"rate floor E / {F:g} deg/s")
+            cap = rs[0]["cap_floor_s"] / rs[0]["rate_floor_s"] if rs[0]["cap_floor_s"] else None
+            if cap:
+                ax.plot(xs, xs / F * cap, color="r", ls=":", lw=1, label=f"cap floor E / {F / cap:.3g} deg/s")
+            ax.set_title(kind)
+        ax.set_xlabel(f"initial error ({unit})")
+        ax.set_ylabel("s")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"fixed-time-ftc, one UAV, {plant} plant: settling time against the initial error")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--plant", default="analytic", choices=("analytic", "jsbsim"))
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--gains", default="{}", help="JSON object overriding the committed fixed-time-ftc gains")
+    ap.add_argument("--figure", help="also write the settling times against T_max and the rate floors (PNG)")
     a = ap.parse_args()
     gains = {**paper_gains(), **json.loads(a.gains)}
     rows = run(a.plant, gains)
     bound = settling_bound(FixedTimeGains.model_validate(gains))
+    if a.figure:
+        figure(rows, bound, a.plant, a.figure)
     if a.json:
         print(json.dumps({"plant": a.plant, "T_max": bound, "rows": rows}, indent=1))
         return
