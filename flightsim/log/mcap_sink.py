@@ -3,18 +3,51 @@ channel. log_time = publish_time = epoch + sim time (ns), written in non-decreas
 
 Payloads are encoded with orjson (compact JSON, NaN and infinities written as null, floats in their
 shortest round-trip form): about ten times faster than the standard library's encoder, which was the
-largest single cost of a run (docs/performance.md)."""
+largest single cost of a run (docs/performance.md).
+
+Two halves, so that a run can use the machine's second core for its log. On the loop's thread,
+:meth:`McapSink.write` does only the per-message part: the channel, its sequence number, the log time,
+``orjson.dumps`` and the MESSAGE record's bytes, appended to a batch. Every :data:`BATCH_MESSAGES`
+messages (and before any schema, channel, metadata or attachment, which keeps the order of the calls)
+the joined batch goes to the writer, :class:`flightsim.log.mcap_writer.McapWriter`, which does the
+rest: chunks, message indexes, zstd, CRCs, statistics, the summary and the file I/O.
+
+``writer="process"`` (the default) runs the writer in a child process (``python -c``, its own
+session so that a Ctrl-C meant for the run does not stop it) and sends it the batches as raw bytes
+through a pipe: no pickling per message. ``writer="inline"`` runs the same writer on the loop's
+thread. Both give the same file, byte for byte (tests/test_mcap_sink.py). :meth:`McapSink.close`
+sends what is pending, waits for the writer to finish the file and raises if the writer failed; if
+the writer process dies, the next batch or ``close`` raises with its error. If the run's own process
+dies without closing the sink, the writer process sees the pipe close, finishes the file with what it
+received and exits, so the log still opens.
+"""
 
 from __future__ import annotations
 
 import json
+import os
+import pickle
+import struct
+import subprocess
+import sys
 from datetime import datetime
 from pathlib import Path
+from typing import BinaryIO
 
 import orjson
 
 from flightsim.log.contract import schema_for
-from flightsim.log.mcap_writer import McapWriter
+from flightsim.log.mcap_writer import _MSG, _MSG_FIXED, MESSAGE, McapWriter
+
+#: Messages per batch handed to the writer (about 100-400 kB of records on the shipped topics).
+BATCH_MESSAGES = 1024
+#: Writer choices of :class:`McapSink`.
+WRITERS = ("process", "inline")
+
+# frames on the pipe to the writer process: tag (1 byte), payload length (8 bytes), payload
+_FRAME = struct.Struct("<BQ")
+_F_MESSAGES, _F_CALL, _F_FINISH = 1, 2, 3
+_PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
 
 
 def epoch_ns(start_time_utc: str) -> int:
@@ -30,53 +63,230 @@ def log_time_ns(t0_ns: int, t: float) -> int:
     return t0_ns + int(round(t * 1e9))
 
 
-class McapSink:
-    """Writes an MCAP file at ``path`` (parent folders created). ``t0_ns`` maps sim time 0."""
+class WriterError(RuntimeError):
+    """The MCAP writer (process) failed; the message carries its error."""
 
-    def __init__(self, path: str | Path, t0_ns: int, chunk_size: int = 1 << 20) -> None:
-        self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.t0_ns = t0_ns
-        self._f = self.path.open("wb")
-        self._w = McapWriter(self._f, chunk_size=chunk_size, profile="", library="flightsim")
-        self._add = self._w.add_message
-        self._channels: dict[str, int] = {}
-        self._seq: dict[str, int] = {}
-        self._schemas: dict[tuple[str, bytes], int] = {}  # one schema record per (name, content)
-        self._closed = False
 
-    def _channel(self, topic: str, record: dict) -> int:
-        name, schema = schema_for(topic, record)
-        data = json.dumps(schema).encode()
-        sid = self._schemas.get((name, data))
-        if sid is None:
-            sid = self._w.register_schema(name=name, encoding="jsonschema", data=data)
-            self._schemas[(name, data)] = sid
-        cid = self._w.register_channel(topic=topic, message_encoding="json", schema_id=sid)
-        self._channels[topic] = cid
-        self._seq[topic] = 0
-        return cid
+class _InlineWriter:
+    """The writer on the caller's thread."""
 
-    def write(self, topic: str, t: float, record: dict) -> None:
-        cid = self._channels.get(topic)
-        if cid is None:
-            cid = self._channel(topic, record)
-        ts = self.t0_ns + int(round(t * 1e9))  # log_time_ns
-        seq = self._seq[topic]
-        self._seq[topic] = seq + 1
-        self._add(cid, ts, orjson.dumps(record), ts, seq)  # orjson: NaN, inf -> null
+    def __init__(self, f: BinaryIO, chunk_size: int) -> None:
+        self._f = f
+        self._w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
 
-    def metadata(self, name: str, data: dict[str, str]) -> None:
-        self._w.add_metadata(name, {k: str(v) for k, v in data.items()})
+    def messages(self, batch: bytes) -> None:
+        self._w.add_messages(batch)
 
-    def attach(self, name: str, data: bytes, media_type: str) -> None:
-        self._w.add_attachment(self.t0_ns, self.t0_ns, name, media_type, data)
+    def call(self, name: str, *args: object) -> None:
+        getattr(self._w, name)(*args)
 
     def close(self) -> None:
-        if self._closed:
-            return
-        self._closed = True
         try:
             self._w.finish()
         finally:
             self._f.close()
+
+
+class _ProcessWriter:
+    """The writer in a child process fed through a pipe (module docstring). The parent opens the
+    file (so that a bad path fails here, at once) and hands the child its descriptor."""
+
+    def __init__(self, f: BinaryIO, chunk_size: int, path: Path) -> None:
+        self._f = f
+        self.path = path
+        root = str(Path(__file__).resolve().parents[2])  # the folder holding the flightsim package
+        code = (
+            "import sys; sys.path.insert(0, sys.argv[1]); "
+            "from flightsim.log.mcap_sink import _writer_main; _writer_main()"
+        )
+        fd = f.fileno()
+        self._proc = subprocess.Popen(
+            [sys.executable, "-c", code, root, str(fd), str(int(chunk_size))],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            pass_fds=(fd,),
+            start_new_session=True,  # no SIGINT from the terminal: the loop stops, then closes the log
+        )
+        assert self._proc.stdin is not None
+        self._pipe = self._proc.stdin
+        try:
+            import fcntl
+
+            fcntl.fcntl(self._pipe.fileno(), fcntl.F_SETPIPE_SZ, _PIPE_BYTES)
+        except (ImportError, AttributeError, OSError):  # pragma: no cover - not Linux, or not allowed
+            pass
+        self._broken = False
+
+    def _send(self, tag: int, payload: bytes) -> None:
+        if self._broken:
+            raise self._failure("the pipe to it is closed")
+        try:
+            self._pipe.write(_FRAME.pack(tag, len(payload)))
+            self._pipe.write(payload)
+            self._pipe.flush()
+        except BrokenPipeError:
+            self._broken = True
+            raise self._failure("it stopped reading") from None
+        except BaseException:  # e.g. a second Ctrl-C inside write: the frame may be cut, send no more
+            self._broken = True
+            raise
+
+    def messages(self, batch: bytes) -> None:
+        self._send(_F_MESSAGES, batch)
+
+    def call(self, name: str, *args: object) -> None:
+        self._send(_F_CALL, pickle.dumps((name, args), protocol=pickle.HIGHEST_PROTOCOL))
+
+    def _failure(self, why: str) -> WriterError:
+        try:
+            rc = self._proc.wait(timeout=30.0)  # it closed the pipe: it is exiting
+        except subprocess.TimeoutExpired:
+            return WriterError(f"MCAP writer process for {self.path}: {why}")
+        out = self._proc.stdout.read().decode(errors="replace").strip() if self._proc.stdout else ""
+        return WriterError(f"MCAP writer process for {self.path} failed (exit code {rc}): {out or why}")
+
+    def close(self) -> None:
+        first: BaseException | None = None
+        if not self._broken:
+            try:
+                self._send(_F_FINISH, b"")
+            except BaseException as e:  # report below, after the process is collected
+                first = e
+        try:
+            self._pipe.close()
+        except OSError:  # BrokenPipeError on flushing: the child is gone, its status says why
+            pass
+        assert self._proc.stdout is not None
+        out = self._proc.stdout.read()
+        rc = self._proc.wait()
+        self._proc.stdout.close()
+        self._f.close()
+        if rc != 0 or out != b"ok\n":
+            raise WriterError(
+                f"MCAP writer process for {self.path} failed (exit code {rc}): "
+                f"{out.decode(errors='replace').strip() or 'no message'}"
+            )
+        if first is not None:
+            raise first
+
+
+def _writer_main() -> None:
+    """The writer process (``python -c``; argv: package root, file descriptor, chunk size): read
+    frames from stdin and apply them to a :class:`McapWriter` on the descriptor; at the finish frame
+    or at the end of the pipe (the loop's process is gone) finish the file. Prints ``ok`` or the
+    error on stdout and exits 0 or 1."""
+    import signal
+    import traceback
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    fd, chunk_size = int(sys.argv[2]), int(sys.argv[3])
+    inp, out = sys.stdin.buffer, sys.stdout.buffer
+    try:
+        with os.fdopen(fd, "wb") as f:
+            w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
+            while True:
+                head = inp.read(_FRAME.size)
+                if len(head) < _FRAME.size:
+                    break  # the loop's process went away: finish what arrived
+                tag, n = _FRAME.unpack(head)
+                payload = inp.read(n)
+                if len(payload) < n:
+                    break  # a frame cut short (the loop was killed inside a write): drop it
+                if tag == _F_MESSAGES:
+                    w.add_messages(payload)
+                elif tag == _F_CALL:
+                    name, args = pickle.loads(payload)
+                    getattr(w, name)(*args)
+                elif tag == _F_FINISH:
+                    break
+                else:
+                    raise ValueError(f"unknown frame tag {tag}")
+            w.finish()
+    except BaseException:
+        out.write(traceback.format_exc().encode())
+        out.flush()
+        sys.exit(1)
+    out.write(b"ok\n")
+    out.flush()
+
+
+class McapSink:
+    """Writes an MCAP file at ``path`` (parent folders created). ``t0_ns`` maps sim time 0;
+    ``writer``: ``process`` or ``inline`` (module docstring; the same bytes either way)."""
+
+    def __init__(self, path: str | Path, t0_ns: int, chunk_size: int = 1 << 20, writer: str = "process") -> None:
+        if writer not in WRITERS:
+            raise ValueError(f"writer: expected one of {', '.join(WRITERS)}, got {writer!r}")
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.t0_ns = t0_ns
+        f = self.path.open("wb")
+        try:
+            self._back: _InlineWriter | _ProcessWriter = (
+                _ProcessWriter(f, chunk_size, self.path) if writer == "process" else _InlineWriter(f, chunk_size)
+            )
+        except BaseException:
+            f.close()
+            raise
+        self.writer = writer
+        self._channels: dict[str, list[int]] = {}  # topic -> [channel id, next sequence number]
+        self._schemas: dict[tuple[str, bytes], int] = {}  # one schema record per (name, content)
+        self._batch: list[bytes] = []
+        self._t = float("nan")  # the sim time of the last log time computed, and that log time (ns)
+        self._ts = 0
+        self._closed = False
+
+    def _ship(self) -> None:
+        if self._batch:
+            batch = b"".join(self._batch)
+            self._batch = []
+            self._back.messages(batch)
+
+    def _channel(self, topic: str, record: dict) -> list[int]:
+        name, schema = schema_for(topic, record)
+        data = json.dumps(schema).encode()
+        self._ship()  # the schema and channel records go into the chunk after the messages before them
+        sid = self._schemas.get((name, data))
+        if sid is None:
+            sid = len(self._schemas) + 1  # McapWriter numbers schemas 1, 2, ... and channels 0, 1, ...
+            self._back.call("register_schema", name, "jsonschema", data)
+            self._schemas[(name, data)] = sid
+        cid = len(self._channels)
+        self._back.call("register_channel", topic, "json", sid)
+        ch = self._channels[topic] = [cid, 0]
+        return ch
+
+    def write(self, topic: str, t: float, record: dict) -> None:
+        ch = self._channels.get(topic)
+        if ch is None:
+            ch = self._channel(topic, record)
+        if t != self._t:  # most records of a tick share t
+            self._ts = self.t0_ns + int(round(t * 1e9))  # log_time_ns
+            self._t = t
+        ts = self._ts
+        data = orjson.dumps(record)  # orjson: NaN, inf -> null
+        seq = ch[1]
+        ch[1] = seq + 1
+        batch = self._batch
+        batch.append(_MSG.pack(MESSAGE, _MSG_FIXED + len(data), ch[0], seq, ts, ts) + data)
+        if len(batch) >= BATCH_MESSAGES:
+            self._ship()
+
+    def metadata(self, name: str, data: dict[str, str]) -> None:
+        self._ship()
+        self._back.call("add_metadata", name, {k: str(v) for k, v in data.items()})
+
+    def attach(self, name: str, data: bytes, media_type: str) -> None:
+        self._ship()
+        self._back.call("add_attachment", self.t0_ns, self.t0_ns, name, media_type, bytes(data))
+
+    def close(self) -> None:
+        """Send what is pending, finish the file (summary, footer) and wait for the writer; raises
+        :class:`WriterError` if the writer failed. Idempotent."""
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self._ship()
+        finally:
+            self._back.close()

@@ -27,6 +27,7 @@ ATTACHMENT, ATTACHMENT_INDEX, STATISTICS, METADATA, METADATA_INDEX, SUMMARY_OFFS
 _REC = struct.Struct("<BQ")  # opcode, content length
 _MSG = struct.Struct("<BQHIQQ")  # message record prefix: opcode, length, channel, sequence, log, publish
 _MSG_FIXED = 2 + 4 + 8 + 8
+_MSG_HEAD = struct.Struct("<BQHIQ")  # what add_messages reads of each record: opcode, length, channel, seq, log
 
 
 def _s(x: str) -> bytes:
@@ -41,6 +42,11 @@ def _map_ss(m: dict[str, str]) -> bytes:
 
 def _record(op: int, content: bytes) -> bytes:
     return _REC.pack(op, len(content)) + content
+
+
+def message_record(channel_id: int, sequence: int, log_time: int, data: bytes) -> bytes:
+    """A complete MESSAGE record (publish time = log time), as :meth:`McapWriter.add_message` writes it."""
+    return _MSG.pack(MESSAGE, _MSG_FIXED + len(data), channel_id, sequence, log_time, log_time) + data
 
 
 class McapWriter:
@@ -169,6 +175,45 @@ class McapWriter:
         self._counts[channel_id] += 1
         if self._buf_len >= self.chunk_size:
             self._flush_chunk()
+
+    def add_messages(self, records: bytes) -> None:
+        """Add a batch of complete MESSAGE records (``message_record`` of each, concatenated): the same
+        file as calling :meth:`add_message` for each in turn (the same chunk boundaries, indexes and
+        statistics), with the records' bytes taken as they are. This is the writer side of
+        :class:`flightsim.log.mcap_sink.McapSink`, whose loop thread frames the records."""
+        view = memoryview(records)
+        head = _MSG_HEAD.unpack_from
+        index, counts = self._index, self._counts
+        end = len(records)
+        o = span = 0  # span: start of the records not yet appended to the chunk buffer
+        n = self._buf_len
+        c_min, c_max = self._c_min, self._c_max
+        size = self.chunk_size
+        while o < end:
+            op, length, cid, _, log_time = head(records, o)
+            if op != MESSAGE:
+                raise ValueError(f"add_messages: record at offset {o} has opcode {op}, not a message")
+            idx = index.get(cid)
+            if idx is None:
+                idx = index[cid] = []
+            idx += (log_time, n)
+            o += 9 + length
+            n += 9 + length
+            if c_min is None or log_time < c_min:
+                c_min = log_time
+            if log_time > c_max:
+                c_max = log_time
+            counts[cid] += 1
+            if n >= size:
+                self._buf.append(view[span:o])
+                self._buf_len, self._c_min, self._c_max = n, c_min, c_max
+                self._flush_chunk()
+                index, n, c_min, c_max, span = self._index, 0, None, 0, o
+        if o != end:
+            raise ValueError("add_messages: the last record is cut short")
+        if span < end:
+            self._buf.append(view[span:end])
+        self._buf_len, self._c_min, self._c_max = n, c_min, c_max
 
     def add_metadata(self, name: str, metadata: dict[str, str]) -> None:
         self._flush_chunk()  # metadata and attachments go between chunks
