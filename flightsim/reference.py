@@ -48,7 +48,13 @@ class Reference:
     psi_step: float
 
     def as_dict(self) -> dict[str, float]:
-        return {f: getattr(self, f) for f in REFERENCE_FIELDS}
+        """The fields by name, in REFERENCE_FIELDS order."""
+        return {
+            "V": self.V, "phi": self.phi, "theta": self.theta, "psi": self.psi, "V_dot": self.V_dot,
+            "phi_dot": self.phi_dot, "theta_dot": self.theta_dot, "psi_dot": self.psi_dot, "V_ddot": self.V_ddot,
+            "phi_ddot": self.phi_ddot, "theta_ddot": self.theta_ddot, "psi_ddot": self.psi_ddot,
+            "V_step": self.V_step, "phi_step": self.phi_step, "theta_step": self.theta_step, "psi_step": self.psi_step,
+        }  # fmt: skip
 
 
 REFERENCE_FIELDS = tuple(Reference.__slots__)  # type: ignore[attr-defined]

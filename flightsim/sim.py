@@ -29,7 +29,7 @@ from flightsim.errors import ConstraintViolation
 from flightsim.events import ERROR, INFO, entry_lines, log_entry, scheduled_events
 from flightsim.events import TOPIC as EVENTS_TOPIC
 from flightsim.expressions import parse_expression, parse_expression_with_derivative
-from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
+from flightsim.faults import NO_FAULT_EFFECTS, ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.contract import uav_topic
 from flightsim.log.mcap_sink import epoch_ns
 from flightsim.log.sink import LogSink
@@ -122,6 +122,24 @@ def margins(s: State, b: Bounds) -> dict[str, float]:
     )
     m["min"] = min(norm)
     return m
+
+
+def min_margin_of(s: State, b: Bounds) -> float:
+    """``margins(s, b)["min"]`` without the dict: the same operations in the same order, so the same
+    float (the loop needs it every tick, the dict only when it is logged or a bound is breached)."""
+    half_v = 0.5 * (b.V_max - b.V_min)
+    return min(
+        (
+            (s.V - b.V_min) / half_v,
+            (b.V_max - s.V) / half_v,
+            (b.phi_max - abs(s.phi)) / b.phi_max,
+            (b.theta_max - abs(s.theta)) / b.theta_max,
+            (b.psi_max - abs(s.psi)) / b.psi_max,
+            (b.p_max - abs(s.p)) / b.p_max,
+            (b.q_max - abs(s.q)) / b.q_max,
+            (b.r_max - abs(s.r)) / b.r_max,
+        )
+    )
 
 
 def initial_condition(sc: Scenario, i: int, af: Airframe) -> tuple[InitialCondition, TrimPoint]:
@@ -360,6 +378,26 @@ class Simulation:
         for c, s in zip(ctrls, states):
             c.reset(s, ref0)
         topics = {i: {n: uav_topic(i, n) for n in UAV_TOPICS} for i in ids}
+        # per UAV: each topic's name and decimation factor, looked up once (the loop reads them per tick)
+        (st_tp, mg_tp, nw_tp, ft_tp, rf_tp, cm_tp, ap_tp, ct_tp, ac_tp) = (
+            [(topics[i][n], dec[topics[i][n]]) for i in ids]
+            for n in (
+                "state",
+                "margins",
+                "network",
+                "fault",
+                "reference",
+                "command",
+                "applied",
+                "controller",
+                "actuator",
+            )  # fmt: skip
+        )
+        n_uav = len(ids)
+        no_fault = [type(f) is NoFault for f in faults]  # NoFault ignores the actuator position: not read
+        has_nbrs = [bool(nbrs[i]) for i in ids]
+        const_bounds = self.schedule.constant
+        b = sched.at(0.0)[0]
         # Ctrl-C (SIGINT) sets a flag that the loop checks at the start of each tick, so that no
         # KeyboardInterrupt can cut a log record in half; a second Ctrl-C interrupts at once.
         interrupted = [False]
@@ -380,7 +418,8 @@ class Simulation:
                     raise KeyboardInterrupt
                 t = k * dt
                 ref = self.reference(t)
-                b = sched.at(t)[0]
+                if not const_bounds:
+                    b = sched.at(t)[0]
                 ref_rec = None
                 while ev_next < n_ev and events[ev_next].tick <= k:  # scheduled changes in effect from t
                     e = events[ev_next]
@@ -390,18 +429,20 @@ class Simulation:
                 for idx, i in enumerate(ids):
                     s = states[idx]
                     why = _check_state(s)
-                    mg = margins(s, b)
-                    if mg["min"] < min_margin[i]:
-                        min_margin[i] = mg["min"]
-                    tp = topics[i]
-                    if k % dec[tp["state"]] == 0 or why:
-                        sink.write(tp["state"], t, s.as_dict())
-                    if k % dec[tp["margins"]] == 0:
-                        sink.write(tp["margins"], t, {"t": t, **mg})
+                    mg_min = min_margin_of(s, b)
+                    if mg_min < min_margin[i]:
+                        min_margin[i] = mg_min
+                    topic, every = st_tp[idx]
+                    if k % every == 0 or why:
+                        sink.write(topic, t, s.as_dict())
+                    topic, every = mg_tp[idx]
+                    if k % every == 0:
+                        sink.write(topic, t, {"t": t, **margins(s, b)})
                     if why is not None:
                         reason, msg = why[0], f"uav{i}: {why[1]} at t = {t:.3f} s"
                         break
-                    if mg["min"] <= 0.0 and stop_on_breach:
+                    if mg_min <= 0.0 and stop_on_breach:
+                        mg = margins(s, b)
                         worst = min((v, key) for key, v in mg.items() if key not in ("min",))
                         reason = EndReason.CONSTRAINT_BREACHED
                         msg = f"uav{i}: constraint on {worst[1]} breached at t = {t:.3f} s (margin {worst[0]:.4g})"
@@ -414,47 +455,59 @@ class Simulation:
                 for idx, i in enumerate(ids):
                     s = states[idx]
                     ctrl = ctrls[idx]
-                    tp = topics[i]
                     inbox = net.inbox(k, i)
-                    if nbrs[i] and k % dec[tp["network"]] == 0:
-                        sink.write(tp["network"], t, {"t": t, **net.record(k, i)})
+                    if has_nbrs[idx]:
+                        topic, every = nw_tp[idx]
+                        if k % every == 0:
+                            sink.write(topic, t, {"t": t, **net.record(k, i)})
                     try:
                         cmd = ctrl.update(t, s, ref, inbox)
                     except ConstraintViolation as e:
                         reason, msg = EndReason.CONSTRAINT_BREACHED, f"uav{i}: {e} at t = {t:.3f} s"
                         break
                     net.send(k, ctrl.broadcast(t, s, ref))
-                    fx = faults[idx].effects(t, plants[idx].actuator, s)
-                    ap = fx.apply_command(cmd)
+                    if no_fault[idx]:
+                        fx = NO_FAULT_EFFECTS
+                        ap = cmd
+                    else:
+                        fx = faults[idx].effects(t, plants[idx].actuator, s)
+                        ap = fx.apply_command(cmd)
                     applied.append(ap)
                     surfaces.append(fx.surface)
-                    if k % dec[tp["fault"]] == 0:
+                    topic, every = ft_tp[idx]
+                    if k % every == 0:
                         if fault_cache[idx][0] is not fx:
                             fault_cache[idx] = (fx, fx.record())
-                        sink.write(tp["fault"], t, {"t": t, **fault_cache[idx][1]})
-                    if k % dec[tp["reference"]] == 0:
+                        sink.write(topic, t, {"t": t, **fault_cache[idx][1]})
+                    topic, every = rf_tp[idx]
+                    if k % every == 0:
                         if ref_rec is None:
                             ref_rec = {"t": t, **ref.as_dict()}
-                        sink.write(tp["reference"], t, ref_rec)
-                    if k % dec[tp["command"]] == 0:
-                        sink.write(tp["command"], t, {"t": t, **cmd.as_dict()})
-                    if k % dec[tp["applied"]] == 0:
-                        sink.write(tp["applied"], t, {"t": t, **ap.as_dict()})
-                    if k % dec[tp["controller"]] == 0:
+                        sink.write(topic, t, ref_rec)
+                    topic, every = cm_tp[idx]
+                    if k % every == 0:
+                        sink.write(topic, t, {"t": t, "thrust": cmd.thrust, "aileron": cmd.aileron,
+                                              "elevator": cmd.elevator, "rudder": cmd.rudder})  # fmt: skip
+                    topic, every = ap_tp[idx]
+                    if k % every == 0:
+                        sink.write(topic, t, {"t": t, "thrust": ap.thrust, "aileron": ap.aileron,
+                                              "elevator": ap.elevator, "rudder": ap.rudder})  # fmt: skip
+                    topic, every = ct_tp[idx]
+                    if k % every == 0:
                         tel = ctrl.telemetry()
                         if tel:
-                            sink.write(tp["controller"], t, {"t": t, **tel})
+                            sink.write(topic, t, {"t": t, **tel})
                 if reason is not EndReason.FINISHED:
                     break
                 # -- plants ----------------------------------------------------------------------
-                for idx, i in enumerate(ids):
+                for idx in range(n_uav):
                     states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t), surfaces[idx])
-                    tp = topics[i]
-                    if k % dec[tp["actuator"]] == 0:
+                    topic, every = ac_tp[idx]
+                    if k % every == 0:
                         rec = {"t": t, **plants[idx].actuator.as_dict()}
                         for ch, on in plants[idx].saturated.items():
                             rec[f"{ch}_saturated"] = 1.0 if on else 0.0
-                        sink.write(tp["actuator"], t, rec)
+                        sink.write(topic, t, rec)
                 if progress is not None and k % 250 == 0:
                     progress(k)
         except KeyboardInterrupt:
@@ -491,9 +544,12 @@ class Simulation:
 
 
 def _check_state(s: State) -> tuple[EndReason, str] | None:
-    vals = (s.north, s.east, s.down, s.u, s.v, s.w, s.phi, s.theta, s.psi, s.p, s.q, s.r)
-    if not all(math.isfinite(x) for x in vals):
-        return EndReason.NON_FINITE, "state is not finite"
+    # a finite sum means every term is finite (a NaN or an infinity makes the sum NaN or infinite);
+    # only a non-finite sum (which a finite state could give by overflow) needs the term-wise look
+    if not math.isfinite(s.north + s.east + s.down + s.u + s.v + s.w + s.phi + s.theta + s.psi + s.p + s.q + s.r):
+        vals = (s.north, s.east, s.down, s.u, s.v, s.w, s.phi, s.theta, s.psi, s.p, s.q, s.r)
+        if not all(math.isfinite(x) for x in vals):
+            return EndReason.NON_FINITE, "state is not finite"
     if s.V > DIVERGED_SPEED_MPS or max(abs(s.p), abs(s.q), abs(s.r)) > DIVERGED_RATE_RADPS:
         w = max(abs(s.p), abs(s.q), abs(s.r))
         return EndReason.DIVERGED, f"state diverged (V = {s.V:.1f} m/s, |omega| up to {w:.1f} rad/s)"

@@ -232,6 +232,8 @@ class FoxgloveSink:
             tf, fix = uav_topic(i, "tf"), uav_topic(i, "fix")
             self._state_topics[uav_topic(i, "state")] = (i, tf, factor("tf", tf), fix, factor("fix", fix))
         self._next_scene_tick = 0
+        self._t = math.nan  # sim time (s) of the last record and its tick
+        self._k = 0
 
     @classmethod
     def for_scenario(cls, inner: LogSink, sc: Scenario, t0_ns: int) -> FoxgloveSink:
@@ -254,15 +256,18 @@ class FoxgloveSink:
         )
 
     def write(self, topic: str, t: float, record: dict) -> None:
-        k = round(t / self.dt)
-        if k >= self._next_scene_tick:  # before the first record of the tick, so it is there at t
-            ns = log_time_ns(self.t0_ns, t)
-            self.inner.write("/scene", t, scene_update(self.ids, self.labels, ns, self.span_m, self.length_m))
-            self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
+        if t != self._t:  # the tick (and the scene check) once per new t: most records share it
+            self._t = t
+            k = self._k = round(t / self.dt)
+            if k >= self._next_scene_tick:  # before the first record of the tick, so it is there at t
+                ns = log_time_ns(self.t0_ns, t)
+                self.inner.write("/scene", t, scene_update(self.ids, self.labels, ns, self.span_m, self.length_m))
+                self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
         self.inner.write(topic, t, record)
         derived = self._state_topics.get(topic)
         if derived is None:
             return
+        k = self._k
         i, tf, tf_every, fix, fix_every = derived
         on_tf, on_fix = k % tf_every == 0, k % fix_every == 0
         if not (on_tf or on_fix):

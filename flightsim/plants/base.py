@@ -39,7 +39,12 @@ class State:
     r: float
 
     def as_dict(self) -> dict[str, float]:
-        return {f: getattr(self, f) for f in STATE_FIELDS}
+        """The fields by name, in STATE_FIELDS order (written out: the log builds one per UAV-step)."""
+        return {
+            "t": self.t, "north": self.north, "east": self.east, "down": self.down, "h": self.h, "u": self.u,
+            "v": self.v, "w": self.w, "V": self.V, "alpha": self.alpha, "beta": self.beta, "phi": self.phi,
+            "theta": self.theta, "psi": self.psi, "p": self.p, "q": self.q, "r": self.r,
+        }  # fmt: skip
 
 
 STATE_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(State))
