@@ -75,6 +75,11 @@ class _Link:
     draws: np.ndarray | None = None
     pos: int = 0
     lost: int = 0
+    ideal: bool = field(init=False, default=False)  # delay 1, no loss, no down window
+
+    def __post_init__(self) -> None:
+        s = self.spec
+        self.ideal = self.rng is None and not s.down and s.delay_ticks == 1
 
     def lose(self, t: float) -> bool:
         lost = False
@@ -125,7 +130,9 @@ class LinkNetwork:
     def send(self, tick: int, msg: Message) -> None:
         t = tick * self.dt
         for _, lk in self._out.get(msg.sender, ()):
-            if not lk.lose(t):
+            if lk.ideal:  # no loss draw, no down window: lose() would say False
+                lk.queue.append((tick + 1, tick, msg))
+            elif not lk.lose(t):
                 lk.queue.append((tick + lk.spec.delay_ticks, tick, msg))
 
     def _deliver(self, tick: int, receiver: int) -> None:

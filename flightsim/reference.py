@@ -19,6 +19,7 @@ against it.
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -92,30 +93,26 @@ class PiecewiseReference:
             if any(x != 0.0 for x in d):
                 self._steps.append((t0, d))
             prev = val
+        # per step, only the channels it moves, with their constants: (t_k, [(c, D, wn, R), ...])
+        self._terms = [
+            (t0, [(c, d[c], self.wn[c], self.max_rate[c]) for c in range(4) if d[c] != 0.0]) for t0, d in self._steps
+        ]
 
     def step_value(self, t: float) -> tuple[float, ...]:
         """The unsmoothed segment value active at t: segment k covers (t_k, t_k+1] as the paper
         writes its windows ("5 s < t <= 15 s"), the first one also t = 0."""
-        k = 0
-        for i, t0 in enumerate(self.times):
-            if t > t0:
-                k = i
-        return self.values[k]
+        k = bisect.bisect_left(self.times, t) - 1  # the last segment starting before t (times increase)
+        return self.values[k if k > 0 else 0]
 
     def __call__(self, t: float) -> Reference:
         x = list(self.initial)
         xd = [0.0] * 4
         xdd = [0.0] * 4
-        for t0, d in self._steps:
+        for t0, terms in self._terms:
             tau = t - t0
             if tau < 0.0:
                 break
-            for c in range(4):
-                dc = d[c]
-                if dc == 0.0:
-                    continue
-                wn = self.wn[c]
-                R = self.max_rate[c]
+            for c, dc, wn, R in terms:
                 if R is None:
                     e = math.exp(-wn * tau)
                     x[c] += dc * (1.0 - (1.0 + wn * tau) * e)

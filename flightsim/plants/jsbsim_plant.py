@@ -45,7 +45,7 @@ import jsbsim
 
 from flightsim.airframe import CHANNELS, Airframe, aircraft_root
 from flightsim.errors import AircraftError
-from flightsim.frames import R1, wrap_pi
+from flightsim.frames import R1
 from flightsim.jsbsim_model import ACT, CMD, DIST_FORCE, DIST_MOMENT, FAULT_BIAS, FAULT_RHO, FT_M, LBF_N, LBFFT_NM, SURF
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
 
@@ -492,23 +492,23 @@ class JSBSimPlant:
         JSBSim frame, return the state at t + dt."""
         if self._run is None:
             raise RuntimeError("JSBSimPlant.step: the plant is closed")
-        if surface != self._surface:
+        if surface is not self._surface and surface != self._surface:
             self._write_surface(surface)
-        sc = self._set_cmd
+        s0, s1, s2, s3 = self._set_cmd
         self._applied = applied
-        sc[0](applied.thrust)
-        sc[1](applied.aileron)
-        sc[2](applied.elevator)
-        sc[3](applied.rudder)
+        s0(applied.thrust)
+        s1(applied.aileron)
+        s2(applied.elevator)
+        s3(applied.rudder)
         dv, dw = disturbance.dv, disturbance.dw
-        if dv != self._dv:
+        if dv is not self._dv and dv != self._dv:
             k = self._force_scale
             sf = self._set_f
             sf[0](k * dv[0])
             sf[1](k * dv[1])
             sf[2](k * dv[2])
             self._dv = dv
-        if dw != self._dw:
+        if dw is not self._dw and dw != self._dw:
             J = self._J
             sm = self._set_m
             for i in range(3):
@@ -522,26 +522,30 @@ class JSBSimPlant:
         return self._state
 
     def _read_state(self) -> State:
-        x, y, z, hagl, u, v, w, vt, alpha, beta, phi, theta, psi, p, q, r = [g() for g in self._get_state]
-        n, e, d = self.frame.to_ned(x * FT_M, y * FT_M, z * FT_M)
+        # LocalFrame.to_ned and wrap_pi written out (the same operations in the same order): this runs
+        # once per UAV-step, and the calls cost more than the arithmetic
+        g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, g15 = self._get_state
+        fr = self.frame
+        (o0, o1, o2), (r0, r1, r2) = fr.origin, fr.R
+        dx, dy, dz = g0() * FT_M - o0, g1() * FT_M - o1, g2() * FT_M - o2
         return State(
             self._k * self.dt,
-            n,
-            e,
-            d,
-            hagl * FT_M,
-            u * FT_M,
-            v * FT_M,
-            w * FT_M,
-            vt * FT_M,
-            alpha,
-            beta,
-            phi,
-            theta,
-            wrap_pi(psi),
-            p,
-            q,
-            r,
+            r0[0] * dx + r0[1] * dy + r0[2] * dz,
+            r1[0] * dx + r1[1] * dy + r1[2] * dz,
+            r2[0] * dx + r2[1] * dy + r2[2] * dz,
+            g3() * FT_M,
+            g4() * FT_M,
+            g5() * FT_M,
+            g6() * FT_M,
+            g7() * FT_M,
+            g8(),
+            g9(),
+            g10(),
+            g11(),
+            (g12() + math.pi) % (2.0 * math.pi) - math.pi,  # wrap_pi
+            g13(),
+            g14(),
+            g15(),
         )
 
     @property
