@@ -344,9 +344,10 @@ def _machine() -> dict[str, str]:
     }
 
 
-def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, controller: str) -> float:
+def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, controller: str) -> tuple[float, float]:
     """Peak resident memory (MB) of ``flightsim run`` of the scenario for ``duration_s``, with its
-    MCAP log, in a fresh subprocess (so the number is that run's alone)."""
+    MCAP log, in a fresh subprocess (so the number is that run's alone): the loop's process and its
+    log writer process (flightsim.log.mcap_sink)."""
     import subprocess
 
     code = (
@@ -356,7 +357,8 @@ def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, contro
         "L = _load(sys.argv[1], float(sys.argv[2]), False)\n"
         "d = tempfile.mkdtemp()\n"
         "_make_sim(L, open_log(Path(d) / 'm.mcap', L.model), sys.argv[3], sys.argv[4]).run()\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
+        "ru = resource.getrusage\n"
+        "print(ru(resource.RUSAGE_SELF).ru_maxrss, ru(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
     )
     out = subprocess.run(
         [sys.executable, "-c", code, str(scenario_path), repr(duration_s), plant, controller],
@@ -364,7 +366,8 @@ def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, contro
         capture_output=True,
         text=True,
     )
-    return int(out.stdout.split()[-1]) / 1024.0  # ru_maxrss is in KiB on Linux
+    loop_kib, writer_kib = out.stdout.split()[-2:]
+    return int(loop_kib) / 1024.0, int(writer_kib) / 1024.0  # ru_maxrss is in KiB on Linux
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -385,9 +388,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         out["bare_jsbsim"] = bench_bare_jsbsim(args.steps)
     if args.memory:
         d1, d2 = args.memory
-        out["peak_rss_mb"] = {
-            f"{d:g}s": peak_rss_mb(scenario, d, args.plant, args.controller) for d in (float(d1), float(d2))
-        }
+        rss = {f"{d:g}s": peak_rss_mb(scenario, d, args.plant, args.controller) for d in (float(d1), float(d2))}
+        out["peak_rss_mb"] = {k: v[0] for k, v in rss.items()}
+        out["writer_peak_rss_mb"] = {k: v[1] for k, v in rss.items()}
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
@@ -419,7 +422,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
             f" {b['realtime_factor']:,.0f}x real time); JSBSimPlant.step {b['plant_step_us']:.2f} us"
         )
     if "peak_rss_mb" in out:
-        print("peak RSS: " + ", ".join(f"{k} flight {v:.1f} MB" for k, v in out["peak_rss_mb"].items()))
+        w = out["writer_peak_rss_mb"]
+        print(
+            "peak RSS: "
+            + ", ".join(f"{k} flight {v:.1f} MB (log writer {w[k]:.1f} MB)" for k, v in out["peak_rss_mb"].items())
+        )
     return 0
 
 
