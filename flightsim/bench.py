@@ -244,6 +244,7 @@ def bench_closed_loop(
     uavs: int | None = None,
     graph: str = "ring",
     log: str = "all",
+    writer: str = "process",
 ) -> dict[str, Any]:
     """Fly ``scenario_path`` (optionally shortened to ``duration_s``, or scaled to ``uavs`` UAVs on a
     ``graph``) three ways (module docstring) and step the same number of bare JSBSim aircraft; return
@@ -267,7 +268,7 @@ def bench_closed_loop(
         warm = _load(scenario_path, 4 * sc.dt_s, True, uavs, graph)
         _make_sim(warm, NullSink(), plant, controller).run()
         # 1. uninstrumented, with the MCAP log
-        sim = _make_sim(loaded, open_log(Path(tmp) / "wall.mcap", sc), plant, controller)
+        sim = _make_sim(loaded, open_log(Path(tmp) / "wall.mcap", sc, writer), plant, controller)
         wall, res = run(sim)
         n_uav, ticks = sim.n, res.ticks
         log_bytes = (Path(tmp) / "wall.mcap").stat().st_size
@@ -276,7 +277,7 @@ def bench_closed_loop(
         wall_nolog, _ = run(sim)
         # 3. instrumented, with the MCAP log
         buckets = {k: _Timer() for k in ("plant", "controller", "faults_network", "sink")}
-        sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc), ("write",), buckets["sink"])
+        sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc, writer), ("write",), buckets["sink"])
         sim = _make_sim(loaded, sink, plant, controller)
         sim.plants = [_Proxy(p, ("step",), buckets["plant"]) for p in sim.plants]
         sim.controllers = [_Proxy(c, ("update", "broadcast"), buckets["controller"]) for c in sim.controllers]
@@ -304,6 +305,7 @@ def bench_closed_loop(
         "plant": plant,
         "controller": controller,
         "log": log,
+        "writer": writer,
         "graph": graph if uavs is not None else "scenario",
         "end": res.reason.value,
         "uavs": n_uav,
@@ -377,7 +379,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"error: {scenario}: no such scenario file", file=sys.stderr)
         return 1
     c = bench_closed_loop(
-        scenario, args.plant, args.controller, duration_s=args.duration, uavs=args.uavs, graph=args.graph, log=args.log
+        scenario,
+        args.plant,
+        args.controller,
+        duration_s=args.duration,
+        uavs=args.uavs,
+        graph=args.graph,
+        log=args.log,
+        writer=args.writer,
     )
     out: dict[str, Any] = {
         "machine": _machine(),
@@ -443,6 +452,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     b.add_argument(
         "--log", choices=LOG_MODES, default="all", help="all topics at their rates; core: state, reference, "
         "command, applied at full rate and the rest at 50 Hz; 50hz: every topic at 50 Hz; none"
+    )  # fmt: skip
+    b.add_argument(
+        "--writer", choices=("process", "inline"), default="process",
+        help="MCAP writer in a child process (the default, as flightsim run) or on the loop's thread",
     )  # fmt: skip
     b.add_argument("--steps", type=int, default=0, help="also time N bare FGFDMExec.run() steps alone")
     b.add_argument("--memory", nargs=2, metavar=("S1", "S2"), help="peak RSS of runs of S1 and S2 seconds")
