@@ -244,6 +244,7 @@ def bench_closed_loop(
     uavs: int | None = None,
     graph: str = "ring",
     log: str = "all",
+    writer: str = "process",
 ) -> dict[str, Any]:
     """Fly ``scenario_path`` (optionally shortened to ``duration_s``, or scaled to ``uavs`` UAVs on a
     ``graph``) three ways (module docstring) and step the same number of bare JSBSim aircraft; return
@@ -267,7 +268,7 @@ def bench_closed_loop(
         warm = _load(scenario_path, 4 * sc.dt_s, True, uavs, graph)
         _make_sim(warm, NullSink(), plant, controller).run()
         # 1. uninstrumented, with the MCAP log
-        sim = _make_sim(loaded, open_log(Path(tmp) / "wall.mcap", sc), plant, controller)
+        sim = _make_sim(loaded, open_log(Path(tmp) / "wall.mcap", sc, writer), plant, controller)
         wall, res = run(sim)
         n_uav, ticks = sim.n, res.ticks
         log_bytes = (Path(tmp) / "wall.mcap").stat().st_size
@@ -276,7 +277,7 @@ def bench_closed_loop(
         wall_nolog, _ = run(sim)
         # 3. instrumented, with the MCAP log
         buckets = {k: _Timer() for k in ("plant", "controller", "faults_network", "sink")}
-        sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc), ("write",), buckets["sink"])
+        sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc, writer), ("write",), buckets["sink"])
         sim = _make_sim(loaded, sink, plant, controller)
         sim.plants = [_Proxy(p, ("step",), buckets["plant"]) for p in sim.plants]
         sim.controllers = [_Proxy(c, ("update", "broadcast"), buckets["controller"]) for c in sim.controllers]
@@ -304,6 +305,7 @@ def bench_closed_loop(
         "plant": plant,
         "controller": controller,
         "log": log,
+        "writer": writer,
         "graph": graph if uavs is not None else "scenario",
         "end": res.reason.value,
         "uavs": n_uav,
@@ -344,9 +346,10 @@ def _machine() -> dict[str, str]:
     }
 
 
-def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, controller: str) -> float:
+def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, controller: str) -> tuple[float, float]:
     """Peak resident memory (MB) of ``flightsim run`` of the scenario for ``duration_s``, with its
-    MCAP log, in a fresh subprocess (so the number is that run's alone)."""
+    MCAP log, in a fresh subprocess (so the number is that run's alone): the loop's process and its
+    log writer process (flightsim.log.mcap_sink)."""
     import subprocess
 
     code = (
@@ -356,7 +359,8 @@ def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, contro
         "L = _load(sys.argv[1], float(sys.argv[2]), False)\n"
         "d = tempfile.mkdtemp()\n"
         "_make_sim(L, open_log(Path(d) / 'm.mcap', L.model), sys.argv[3], sys.argv[4]).run()\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
+        "ru = resource.getrusage\n"
+        "print(ru(resource.RUSAGE_SELF).ru_maxrss, ru(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
     )
     out = subprocess.run(
         [sys.executable, "-c", code, str(scenario_path), repr(duration_s), plant, controller],
@@ -364,7 +368,8 @@ def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, contro
         capture_output=True,
         text=True,
     )
-    return int(out.stdout.split()[-1]) / 1024.0  # ru_maxrss is in KiB on Linux
+    loop_kib, writer_kib = out.stdout.split()[-2:]
+    return int(loop_kib) / 1024.0, int(writer_kib) / 1024.0  # ru_maxrss is in KiB on Linux
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -374,7 +379,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"error: {scenario}: no such scenario file", file=sys.stderr)
         return 1
     c = bench_closed_loop(
-        scenario, args.plant, args.controller, duration_s=args.duration, uavs=args.uavs, graph=args.graph, log=args.log
+        scenario,
+        args.plant,
+        args.controller,
+        duration_s=args.duration,
+        uavs=args.uavs,
+        graph=args.graph,
+        log=args.log,
+        writer=args.writer,
     )
     out: dict[str, Any] = {
         "machine": _machine(),
@@ -385,9 +397,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         out["bare_jsbsim"] = bench_bare_jsbsim(args.steps)
     if args.memory:
         d1, d2 = args.memory
-        out["peak_rss_mb"] = {
-            f"{d:g}s": peak_rss_mb(scenario, d, args.plant, args.controller) for d in (float(d1), float(d2))
-        }
+        rss = {f"{d:g}s": peak_rss_mb(scenario, d, args.plant, args.controller) for d in (float(d1), float(d2))}
+        out["peak_rss_mb"] = {k: v[0] for k, v in rss.items()}
+        out["writer_peak_rss_mb"] = {k: v[1] for k, v in rss.items()}
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
@@ -419,7 +431,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
             f" {b['realtime_factor']:,.0f}x real time); JSBSimPlant.step {b['plant_step_us']:.2f} us"
         )
     if "peak_rss_mb" in out:
-        print("peak RSS: " + ", ".join(f"{k} flight {v:.1f} MB" for k, v in out["peak_rss_mb"].items()))
+        w = out["writer_peak_rss_mb"]
+        print(
+            "peak RSS: "
+            + ", ".join(f"{k} flight {v:.1f} MB (log writer {w[k]:.1f} MB)" for k, v in out["peak_rss_mb"].items())
+        )
     return 0
 
 
@@ -436,6 +452,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     b.add_argument(
         "--log", choices=LOG_MODES, default="all", help="all topics at their rates; core: state, reference, "
         "command, applied at full rate and the rest at 50 Hz; 50hz: every topic at 50 Hz; none"
+    )  # fmt: skip
+    b.add_argument(
+        "--writer", choices=("process", "inline"), default="process",
+        help="MCAP writer in a child process (the default, as flightsim run) or on the loop's thread",
     )  # fmt: skip
     b.add_argument("--steps", type=int, default=0, help="also time N bare FGFDMExec.run() steps alone")
     b.add_argument("--memory", nargs=2, metavar=("S1", "S2"), help="peak RSS of runs of S1 and S2 seconds")
