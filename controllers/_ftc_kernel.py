@@ -211,6 +211,43 @@ N_TEL = len(TEL_KEYS)
 ERR_NAMES = ("", "V - V_r", "e_phi", "e_theta", "e_psi", "p", "q", "r")
 ERR_SINGULAR = 8
 
+N_P = len(P_NAMES)
+N_AF = len(LAYOUT)
+#: scratch the kernel carves its temporaries from (_sv, _sm, _sz: literal offsets, 189 used)
+SCRATCH_SIZE = 192
+#: the work array W of one controller: X, IN, OUT (telemetry), INFO, MSG (err[3], err_rate[3] for
+#: the broadcast), scratch, then NB (7 per neighbour)
+W_X = 0
+W_IN = W_X + X_SIZE
+W_OUT = W_IN + IN_SIZE
+W_INFO = W_OUT + N_TEL
+W_MSG = W_INFO + 3
+W_SCRATCH = W_MSG + 6
+W_NB = W_SCRATCH + SCRATCH_SIZE
+#: the constant array C: counts (RBF centres v, w, neighbours), P, AF, J0, J0^-1, CV, CW, NB_W
+C_NV, C_NW, C_NB = 0, 1, 2
+C_P = 3
+C_AF = C_P + N_P
+C_J0 = C_AF + N_AF
+C_J0INV = C_J0 + 9
+C_CENTRES = C_J0INV + 9
+
+
+def work_size(n_neighbours: int) -> int:
+    """Length of the work array W for a UAV with that many neighbours."""
+    return W_NB + 7 * n_neighbours
+
+
+def pack_constants(
+    P: np.ndarray, AF: np.ndarray, J0: np.ndarray, J0inv: np.ndarray, CV: np.ndarray, CW: np.ndarray, NB_W: np.ndarray
+) -> np.ndarray:
+    """The constant array C of one controller (layout ``C_*``) from the gains' constants P, the
+    packed airframe, J0 and J0^-1 (3x3, kg m^2 and its inverse), the RBF centres (n x 12 each) and the
+    neighbours' weights a_ij."""
+    head = np.array([CV.shape[0], CW.shape[0], NB_W.shape[0]], dtype=np.float64)
+    parts = (head, P, AF, J0.reshape(-1), J0inv.reshape(-1), CV.reshape(-1), CW.reshape(-1), NB_W)
+    return np.ascontiguousarray(np.concatenate(parts), dtype=np.float64)
+
 
 # -- helpers (inlined by numba) ------------------------------------------------------------------
 @jit
@@ -336,16 +373,63 @@ def _filter_step(y, kappa, r1, r2, dt, substeps, out):
 
 # -- the law ---------------------------------------------------------------------------------------
 @jit
-def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
-    """One tick of fixed-time-ftc after the first (see the module docstring and fixed_time_ftc.py)."""
+def _sv(S, o, n):
+    """Scratch vector: the view S[o:o+n] (no allocation; every one the kernel uses is written
+    before it is read)."""
+    return S[o : o + n]
+
+
+@jit
+def _sm(S, o):
+    """Scratch 3x3 matrix: S[o:o+9] viewed as 3x3 (C order)."""
+    return S[o : o + 9].reshape((3, 3))
+
+
+@jit
+def _sz(S, o, n):
+    """Scratch vector set to zeros (np.zeros(n) without the allocation)."""
+    a = S[o : o + n]
+    for k in range(n):
+        a[k] = 0.0
+    return a
+
+
+@jit
+def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta, rpsi, rphid, rthetad, rpsid):
+    """One tick of fixed-time-ftc after the first (see the module docstring and fixed_time_ftc.py).
+
+    ``W`` is the controller's work array (layout ``W_*``), ``C`` its constants (layout ``C_*``, built
+    by :func:`pack_constants`); the state (u, v, w m/s, V m/s, phi, theta, psi rad, p, q, r rad/s) and
+    the reference (V m/s, V_dot m/s^2, phi, theta, psi rad, their rates rad/s) come as scalars
+    (cheaper for numba's dispatcher than an array filled in Python)."""
+    X = W[W_X : W_X + X_SIZE]
+    IN = W[W_IN : W_IN + IN_SIZE]
+    OUT = W[W_OUT : W_OUT + N_TEL]
+    INFO = W[W_INFO : W_INFO + 3]
+    MSG = W[W_MSG : W_MSG + 6]
+    S = W[W_SCRATCH : W_SCRATCH + SCRATCH_SIZE]
+    nv, nw, nb = int(C[C_NV]), int(C[C_NW]), int(C[C_NB])
+    NB = W[W_NB : W_NB + 7 * nb].reshape((nb, 7))
+    P_ = C[C_P : C_P + N_P]
+    AF = C[C_AF : C_AF + N_AF]
+    J0 = C[C_J0 : C_J0 + 9].reshape((3, 3))
+    J0inv = C[C_J0INV : C_J0INV + 9].reshape((3, 3))
+    o = C_CENTRES
+    CV = C[o : o + 12 * nv].reshape((nv, 12))
+    o += 12 * nv
+    CW = C[o : o + 12 * nw].reshape((nw, 12))
+    o += 12 * nw
+    NB_W = C[o : o + nb]
+    IN[0], IN[1], IN[2], IN[3], IN[4], IN[5], IN[6], IN[7], IN[8], IN[9] = u, v, w, V, phi, theta, psi, p, q, r
+    IN[10], IN[11], IN[12], IN[13], IN[14], IN[15], IN[16], IN[17] = rV, rVd, rphi, rtheta, rpsi, rphid, rthetad, rpsid
     m, rho, dt, lam, l1, l2, G0 = P_[P_M], P_[P_RHO], P_[P_DT], P_[P_LAM], P_[P_L1], P_[P_L2], P_[P_G0]
     two = AF[A_TWO]
     u, v, w, V = IN[0], IN[1], IN[2], IN[3]
     phi, theta, psi, p, q, r = IN[4], IN[5], IN[6], IN[7], IN[8], IN[9]
     rV, rVd = IN[IN_REF], IN[IN_REF + 1]
-    res = np.empty(3)
-    fm = np.empty(6)
-    om = np.empty(3)
+    res = _sv(S, 0, 3)
+    fm = _sv(S, 3, 6)
+    om = _sv(S, 9, 3)
     om[0], om[1], om[2] = p, q, r
     # forces at the last command: F0 of (30)
     forces_moments_k(AF, u, v, w, p, q, r, X[X_LAST_DELTA], X[X_LAST_DELTA + 1], X[X_LAST_DELTA + 2], rho, fm)
@@ -362,7 +446,7 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
     sf, cf, st, ct = math.sin(phi), math.cos(phi), math.sin(theta), math.cos(theta)
     gb0, gb1, gb2 = -G0 * st, G0 * sf * ct, G0 * cf * ct
     known = (u * (gb0 + Fx / m) + v * (gb1 + Fy / m) + w * (gb2 + Fz / m)) / V
-    theta_rbf = np.empty(12)  # Theta = [u v w, phi theta psi, p q r, delta_f] of (19)
+    theta_rbf = _sv(S, 12, 12)  # Theta = [u v w, phi theta psi, p q r, delta_f] of (19)
     theta_rbf[0], theta_rbf[1], theta_rbf[2] = u, v, w
     theta_rbf[3], theta_rbf[4], theta_rbf[5], theta_rbf[6], theta_rbf[7], theta_rbf[8] = phi, theta, psi, p, q, r
     theta_rbf[9], theta_rbf[10], theta_rbf[11] = X[X_DELTA_F], X[X_DELTA_F + 1], X[X_DELTA_F + 2]
@@ -393,8 +477,8 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
     X[X_G_V] = g_v + dt * dg_v
     X[X_BETA_V] = beta_v + dt * dbeta_v
     # ----- attitude loop: distributed synchronisation error (25) ----------------------------
-    err = np.empty(3)
-    rate = np.empty(3)
+    err = _sv(S, 24, 3)
+    rate = _sv(S, 27, 3)
     err[0] = phi - IN[IN_REF + 2]
     err[1] = theta - IN[IN_REF + 3]
     err[2] = _wrap_pi(psi - IN[IN_REF + 4])
@@ -402,8 +486,10 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
     rate[0] = p + (sf * q + cf * r) * tt - IN[IN_REF + 5]
     rate[1] = cf * q - sf * r - IN[IN_REF + 6]
     rate[2] = (sf * q + cf * r) / ct - IN[IN_REF + 7]
-    e_phi = np.empty(3)
-    nb_rate = np.zeros(3)
+    for k in range(3):  # the broadcast's attitude error and rate (flightsim.control.attitude_error)
+        MSG[k], MSG[3 + k] = err[k], rate[k]
+    e_phi = _sv(S, 30, 3)
+    nb_rate = _sz(S, 33, 3)
     for k in range(3):
         e_phi[k] = l1 * err[k]
     for n in range(NB_W.shape[0]):
@@ -414,7 +500,7 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
             rj = NB[n, 3 + k] if has else rate[k]
             e_phi[k] += l2 * a * (err[k] - ej)
             nb_rate[k] += a * rj
-    xi_p, eta_p, mu_p = np.empty(3), np.empty(3), np.empty(3)
+    xi_p, eta_p, mu_p = _sv(S, 36, 3), _sv(S, 39, 3), _sv(S, 42, 3)
     for k in range(3):
         rr, rd, amax, amaxd = IN[IN_REF + 2 + k], IN[IN_REF + 5 + k], IN[IN_B + 2 + k], IN[IN_BD + 2 + k]
         Fa, Fb = lam * (amax + rr), lam * (amax - rr)
@@ -424,7 +510,7 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
             return 2 + k, 0.0, 0.0, 0.0, 0.0
         xi_p[k], eta_p[k], mu_p[k] = res[0], res[1], res[2]
     # body rates (28), (29)
-    xi_w, eta_w, mu_w, K1 = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
+    xi_w, eta_w, mu_w, K1 = _sv(S, 45, 3), _sv(S, 48, 3), _sv(S, 51, 3), _sv(S, 54, 3)
     for k in range(3):
         F, Fd = IN[IN_B + 5 + k], IN[IN_BD + 5 + k]
         if not _scale(om[k], F, F, Fd, Fd, res):
@@ -433,30 +519,30 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
         xi_w[k], eta_w[k], mu_w[k] = res[0], res[1], res[2]
         K1[k] = (F + om[k]) * (F - om[k])  # E9
     # virtual control (54)
-    t2, t3 = np.empty(3), np.empty(3)
+    t2, t3 = _sv(S, 57, 3), _sv(S, 60, 3)
     n_xp = _norm3(xi_p)
     _powvec(xi_p, n_xp, P_[P_P_PHI2], t2)
     _powvec(xi_p, n_xp, P_[P_Q_PHI2], t3)
-    inner = np.empty(3)
+    inner = _sv(S, 63, 3)
     for k in range(3):
         K2, K3 = IN[IN_K + k], IN[IN_K + 3 + k]
         rd = IN[IN_REF + 5 + k]
         inner[k] = (K2 * t2[k] + K3 * t3[k]) / eta_p[k] + mu_p[k] / eta_p[k] - lam * rd - l2 * nb_rate[k]
     tth = st / ct
-    R2 = np.empty((3, 3))
+    R2 = _sm(S, 66)
     R2[0, 0], R2[0, 1], R2[0, 2] = 1.0, 0.0, -st
     R2[1, 0], R2[1, 1], R2[1, 2] = 0.0, cf, sf * ct
     R2[2, 0], R2[2, 1], R2[2, 2] = 0.0, -sf, cf * ct
-    R2inv = np.empty((3, 3))
+    R2inv = _sm(S, 75)
     R2inv[0, 0], R2inv[0, 1], R2inv[0, 2] = 1.0, sf * tth, cf * tth
     R2inv[1, 0], R2inv[1, 1], R2inv[1, 2] = 0.0, cf, -sf
     R2inv[2, 0], R2inv[2, 1], R2inv[2, 2] = 0.0, sf / ct, cf / ct
-    R2i = np.empty(3)
+    R2i = _sv(S, 84, 3)
     _matvec(R2, inner, R2i)
     frac = P_[P_RATE_FRACTION]
-    xi_wc = np.empty(3)
+    xi_wc = _sv(S, 87, 3)
     if frac > 0.0 and P_[P_VECTOR_SHAPING] > 0.0:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
-        wv = np.empty(3)
+        wv = _sv(S, 90, 3)
         n = 0.0
         for k in range(3):
             wv[k] = -R2i[k] / lam
@@ -474,48 +560,48 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
                 w_c = lim * math.tanh(w_c / lim)
             xi_wc[k] = w_c / K1[k]
     # terms of zeta_w (34) that do not depend on the filter state
-    tmp = np.empty(3)
+    tmp = _sv(S, 93, 3)
     for k in range(3):
         tmp[k] = eta_p[k] * xi_p[k]
-    cross = np.empty(3)
+    cross = _sv(S, 96, 3)
     _matTvec(R2inv, tmp, cross)
-    Jw = np.empty(3)
+    Jw = _sv(S, 99, 3)
     _matvec(J0, om, Jw)
     tmp[0] = -(om[1] * Jw[2] - om[2] * Jw[1])
     tmp[1] = -(om[2] * Jw[0] - om[0] * Jw[2])
     tmp[2] = -(om[0] * Jw[1] - om[1] * Jw[0])
-    gyro = np.empty(3)
+    gyro = _sv(S, 102, 3)
     _matvec(J0inv, tmp, gyro)
     nominal = int(P_[P_NOMINAL_MOMENT])
-    aero = np.zeros(3)
+    aero = _sz(S, 105, 3)
     if nominal == NM_AERO:  # J0^-1 N0: the nominal moment without control
         forces_moments_k(AF, u, v, w, p, q, r, 0.0, 0.0, 0.0, rho, fm)
         _matvec(J0inv, fm[3:], aero)
     qbar = 0.5 * rho * V2
-    C0 = np.empty((3, 3))
+    C0 = _sm(S, 108)
     control_effectiveness_k(AF, qbar, C0)
-    d_ff = np.zeros(3)
+    d_ff = _sz(S, 117, 3)
     if nominal == NM_CANCEL_TRIM:  # C0 d_ff = -N0(alpha, V; beta = 0, omega = 0, delta = 0)
         al = math.atan2(w, u)
         ut, wt = V * math.cos(al), V * math.sin(al)
         forces_moments_k(AF, ut, 0.0, wt, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho, fm)
         kb = P_[P_SIDESLIP_K]
         if kb > 0.0:  # blend in that share of the sideslip moments: N0s + kb (N0(u, v, w) - N0s)
-            fb = np.empty(6)
+            fb = _sv(S, 120, 6)
             forces_moments_k(AF, u, v, w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho, fb)
             for k in range(3):
                 fm[3 + k] = fm[3 + k] + kb * (fb[3 + k] - fm[3 + k])
-        Ci = np.empty((3, 3))
+        Ci = _sm(S, 126)
         if not _inv3(C0, Ci):
             return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
         _matvec(Ci, fm[3:], tmp)
         for k in range(3):
             d_ff[k] = -tmp[k]
     ss_w = _rbf_sq_norm(theta_rbf, CW, P_[P_WIDTH_W])
-    fixed = np.empty(3)
+    fixed = _sv(S, 135, 3)
     for k in range(3):
         fixed[k] = lam * K1[k] * cross[k] + eta_w[k] * gyro[k] + eta_w[k] * aero[k] + mu_w[k]
-    Bm = np.empty((3, 3))  # J0^-1 C0, as nominal_B
+    Bm = _sm(S, 138)  # J0^-1 C0, as nominal_B
     for i in range(3):
         for j in range(3):
             acc = 0.0
@@ -530,10 +616,10 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
             X[X_W + k] = 1.0 / acc
     gD = P_[P_GD]
     if gD > 0.0:  # cancel the estimated moment: B d_D = -D^
-        Bi = np.empty((3, 3))
+        Bi = _sm(S, 147)
         if not _inv3(Bm, Bi):
             return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
-        dD = np.empty(3)
+        dD = _sv(S, 156, 3)
         _matvec(Bi, X[X_D : X_D + 3], dD)
         for k in range(3):
             d_ff[k] = d_ff[k] + -dD[k]
@@ -541,20 +627,20 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
     Phi_w, beta_w = X[X_PHI_W], X[X_BETA_W]
     bw2 = beta_w * beta_w
     # (55) at y = xi_wd - xi_wc, e_w, Xi_w, zeta_w and delta_0 of (34)
-    y, e_w = np.empty(3), np.empty(3)
+    y, e_w = _sv(S, 159, 3), _sv(S, 162, 3)
     for k in range(3):
         y[k] = X[X_XI_WD + k] - xi_wc[k]
         e_w[k] = xi_w[k] - X[X_XI_WD + k]
     ny = _norm3(y)
-    ya, yb = np.empty(3), np.empty(3)
+    ya, yb = _sv(S, 165, 3), _sv(S, 168, 3)
     _powvec(y, ny, P_[P_R1M1], ya)
     _powvec(y, ny, P_[P_R2M1], yb)
     n_e = _norm3(e_w)
-    t4, t5 = np.empty(3), np.empty(3)
+    t4, t5 = _sv(S, 171, 3), _sv(S, 174, 3)
     _powvec(e_w, n_e, P_[P_P_PHI2], t4)
     _powvec(e_w, n_e, P_[P_Q_PHI2], t5)
     c2hw1, c2hw2 = P_[P_C2H_W1], P_[P_C2H_W2]
-    Xi_w, zeta_w = np.empty(3), np.empty(3)
+    Xi_w, zeta_w = _sv(S, 177, 3), _sv(S, 180, 3)
     zz = 0.0
     for k in range(3):
         xi_wd_dot = -kappa * (ya[k] + yb[k])
@@ -570,10 +656,10 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
         tmp[k] = e_w[k] / eta_w[k]
     for k in range(3):
         zz += zeta_w[k] * zeta_w[k]
-    Bt_e = np.empty(3)
+    Bt_e = _sv(S, 183, 3)
     _matTvec(Bm, tmp, Bt_e)
     gain = bw2 * zz / math.sqrt(bw2 * n_e * n_e * zz + P_[P_EPS_W])  # (34), E11
-    delta0 = np.empty(3)
+    delta0 = _sv(S, 186, 3)
     for k in range(3):
         delta0[k] = -X[X_W + k] * Bt_e[k] * gain + d_ff[k]
     # adaptive laws (35), (36)

@@ -63,7 +63,7 @@ from controllers._backstepping import (
 from controllers._scaling import inv3, matmul, matTvec, matvec, norm, powvec, scale, sig
 from flightsim.aero import control_effectiveness, forces_moments
 from flightsim.atmosphere import G0
-from flightsim.control import BOUND_FIELDS, Controller, ControllerContext, Gains, Message, attitude_error
+from flightsim.control import BOUND_FIELDS, Controller, ControllerContext, Gains, Message, attitude_error, message
 from flightsim.plants.base import Command, State
 from flightsim.reference import Reference
 
@@ -411,27 +411,33 @@ class FixedTimeFTC(Controller):
             "gD": g.moment_estimate_gain,
             "sD": g.moment_estimate_leakage, "Dmax": g.moment_estimate_max_radps2,
         }  # fmt: skip
-        self._P = np.array([consts[k] for k in K.P_NAMES], dtype=np.float64)
-        self._AF = K.pack_airframe(self.af)
-        self._J0, self._J0inv = np.array(self.J0, dtype=np.float64), np.array(self.J0inv, dtype=np.float64)
-        self._CV, self._CW = np.array(self.cv, dtype=np.float64), np.array(self.cw, dtype=np.float64)
+        P = np.array([consts[k] for k in K.P_NAMES], dtype=np.float64)
+        J0, J0inv = np.array(self.J0, dtype=np.float64), np.array(self.J0inv, dtype=np.float64)
+        CV, CW = np.array(self.cv, dtype=np.float64), np.array(self.cw, dtype=np.float64)
         # the neighbours in the order network_error sums them (the weights' order)
         self._nb_ids = list(self.nbr)
         n = len(self._nb_ids)
-        self._NB_W = np.array([float(self.nbr[j]) for j in self._nb_ids], dtype=np.float64)
-        self._NB = np.zeros((n, 7))  # per neighbour: err, err_rate, 1.0 when a message was received
-        self._NB_flat = self._NB.reshape(-1)  # a view
-        self._IN = np.zeros(K.IN_SIZE)
+        NB_W = np.array([float(self.nbr[j]) for j in self._nb_ids], dtype=np.float64)
+        self._C = K.pack_constants(P, K.pack_airframe(self.af), J0, J0inv, CV, CW, NB_W)
+        # the work array: X (the persistent state: self.X becomes a view of it), the inputs, the
+        # telemetry, the broadcast's err/err_rate, the kernel's scratch, the neighbours' rows
+        W = self._W = np.zeros(K.work_size(n))
+        W[K.W_X : K.W_X + K.X_SIZE] = self.X
+        self.X = W[K.W_X : K.W_X + K.X_SIZE]
+        self._NB_flat = W[K.W_NB : K.W_NB + 7 * n]  # per neighbour: err, err_rate, 1.0 when received
+        self._IN = W[K.W_IN : K.W_IN + K.IN_SIZE]
+        self._MSG = W[K.W_MSG : K.W_MSG + 6]
+        self._msg_of: tuple[object, object] | None = None  # (state, reference) MSG was computed from
         self._varying_bounds = ctx.schedule is not None
         if not self._varying_bounds:
             self._IN[K.IN_B : K.IN_B + 16] = self._bounds_values(0.0)
         self._scheduled = bool(g.schedule)
         if not self._scheduled:
             self._IN[K.IN_K : K.IN_K + 12] = self._gains_values(0.0)
-        self._OUT = np.zeros(K.N_TEL)
+        self._OUT = W[K.W_OUT : K.W_OUT + K.N_TEL]
         tail = [self.lam, *(self.tmax[k] for k in K.TEL_KEYS[K.T_TAIL + 6 :])]
         self._OUT[K.T_TAIL + 5 :] = tail
-        self._INFO = np.zeros(3)
+        self._INFO = W[K.W_INFO : K.W_INFO + 3]
         self._tel_keys = K.TEL_KEYS
 
     _bounds_of = staticmethod(attrgetter(*BOUND_FIELDS))
@@ -452,13 +458,11 @@ class FixedTimeFTC(Controller):
     def _update_kernel(self, t: float, s: State, ref: Reference, neighbours: Mapping[int, Message]) -> Command:
         """The law by the compiled kernel: this UAV's state, the reference, its bounds and its
         neighbours' messages in, the command and the telemetry out; X updated in place."""
-        IN = self._IN
-        IN[:18] = (s.u, s.v, s.w, s.V, s.phi, s.theta, s.psi, s.p, s.q, s.r,
-                   ref.V, ref.V_dot, ref.phi, ref.theta, ref.psi, ref.phi_dot, ref.theta_dot, ref.psi_dot)  # fmt: skip
+        self._msg_of = None
         if self._varying_bounds:
-            IN[18:34] = self._bounds_values(t)
+            self._IN[18:34] = self._bounds_values(t)
         if self._scheduled:
-            IN[34:46] = self._gains_values(t)
+            self._IN[34:46] = self._gains_values(t)
         if self._nb_ids:  # rows [err, err_rate, received] per neighbour, written in one go
             flat: list[float] = []
             for j in self._nb_ids:
@@ -471,8 +475,8 @@ class FixedTimeFTC(Controller):
                     flat.append(1.0)
             self._NB_flat[:] = flat
         code, T0, da, de, dr = self._kernel(
-            self.X, IN, self._NB, self._NB_W, self._P, self._AF, self._J0, self._J0inv, self._CV, self._CW,
-            self._OUT, self._INFO,
+            self._W, self._C, s.u, s.v, s.w, s.V, s.phi, s.theta, s.psi, s.p, s.q, s.r,
+            ref.V, ref.V_dot, ref.phi, ref.theta, ref.psi, ref.phi_dot, ref.theta_dot, ref.psi_dot,
         )  # fmt: skip
         if code:
             if code == self._err_singular:
@@ -481,7 +485,18 @@ class FixedTimeFTC(Controller):
             scale(x, F1, F2, what=self._err_names[code])  # raises the Python law's ConstraintViolation
             raise AssertionError(f"kernel reported a bound on {self._err_names[code]} that scale() accepts")
         self._tel_pending = True  # telemetry() builds the dict from OUT when asked
+        self._msg_of = (s, ref)
         return Command(T0, da, de, dr)
+
+    def broadcast(self, t: float, state: State, reference: Reference) -> Message:
+        """The message at time t (s): attitude error (rad) and its rate (rad/s). After a kernel update
+        from this same state and reference, the kernel's own err and err_rate (the same operations as
+        flightsim.control.attitude_error, so the same floats); otherwise computed here."""
+        mo = getattr(self, "_msg_of", None)
+        if mo is not None and mo[0] is state and mo[1] is reference:
+            e0, e1, e2, r0, r1, r2 = self._MSG.tolist()
+            return message(self.ctx.index, t, (e0, e1, e2), (r0, r1, r2))
+        return super().broadcast(t, state, reference)
 
     def _update_python(
         self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]

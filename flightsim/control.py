@@ -33,6 +33,29 @@ class Message:
     err_rate: tuple[float, float, float]
 
 
+_MSG_SLOTS = tuple(Message.__dict__[f].__set__ for f in ("sender", "t", "err", "err_rate"))
+
+
+def message(
+    sender: int,
+    t: float,
+    err: tuple[float, float, float],
+    err_rate: tuple[float, float, float],
+    _new=object.__new__,
+    _slots=_MSG_SLOTS,
+) -> Message:
+    """``Message(sender, t, err, err_rate)`` (t in s, err rad, err_rate rad/s), built by setting its
+    slots directly: the frozen dataclass's ``__init__`` goes through ``object.__setattr__`` per field,
+    about twice the cost, and one message per UAV-step is sent. The same object either way."""
+    m = _new(Message)
+    s0, s1, s2, s3 = _slots
+    s0(m, sender)
+    s1(m, t)
+    s2(m, err)
+    s3(m, err_rate)
+    return m
+
+
 @dataclass(frozen=True, slots=True)
 class Bounds:
     """State bounds of the paper at one instant (SI): V_min < V < V_max, |phi| < phi_max, ... ;
@@ -145,7 +168,7 @@ class Controller(ABC):
     def broadcast(self, t: float, state: State, reference: Reference) -> Message:
         """The message this UAV sends at time t: its attitude error and rate."""
         err, rate = attitude_error(state, reference)
-        return Message(self.ctx.index, t, err, rate)
+        return message(self.ctx.index, t, err, rate)
 
     def telemetry(self) -> dict[str, float] | None:
         """Internal signals to log on ``/uav{i}/controller`` (None: nothing)."""

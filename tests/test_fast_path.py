@@ -18,7 +18,7 @@ from controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains
 from flightsim.aero import control_effectiveness, forces_moments
 from flightsim.airframe import load_airframe
 from flightsim.atmosphere import isa_density
-from flightsim.control import Bounds, BoundsSchedule, ControllerContext, Message
+from flightsim.control import Bounds, BoundsSchedule, Controller, ControllerContext, Message
 from flightsim.errors import ConstraintViolation
 from flightsim.log.sink import MemorySink
 from flightsim.plants.base import State
@@ -129,6 +129,13 @@ def _fly_pair(gains: dict, ctx: ControllerContext, ticks: int = 60) -> None:
         bad = {key: (ta[key], tb[key]) for key in ta if not _same(ta[key], tb[key])}
         assert not bad, (k, bad)
         assert py.X.tolist() == nb.X.tolist(), k
+        # the broadcast: after a kernel update it is the kernel's own err/err_rate (the fast path);
+        # the same message as the Python law's, and as a state the update did not see gives
+        ma, mb = py.broadcast(t, s, ref), nb.broadcast(t, s, ref)
+        assert ma == mb == Controller.broadcast(nb, t, s, ref), (k, ma, mb)
+        assert all(type(x) is float for x in (*mb.err, *mb.err_rate))
+        other = _state(k + 1)
+        assert nb.broadcast(t, other, ref) == Controller.broadcast(nb, t, other, ref)
     for name in ("Phi_v", "g_v", "beta_v", "Phi_w", "beta_w", "xi_wd", "delta_f", "last_delta", "W", "D_hat"):
         assert getattr(py, name) == getattr(nb, name)
 
