@@ -26,6 +26,8 @@ def _records(n: int) -> list[tuple[str, float, dict]]:
         out.append(("/uav1/state", t, {"t": t, "V": 40.0 + 1e-3 * k, "phi": float("nan") if k == 7 else -0.25}))
         if k % 3 == 0:
             out.append(("/uav1/command", t, {"t": t, "thrust": 12.5 * k, "aileron": float("inf")}))
+        if k % 500 == 7:  # a string with newlines (the batch joins payloads with b"\n"), a new channel late
+            out.append((f"/note{k // 1000}", t, {"text": f"line 1\nline 2 {k}\r\n\\n", "k": k}))
     return out
 
 

@@ -6,11 +6,12 @@ shortest round-trip form): about ten times faster than the standard library's en
 largest single cost of a run (docs/performance.md).
 
 Two halves, so that a run can use the machine's second core for its log. On the loop's thread,
-:meth:`McapSink.write` does only the per-message part: the channel, its sequence number, the log time,
-``orjson.dumps`` and the MESSAGE record's bytes, appended to a batch. Every :data:`BATCH_MESSAGES`
+:meth:`McapSink.write` does only the per-message part: ``orjson.dumps`` of the record, appended to a
+batch with its channel id (and the log time once per new sim time). Every :data:`BATCH_MESSAGES`
 messages (and before any schema, channel, metadata or attachment, which keeps the order of the calls)
-the joined batch goes to the writer, :class:`flightsim.log.mcap_writer.McapWriter`, which does the
-rest: chunks, message indexes, zstd, CRCs, statistics, the summary and the file I/O.
+the batch goes to the writer side, which frames the MESSAGE records (:class:`_Framer`: sequence
+numbers per channel, log times) and hands them to :class:`flightsim.log.mcap_writer.McapWriter`, which
+does the rest: chunks, message indexes, zstd, CRCs, statistics, the summary and the file I/O.
 
 ``writer="process"`` (the default) runs the writer in a child process (``python -c``, its own
 session so that a Ctrl-C meant for the run does not stop it) and sends it the batches as raw bytes
@@ -30,6 +31,8 @@ import pickle
 import struct
 import subprocess
 import sys
+from array import array
+from collections.abc import Sequence
 from datetime import datetime
 from pathlib import Path
 from typing import BinaryIO
@@ -46,7 +49,57 @@ WRITERS = ("process", "inline")
 
 # frames on the pipe to the writer process: tag (1 byte), payload length (8 bytes), payload
 _FRAME = struct.Struct("<BQ")
-_F_MESSAGES, _F_CALL, _F_FINISH = 1, 2, 3
+_F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH = 1, 2, 3, 4
+# a batch (_F_BATCH): message count n, mark count m, then the channel ids (n x uint16), the marks
+# (m x (message index, log time ns), int64) and the n JSON payloads joined by b"\n" (JSON as orjson
+# writes it never holds a raw newline: control characters in strings are escaped)
+_BATCH_HEAD = struct.Struct("<II")
+
+
+class _Framer:
+    """The writer side of a batch: MESSAGE records (mcap_writer.message_record) from the channel ids,
+    the log-time marks (a message takes the log time of the last mark at or before it, across
+    batches) and the payloads; sequence numbers count per channel from 0 in the order written."""
+
+    def __init__(self) -> None:
+        self._seq: dict[int, int] = {}
+        self._ts = 0
+
+    def records(self, cids: Sequence[int], marks: Sequence[int], payloads: Sequence[bytes]) -> bytes:
+        seq = self._seq
+        pack = _MSG.pack
+        out = []
+        ts = self._ts
+        mi, nm = 0, len(marks)
+        at = marks[0] if nm else -1
+        for i, (cid, data) in enumerate(zip(cids, payloads)):
+            if i == at:
+                ts = marks[mi + 1]
+                mi += 2
+                at = marks[mi] if mi < nm else -1
+            s = seq.get(cid, 0)
+            seq[cid] = s + 1
+            out.append(pack(MESSAGE, _MSG_FIXED + len(data), cid, s, ts, ts))
+            out.append(data)
+        self._ts = ts
+        return b"".join(out)
+
+    def decode(self, payload: bytes) -> bytes:
+        """records() of an _F_BATCH payload."""
+        n, m = _BATCH_HEAD.unpack_from(payload)
+        o = _BATCH_HEAD.size
+        cids = array("H")
+        cids.frombytes(payload[o : o + 2 * n])
+        o += 2 * n
+        marks = array("q")
+        marks.frombytes(payload[o : o + 16 * m])
+        o += 16 * m
+        parts = payload[o:].split(b"\n") if n else []
+        if len(parts) != n:
+            raise ValueError(f"batch: {len(parts)} payloads for {n} messages")
+        return self.records(cids, marks, parts)
+
+
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
 
 
@@ -74,8 +127,13 @@ class _InlineWriter:
         self._f = f
         self._w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
 
+        self._framer = _Framer()
+
     def messages(self, batch: bytes) -> None:
         self._w.add_messages(batch)
+
+    def batch(self, cids: array, marks: array, payloads: list[bytes]) -> None:
+        self._w.add_messages(self._framer.records(cids, marks, payloads))
 
     def call(self, name: str, *args: object) -> None:
         getattr(self._w, name)(*args)
@@ -134,6 +192,10 @@ class _ProcessWriter:
     def messages(self, batch: bytes) -> None:
         self._send(_F_MESSAGES, batch)
 
+    def batch(self, cids: array, marks: array, payloads: list[bytes]) -> None:
+        head = _BATCH_HEAD.pack(len(cids), len(marks) // 2)
+        self._send(_F_BATCH, b"".join((head, cids.tobytes(), marks.tobytes(), b"\n".join(payloads))))
+
     def call(self, name: str, *args: object) -> None:
         self._send(_F_CALL, pickle.dumps((name, args), protocol=pickle.HIGHEST_PROTOCOL))
 
@@ -184,6 +246,7 @@ def _writer_main() -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
+            framer = _Framer()
             while True:
                 head = inp.read(_FRAME.size)
                 if len(head) < _FRAME.size:
@@ -192,7 +255,9 @@ def _writer_main() -> None:
                 payload = inp.read(n)
                 if len(payload) < n:
                     break  # a frame cut short (the loop was killed inside a write): drop it
-                if tag == _F_MESSAGES:
+                if tag == _F_BATCH:
+                    w.add_messages(framer.decode(payload))
+                elif tag == _F_MESSAGES:
                     w.add_messages(payload)
                 elif tag == _F_CALL:
                     name, args = pickle.loads(payload)
@@ -229,20 +294,21 @@ class McapSink:
             f.close()
             raise
         self.writer = writer
-        self._channels: dict[str, list[int]] = {}  # topic -> [channel id, next sequence number]
+        self._channels: dict[str, int] = {}  # topic -> channel id
         self._schemas: dict[tuple[str, bytes], int] = {}  # one schema record per (name, content)
-        self._batch: list[bytes] = []
-        self._t = float("nan")  # the sim time of the last log time computed, and that log time (ns)
-        self._ts = 0
+        self._payloads: list[bytes] = []  # the batch: JSON payloads, their channel ids, log-time marks
+        self._cids = array("H")
+        self._marks = array("q")  # (index in the batch, log time ns) where the sim time changes
+        self._t = float("nan")  # the sim time of the last mark
         self._closed = False
 
     def _ship(self) -> None:
-        if self._batch:
-            batch = b"".join(self._batch)
-            self._batch = []
-            self._back.messages(batch)
+        if self._payloads:
+            payloads, cids, marks = self._payloads, self._cids, self._marks
+            self._payloads, self._cids, self._marks = [], array("H"), array("q")
+            self._back.batch(cids, marks, payloads)
 
-    def _channel(self, topic: str, record: dict) -> list[int]:
+    def _channel(self, topic: str, record: dict) -> int:
         name, schema = schema_for(topic, record)
         data = json.dumps(schema).encode()
         self._ship()  # the schema and channel records go into the chunk after the messages before them
@@ -253,23 +319,21 @@ class McapSink:
             self._schemas[(name, data)] = sid
         cid = len(self._channels)
         self._back.call("register_channel", topic, "json", sid)
-        ch = self._channels[topic] = [cid, 0]
-        return ch
+        self._channels[topic] = cid
+        self._t = float("nan")  # a new batch: mark the log time again
+        return cid
 
     def write(self, topic: str, t: float, record: dict) -> None:
-        ch = self._channels.get(topic)
-        if ch is None:
-            ch = self._channel(topic, record)
-        if t != self._t:  # most records of a tick share t
-            self._ts = self.t0_ns + int(round(t * 1e9))  # log_time_ns
+        cid = self._channels.get(topic)
+        if cid is None:
+            cid = self._channel(topic, record)
+        payloads = self._payloads
+        if t != self._t:  # most records of a tick share t: one mark per new t
             self._t = t
-        ts = self._ts
-        data = orjson.dumps(record)  # orjson: NaN, inf -> null
-        seq = ch[1]
-        ch[1] = seq + 1
-        batch = self._batch
-        batch.append(_MSG.pack(MESSAGE, _MSG_FIXED + len(data), ch[0], seq, ts, ts) + data)
-        if len(batch) >= BATCH_MESSAGES:
+            self._marks.extend((len(payloads), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
+        payloads.append(orjson.dumps(record))  # orjson: NaN, inf -> null
+        self._cids.append(cid)
+        if len(payloads) >= BATCH_MESSAGES:
             self._ship()
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
