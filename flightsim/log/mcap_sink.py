@@ -9,9 +9,9 @@ Two halves, so that a run can use the machine's second core for its log. On the 
 :meth:`McapSink.write` does only the per-message part: ``orjson.dumps`` of the record, appended to a
 batch with its channel id (and the log time once per new sim time). Every :data:`BATCH_MESSAGES`
 messages (and before any schema, channel, metadata or attachment, which keeps the order of the calls)
-the batch goes to the writer side, which frames the MESSAGE records (:class:`_Framer`: sequence
-numbers per channel, log times) and hands them to :class:`flightsim.log.mcap_writer.McapWriter`, which
-does the rest: chunks, message indexes, zstd, CRCs, statistics, the summary and the file I/O.
+the batch goes to the writer, :class:`flightsim.log.mcap_writer.McapWriter`, which frames the
+MESSAGE records (``add_json_messages``: sequence numbers per channel, log times) and does the rest:
+chunks, message indexes, zstd, CRCs, statistics, the summary and the file I/O.
 
 ``writer="process"`` (the default) runs the writer in a child process (``python -c``, its own
 session so that a Ctrl-C meant for the run does not stop it) and sends it the batches as raw bytes
@@ -32,7 +32,6 @@ import struct
 import subprocess
 import sys
 from array import array
-from collections.abc import Sequence
 from datetime import datetime
 from pathlib import Path
 from typing import BinaryIO
@@ -40,7 +39,7 @@ from typing import BinaryIO
 import orjson
 
 from flightsim.log.contract import schema_for
-from flightsim.log.mcap_writer import _MSG, _MSG_FIXED, MESSAGE, McapWriter
+from flightsim.log.mcap_writer import McapWriter
 
 #: Messages per batch handed to the writer (about 100-400 kB of records on the shipped topics).
 BATCH_MESSAGES = 1024
@@ -54,53 +53,23 @@ _F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH = 1, 2, 3, 4
 # (m x (message index, log time ns), int64) and the n JSON payloads joined by b"\n" (JSON as orjson
 # writes it never holds a raw newline: control characters in strings are escaped)
 _BATCH_HEAD = struct.Struct("<II")
-
-
-class _Framer:
-    """The writer side of a batch: MESSAGE records (mcap_writer.message_record) from the channel ids,
-    the log-time marks (a message takes the log time of the last mark at or before it, across
-    batches) and the payloads; sequence numbers count per channel from 0 in the order written."""
-
-    def __init__(self) -> None:
-        self._seq: dict[int, int] = {}
-        self._ts = 0
-
-    def records(self, cids: Sequence[int], marks: Sequence[int], payloads: Sequence[bytes]) -> bytes:
-        seq = self._seq
-        pack = _MSG.pack
-        out = []
-        ts = self._ts
-        mi, nm = 0, len(marks)
-        at = marks[0] if nm else -1
-        for i, (cid, data) in enumerate(zip(cids, payloads)):
-            if i == at:
-                ts = marks[mi + 1]
-                mi += 2
-                at = marks[mi] if mi < nm else -1
-            s = seq.get(cid, 0)
-            seq[cid] = s + 1
-            out.append(pack(MESSAGE, _MSG_FIXED + len(data), cid, s, ts, ts))
-            out.append(data)
-        self._ts = ts
-        return b"".join(out)
-
-    def decode(self, payload: bytes) -> bytes:
-        """records() of an _F_BATCH payload."""
-        n, m = _BATCH_HEAD.unpack_from(payload)
-        o = _BATCH_HEAD.size
-        cids = array("H")
-        cids.frombytes(payload[o : o + 2 * n])
-        o += 2 * n
-        marks = array("q")
-        marks.frombytes(payload[o : o + 16 * m])
-        o += 16 * m
-        parts = payload[o:].split(b"\n") if n else []
-        if len(parts) != n:
-            raise ValueError(f"batch: {len(parts)} payloads for {n} messages")
-        return self.records(cids, marks, parts)
-
-
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
+
+
+def _decode_batch(payload: bytes) -> tuple[array, array, list[bytes]]:
+    """The channel ids, marks and payloads of an _F_BATCH frame (its layout above)."""
+    n, m = _BATCH_HEAD.unpack_from(payload)
+    o = _BATCH_HEAD.size
+    cids = array("H")
+    cids.frombytes(payload[o : o + 2 * n])
+    o += 2 * n
+    marks = array("q")
+    marks.frombytes(payload[o : o + 16 * m])
+    o += 16 * m
+    parts = payload[o:].split(b"\n") if n else []
+    if len(parts) != n:
+        raise ValueError(f"batch: {len(parts)} payloads for {n} messages")
+    return cids, marks, parts
 
 
 def epoch_ns(start_time_utc: str) -> int:
@@ -127,13 +96,11 @@ class _InlineWriter:
         self._f = f
         self._w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
 
-        self._framer = _Framer()
-
     def messages(self, batch: bytes) -> None:
         self._w.add_messages(batch)
 
     def batch(self, cids: array, marks: array, payloads: list[bytes]) -> None:
-        self._w.add_messages(self._framer.records(cids, marks, payloads))
+        self._w.add_json_messages(cids, marks, payloads)
 
     def call(self, name: str, *args: object) -> None:
         getattr(self._w, name)(*args)
@@ -246,7 +213,6 @@ def _writer_main() -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
-            framer = _Framer()
             while True:
                 head = inp.read(_FRAME.size)
                 if len(head) < _FRAME.size:
@@ -256,7 +222,7 @@ def _writer_main() -> None:
                 if len(payload) < n:
                     break  # a frame cut short (the loop was killed inside a write): drop it
                 if tag == _F_BATCH:
-                    w.add_messages(framer.decode(payload))
+                    w.add_json_messages(*_decode_batch(payload))
                 elif tag == _F_MESSAGES:
                     w.add_messages(payload)
                 elif tag == _F_CALL:

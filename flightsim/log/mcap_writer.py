@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import struct
 import zlib
+from collections.abc import Sequence
 from typing import BinaryIO
 
 import zstandard
@@ -74,6 +75,7 @@ class McapWriter:
         self._t_max = 0
         self._n_attach = self._n_meta = self._n_chunks = 0
         self._finished = False
+        self._batch_ts = 0  # the log time the last add_json_messages batch ended with (ns)
         self._new_chunk()
         self._out(MAGIC)
         self._out(_record(HEADER, _s(profile) + _s(library)))
@@ -175,6 +177,48 @@ class McapWriter:
         self._counts[channel_id] += 1
         if self._buf_len >= self.chunk_size:
             self._flush_chunk()
+
+    def add_json_messages(self, cids: Sequence[int], marks: Sequence[int], payloads: Sequence[bytes]) -> None:
+        """Add messages given as their channel ids, log-time marks and payloads: the same file as
+        ``add_message(cid, ts, data, ts, sequence)`` for each in turn, with ``sequence`` the number of
+        messages already added on that channel (0, 1, ... per channel) and ``ts`` (ns) the log time of
+        the last mark at or before the message. ``marks`` is flat: (index in this batch, log time)
+        pairs in increasing index; a batch without a mark at 0 continues the previous batch's log
+        time. The writer side of :class:`flightsim.log.mcap_sink.McapSink`."""
+        index, counts, buf = self._index, self._counts, self._buf
+        n = self._buf_len
+        c_min, c_max = self._c_min, self._c_max
+        size = self.chunk_size
+        pack = _MSG.pack
+        ts = self._batch_ts
+        mi, nm = 0, len(marks)
+        at = marks[0] if nm else -1
+        for i, cid in enumerate(cids):
+            if i == at:
+                ts = marks[mi + 1]
+                mi += 2
+                at = marks[mi] if mi < nm else -1
+            data = payloads[i]
+            idx = index.get(cid)
+            if idx is None:
+                idx = index[cid] = []
+            idx += (ts, n)
+            seq = counts[cid]
+            counts[cid] = seq + 1
+            m = _MSG_FIXED + len(data)
+            buf.append(pack(MESSAGE, m, cid, seq, ts, ts))
+            buf.append(data)
+            n += 9 + m
+            if c_min is None or ts < c_min:
+                c_min = ts
+            if ts > c_max:
+                c_max = ts
+            if n >= size:
+                self._buf_len, self._c_min, self._c_max = n, c_min, c_max
+                self._flush_chunk()
+                index, buf, n, c_min, c_max = self._index, self._buf, 0, None, 0
+        self._buf_len, self._c_min, self._c_max = n, c_min, c_max
+        self._batch_ts = ts
 
     def add_messages(self, records: bytes) -> None:
         """Add a batch of complete MESSAGE records (``message_record`` of each, concatenated): the same
