@@ -50,9 +50,10 @@ WRITERS = ("process", "inline")
 _FRAME = struct.Struct("<BQ")
 _F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH = 1, 2, 3, 4
 # a batch (_F_BATCH): message count n, mark count m, then the channel ids (n x uint16), the marks
-# (m x (message index, log time ns), int64) and the n JSON payloads joined by b"\n" (JSON as orjson
-# writes it never holds a raw newline: control characters in strings are escaped)
+# (m x (message index, log time ns), int64) and the n JSON payloads, each followed by b"\n" (JSON as
+# orjson writes it never holds a raw newline: control characters in strings are escaped)
 _BATCH_HEAD = struct.Struct("<II")
+_NEWLINE = orjson.OPT_APPEND_NEWLINE
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
 
 
@@ -66,10 +67,15 @@ def _decode_batch(payload: bytes) -> tuple[array, array, list[bytes]]:
     marks = array("q")
     marks.frombytes(payload[o : o + 16 * m])
     o += 16 * m
-    parts = payload[o:].split(b"\n") if n else []
-    if len(parts) != n:
+    return cids, marks, _split(payload[o:], n)
+
+
+def _split(data: bytes, n: int) -> list[bytes]:
+    """The n payloads of a batch, each ended by b"\n"."""
+    parts = data.split(b"\n")
+    if len(parts) != n + 1 or parts.pop():
         raise ValueError(f"batch: {len(parts)} payloads for {n} messages")
-    return cids, marks, parts
+    return parts
 
 
 def epoch_ns(start_time_utc: str) -> int:
@@ -99,8 +105,8 @@ class _InlineWriter:
     def messages(self, batch: bytes) -> None:
         self._w.add_messages(batch)
 
-    def batch(self, cids: array, marks: array, payloads: list[bytes]) -> None:
-        self._w.add_json_messages(cids, marks, payloads)
+    def batch(self, cids: array, marks: array, payloads: bytearray) -> None:
+        self._w.add_json_messages(cids, marks, _split(bytes(payloads), len(cids)))
 
     def call(self, name: str, *args: object) -> None:
         getattr(self._w, name)(*args)
@@ -142,12 +148,14 @@ class _ProcessWriter:
             pass
         self._broken = False
 
-    def _send(self, tag: int, payload: bytes) -> None:
+    def _send(self, tag: int, *payload: bytes | bytearray) -> None:
+        """One frame whose payload is the parts ``payload`` (written one after the other, not joined)."""
         if self._broken:
             raise self._failure("the pipe to it is closed")
         try:
-            self._pipe.write(_FRAME.pack(tag, len(payload)))
-            self._pipe.write(payload)
+            self._pipe.write(_FRAME.pack(tag, sum(len(p) for p in payload)))
+            for p in payload:
+                self._pipe.write(p)
             self._pipe.flush()
         except BrokenPipeError:
             self._broken = True
@@ -159,9 +167,8 @@ class _ProcessWriter:
     def messages(self, batch: bytes) -> None:
         self._send(_F_MESSAGES, batch)
 
-    def batch(self, cids: array, marks: array, payloads: list[bytes]) -> None:
-        head = _BATCH_HEAD.pack(len(cids), len(marks) // 2)
-        self._send(_F_BATCH, b"".join((head, cids.tobytes(), marks.tobytes(), b"\n".join(payloads))))
+    def batch(self, cids: array, marks: array, payloads: bytearray) -> None:
+        self._send(_F_BATCH, _BATCH_HEAD.pack(len(cids), len(marks) // 2), cids.tobytes(), marks.tobytes(), payloads)
 
     def call(self, name: str, *args: object) -> None:
         self._send(_F_CALL, pickle.dumps((name, args), protocol=pickle.HIGHEST_PROTOCOL))
@@ -178,7 +185,7 @@ class _ProcessWriter:
         first: BaseException | None = None
         if not self._broken:
             try:
-                self._send(_F_FINISH, b"")
+                self._send(_F_FINISH)
             except BaseException as e:  # report below, after the process is collected
                 first = e
         try:
@@ -262,16 +269,18 @@ class McapSink:
         self.writer = writer
         self._channels: dict[str, int] = {}  # topic -> channel id
         self._schemas: dict[tuple[str, bytes], int] = {}  # one schema record per (name, content)
-        self._payloads: list[bytes] = []  # the batch: JSON payloads, their channel ids, log-time marks
+        # the batch: the JSON payloads, each ended by b"\n" (one buffer: the payloads' bytes objects are
+        # freed at once, not held until the batch ships), their channel ids and the log-time marks
+        self._payloads = bytearray()
         self._cids = array("H")
         self._marks = array("q")  # (index in the batch, log time ns) where the sim time changes
         self._t = float("nan")  # the sim time of the last mark
         self._closed = False
 
     def _ship(self) -> None:
-        if self._payloads:
+        if self._cids:
             payloads, cids, marks = self._payloads, self._cids, self._marks
-            self._payloads, self._cids, self._marks = [], array("H"), array("q")
+            self._payloads, self._cids, self._marks = bytearray(), array("H"), array("q")
             self._back.batch(cids, marks, payloads)
 
     def _channel(self, topic: str, record: dict) -> int:
@@ -293,13 +302,13 @@ class McapSink:
         cid = self._channels.get(topic)
         if cid is None:
             cid = self._channel(topic, record)
-        payloads = self._payloads
+        cids = self._cids
         if t != self._t:  # most records of a tick share t: one mark per new t
             self._t = t
-            self._marks.extend((len(payloads), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
-        payloads.append(orjson.dumps(record))  # orjson: NaN, inf -> null
-        self._cids.append(cid)
-        if len(payloads) >= BATCH_MESSAGES:
+            self._marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
+        self._payloads += orjson.dumps(record, option=_NEWLINE)  # orjson: NaN, inf -> null
+        cids.append(cid)
+        if len(cids) >= BATCH_MESSAGES:
             self._ship()
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
