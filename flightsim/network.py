@@ -126,6 +126,12 @@ class LinkNetwork:
                 self._links[(j, i)] = lk
                 self._out.setdefault(j, []).append((i, lk))
         self._held: dict[int, dict[int, tuple[int, Message]]] = {i: {} for i in self.neighbours}
+        # per receiver: the same messages without their send tick (what inbox copies), and its
+        # incoming links' queues in neighbour order (looked up once, not per tick)
+        self._msgs: dict[int, dict[int, Message]] = {i: {} for i in self.neighbours}
+        self._in: dict[int, list[tuple[int, deque]]] = {
+            i: [(j, self._links[(j, i)].queue) for j in js] for i, js in self.neighbours.items()
+        }
 
     def send(self, tick: int, msg: Message) -> None:
         t = tick * self.dt
@@ -136,16 +142,16 @@ class LinkNetwork:
                 lk.queue.append((tick + lk.spec.delay_ticks, tick, msg))
 
     def _deliver(self, tick: int, receiver: int) -> None:
-        held = self._held[receiver]
-        for j in self.neighbours[receiver]:
-            q = self._links[(j, receiver)].queue
+        held, msgs = self._held[receiver], self._msgs[receiver]
+        for j, q in self._in[receiver]:
             while q and q[0][0] <= tick:
                 _, sent, m = q.popleft()
                 held[j] = (sent, m)
+                msgs[j] = m
 
     def inbox(self, tick: int, receiver: int) -> Mapping[int, Message]:
         self._deliver(tick, receiver)
-        return {j: m for j, (_, m) in self._held[receiver].items()}
+        return self._msgs[receiver].copy()  # a copy: the caller's mapping does not change later
 
     def ages(self, tick: int, receiver: int) -> dict[int, int]:
         return {j: tick - k for j, (k, _) in self._held[receiver].items()}

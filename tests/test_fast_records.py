@@ -70,3 +70,12 @@ def test_step_value_picks_the_segment_of_t():
     cases = [(-1.0, 1.0), (0.0, 1.0), (2.0, 1.0), (5.0, 1.0), (5.0001, 2.0), (15.0, 2.0), (15.5, 3.0), (math.nan, 1.0)]
     for t, want in cases:
         assert ref.step_value(t)[0] == want
+
+
+def test_an_inbox_is_a_snapshot():
+    net = LinkNetwork({1: [2], 2: [1]})
+    net.send(0, Message(2, 0.0, (1.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    box = net.inbox(1, 1)
+    net.send(1, Message(2, 0.002, (2.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    assert net.inbox(2, 1)[2].err[0] == 2.0 and box[2].err[0] == 1.0  # the earlier mapping is unchanged
+    assert list(net.inbox(3, 2)) == []

@@ -214,6 +214,7 @@ class FoxgloveSink:
         length_m: float = 1.8,
     ) -> None:
         self.inner = inner
+        self._inner_write = inner.write  # bound once: write runs several times per UAV-step
         self.t0_ns = t0_ns
         self.ids = list(uav_ids)
         self.origin = origin
@@ -263,7 +264,7 @@ class FoxgloveSink:
                 ns = log_time_ns(self.t0_ns, t)
                 self.inner.write("/scene", t, scene_update(self.ids, self.labels, ns, self.span_m, self.length_m))
                 self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
-        self.inner.write(topic, t, record)
+        self._inner_write(topic, t, record)
         derived = self._state_topics.get(topic)
         if derived is None:
             return
@@ -274,9 +275,9 @@ class FoxgloveSink:
             return
         ns = log_time_ns(self.t0_ns, t)
         if on_tf:
-            self.inner.write(tf, t, frame_transform(i, record, ns))
+            self._inner_write(tf, t, frame_transform(i, record, ns))
         if on_fix:
-            self.inner.write(fix, t, location_fix(i, record, self.origin, ns))
+            self._inner_write(fix, t, location_fix(i, record, self.origin, ns))
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self.inner.metadata(name, data)

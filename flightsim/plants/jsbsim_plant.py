@@ -501,18 +501,20 @@ class JSBSimPlant:
         s2(applied.elevator)
         s3(applied.rudder)
         dv, dw = disturbance.dv, disturbance.dw
-        if dv is not self._dv and dv != self._dv:
-            k = self._force_scale
-            sf = self._set_f
-            sf[0](k * dv[0])
-            sf[1](k * dv[1])
-            sf[2](k * dv[2])
+        if dv is not self._dv:  # written when it changes; the same tuple next step is seen by identity
+            if dv != self._dv:
+                k = self._force_scale
+                sf = self._set_f
+                sf[0](k * dv[0])
+                sf[1](k * dv[1])
+                sf[2](k * dv[2])
             self._dv = dv
-        if dw is not self._dw and dw != self._dw:
-            J = self._J
-            sm = self._set_m
-            for i in range(3):
-                sm[i]((J[i][0] * dw[0] + J[i][1] * dw[1] + J[i][2] * dw[2]) / LBFFT_NM)
+        if dw is not self._dw:
+            if dw != self._dw:
+                J = self._J
+                sm = self._set_m
+                for i in range(3):
+                    sm[i]((J[i][0] * dw[0] + J[i][1] * dw[1] + J[i][2] * dw[2]) / LBFFT_NM)
             self._dw = dw
         if not self._run():
             raise RuntimeError("JSBSim run() reported failure")
