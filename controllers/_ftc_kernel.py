@@ -1,22 +1,29 @@
 """The compiled fast path of ``fixed-time-ftc`` (implementation ``numba``): one kernel call per UAV per tick.
 
 :func:`_ftc_step` is :meth:`controllers.fixed_time_ftc.FixedTimeFTC.update` after its first tick,
-written as scalar loops for numba. It sees exactly what the Python law sees, one UAV's share:
+written as scalar loops for numba. It sees exactly what the Python law sees, one UAV's share, in two
+arrays and 18 scalars (numba's dispatcher unboxes an array argument in about 0.25 us and a float in
+about 0.04 us, so this is cheaper than the 12 arrays, one of them filled from Python, of before):
 
-- ``X``: the controller's persistent state (adaptive estimates, filter states, input weights; layout
-  ``X_*``), updated in place;
-- ``IN``: this UAV's state, the reference, the state bounds and their rates at t, and the gains
-  K2..K5 in effect at t (looked up from the schedule in Python); layout ``IN_*``;
-- ``NB`` (one row per neighbour: err[3], err_rate[3] of its last message, 1.0 if a message was
-  received) and ``NB_W``, the weights a_ij (a neighbour not heard counts with the UAV's own error,
-  as in :func:`controllers._backstepping.network_error`);
-- ``P``: constants derived from the gains once (layout ``P_*``), ``AF``: the packed airframe
-  (:func:`pack_airframe`), ``J0``/``J0inv``, the RBF centres ``CV``/``CW``.
+- the scalars: this UAV's state (u, v, w, V, phi, theta, psi, p, q, r) and the reference (V, V_dot,
+  phi, theta, psi and the angles' rates), which the kernel copies into ``IN[0:18]``;
+- ``W``, the controller's work array (layout ``W_*``, :func:`work_size`), views of which the kernel
+  takes: ``X``, the persistent state (adaptive estimates, filter states, input weights; layout
+  ``X_*``), updated in place (``FixedTimeFTC.X`` is the same view); ``IN``, the state, the reference,
+  the state bounds and their rates at t and the gains K2..K5 in effect at t (looked up from the
+  schedule in Python; layout ``IN_*``); ``OUT``, the telemetry in :data:`TEL_KEYS` order; ``INFO``;
+  ``MSG``, the attitude error and its rate that the UAV broadcasts (the operations of
+  :func:`flightsim.control.attitude_error`); the scratch its temporaries are carved from (``_sv``,
+  ``_sm``, ``_sz``: no allocation per call); and ``NB``, one row per neighbour: err[3], err_rate[3]
+  of its last message, 1.0 if a message was received;
+- ``C``, its constants (layout ``C_*``, :func:`pack_constants`): the counts, ``P`` (derived from
+  the gains once, layout ``P_*``), ``AF`` (the packed airframe, :func:`pack_airframe`), ``J0``,
+  ``J0inv``, the RBF centres ``CV``/``CW`` and ``NB_W``, the weights a_ij (a neighbour not heard
+  counts with the UAV's own error, as in :func:`controllers._backstepping.network_error`).
 
-It writes the telemetry, in the order of :data:`TEL_KEYS`, into ``OUT`` and returns (code, T_x0,
-delta_0): code 0, or the code of the scaling that left its bounds (``ERR_NAMES``; ``INFO`` = x, F1,
-F2 so the caller raises the same ConstraintViolation as the Python law), or ``ERR_SINGULAR`` (C0
-singular in ``cancel_trim``).
+It returns (code, T_x0, delta_0): code 0, or the code of the scaling that left its bounds
+(``ERR_NAMES``; ``INFO`` = x, F1, F2 so the caller raises the same ConstraintViolation as the Python
+law), or ``ERR_SINGULAR`` (C0 singular in ``cancel_trim``).
 
 Bit-identity with the Python law: every operation is the Python one in the same order (sums start
 at 0.0 like ``sum``, matrix products keep their 0 and 1 entries), Python's ``x ** y`` is libm
