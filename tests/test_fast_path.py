@@ -268,3 +268,19 @@ def test_closed_loop_logs_identical(case):
     n = _assert_same_logs(py, nb)
     assert n > 10_000
     assert len(py.records["/uav1/controller"]) >= 999
+
+
+def test_the_kernels_scratch_slots_fit_and_do_not_overlap():
+    """The kernel carves its temporaries from W's scratch at literal offsets (_sv, _sm, _sz): each
+    slot must lie inside SCRATCH_SIZE (numba does not check bounds) and no two may share memory."""
+    import inspect
+    import re
+
+    src = inspect.getsource(K._ftc_step)
+    slots = [(int(o), 9) for o in re.findall(r"_sm\(S, (\d+)\)", src)]
+    slots += [(int(o), int(n)) for o, n in re.findall(r"_s[vz]\(S, (\d+), (\d+)\)", src)]
+    assert len(slots) == len(re.findall(r"_s[vmz]\(", src)) > 40
+    assert "np.empty" not in src and "np.zeros" not in src
+    slots.sort()
+    assert all(a + n <= b for (a, n), (b, _) in zip(slots, slots[1:])), "overlapping scratch slots"
+    assert slots[-1][0] + slots[-1][1] <= K.SCRATCH_SIZE
