@@ -138,7 +138,7 @@ P_NAMES = (
     "p_phi2", "q_phi2", "r1", "r2", "r1m1", "r2m1", "kappa", "eps_w", "c2h_w1", "c2h_w2",
     "gw1", "gw2", "sw1", "sw2", "a_lp", "substeps",
     "nominal_moment", "weighting", "rate_fraction",  # codes below; rate_fraction <= 0: None
-    "sideslip_k", "vector_shaping", "gD", "sD", "Dmax",
+    "sideslip_k", "shaping", "euler_cap", "gD", "sD", "Dmax",
 )  # fmt: skip
 (
     P_M,
@@ -183,13 +183,15 @@ P_NAMES = (
     P_WEIGHTING,
     P_RATE_FRACTION,
     P_SIDESLIP_K,
-    P_VECTOR_SHAPING,
+    P_SHAPING,
+    P_EULER_CAP,
     P_GD,
     P_SD,
     P_DMAX,
 ) = range(len(P_NAMES))
 NM_AERO, NM_NONE, NM_CANCEL_TRIM = 0, 1, 2
 W_NONE, W_EQUALISE, W_SCHEDULED = 0, 1, 2
+SH_AXIS, SH_VECTOR, SH_EULER = 0, 1, 2
 
 AXES, RATES, SURF = ("phi", "theta", "psi"), ("p", "q", "r"), ("aileron", "elevator", "rudder")
 #: telemetry keys in the order the Python law first inserts them
@@ -455,7 +457,24 @@ def _ftc_step(X, IN, NB, NB_W, P_, AF, J0, J0inv, CV, CW, OUT, INFO):
     _matvec(R2, inner, R2i)
     frac = P_[P_RATE_FRACTION]
     xi_wc = np.empty(3)
-    if frac > 0.0 and P_[P_VECTOR_SHAPING] > 0.0:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
+    shaping = int(P_[P_SHAPING])
+    if frac > 0.0 and shaping == SH_EULER:  # the Euler-rate demand limited per axis, R2, then per body axis
+        es = np.empty(3)
+        for k in range(3):
+            lim = P_[P_EULER_CAP] * IN[IN_B + 5 + k]
+            x = -inner[k] / lam
+            if -lim > x:  # min(max(x, -lim), lim) as Python does it
+                x = -lim
+            if lim < x:
+                x = lim
+            es[k] = x
+        wb = np.empty(3)
+        _matvec(R2, es, wb)
+        for k in range(3):
+            lim = frac * IN[IN_B + 5 + k]
+            w_c = lim * math.tanh(wb[k] / lim)
+            xi_wc[k] = w_c / K1[k]
+    elif frac > 0.0 and shaping == SH_VECTOR:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
         wv = np.empty(3)
         n = 0.0
         for k in range(3):

@@ -148,7 +148,12 @@ class FixedTimeGains(Gains):
     # How the shaping caps the command: "axis" shapes each axis on its own (the saturation turns
     # the command: a large heading demand leaks -sin(theta) psi_c' into p); "vector" scales the
     # whole w_c by tanh(n)/n, n = max_k |w_c,k| / (s F_k), which keeps its direction (docs/controller.md).
-    rate_command_shaping: Literal["axis", "vector"] = "axis"
+    # "euler" limits the Euler-rate demand -inner / lam of (54) per axis to +-c F_k (phi', theta',
+    # psi' against c times the p, q, r bounds, c = euler_rate_cap) before R2 maps it to body rates,
+    # then shapes each body axis as "axis" does: a huge heading demand is cut before R2 can leak it
+    # into p and q, and below c F_k the axes stay uncoupled and unattenuated.
+    rate_command_shaping: Literal["axis", "vector", "euler"] = "axis"
+    euler_rate_cap: float = Field(2.0, gt=0)
     # Adaptive estimate of a constant share of the moment uncertainty Delta_w (an extension,
     # docs/controller.md): per axis D^ (rad/s^2), D^' = gamma_D (w - K1 xi_wd) - gamma_D sigma_D D^,
     # with projection onto |D^_k| <= D_max; cancelled by the deflection -(J0^-1 C0)^-1 D^ added to
@@ -407,7 +412,8 @@ class FixedTimeFTC(Controller):
             "weighting": {"none": K.W_NONE, "equalise": K.W_EQUALISE, "equalise_scheduled": K.W_SCHEDULED}[
                 g.input_weighting],
             "rate_fraction": -1.0 if g.rate_command_fraction is None else g.rate_command_fraction,
-            "sideslip_k": g.sideslip_cancel_fraction, "vector_shaping": float(g.rate_command_shaping == "vector"),
+            "sideslip_k": g.sideslip_cancel_fraction, "shaping": {"axis": K.SH_AXIS, "vector": K.SH_VECTOR,
+            "euler": K.SH_EULER}[g.rate_command_shaping], "euler_cap": g.euler_rate_cap,
             "gD": g.moment_estimate_gain,
             "sD": g.moment_estimate_leakage, "Dmax": g.moment_estimate_max_radps2,
         }  # fmt: skip
@@ -563,7 +569,13 @@ class FixedTimeFTC(Controller):
         R2, R2inv = euler_matrices(s.phi, s.theta)
         R2i = matvec(R2, inner)
         w_c = [-R2i[k] / lam for k in range(3)]  # the body rate (54) asks for, K1 xi_wc
-        if g.rate_command_shaping == "vector" and g.rate_command_fraction is not None:
+        if g.rate_command_shaping == "euler" and g.rate_command_fraction is not None:
+            es = []  # the Euler-rate demand -inner / lam, limited per axis to c F_k before R2
+            for k in range(3):
+                lim = g.euler_rate_cap * w_max[k]
+                es.append(min(max(-inner[k] / lam, -lim), lim))
+            w_c = shape_rate_command(matvec(R2, es), w_max, g.rate_command_fraction)
+        elif g.rate_command_shaping == "vector" and g.rate_command_fraction is not None:
             n = max(abs(w_c[k]) / (g.rate_command_fraction * w_max[k]) for k in range(3))
             f = math.tanh(n) / n if n > 0.0 else 1.0
             w_c = [x * f for x in w_c]

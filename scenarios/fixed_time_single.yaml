@@ -52,7 +52,7 @@ controller:
       nominal_moment: cancel_trim
       sideslip_cancel_fraction: 0.5
       rate_command_fraction: 0.7
-      rate_command_shaping: vector
+      rate_command_shaping: euler
       moment_estimate_gain: 150
       moment_estimate_max_radps2: 100
       start: trim

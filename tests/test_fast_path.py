@@ -141,6 +141,8 @@ OPTIONS = [
     {**SHIPPED, "sideslip_cancel_fraction": 1.0},
     {**SHIPPED, "moment_estimate_gain": 0.0, "rate_command_shaping": "axis"},
     {**SHIPPED, "rate_command_shaping": "vector", "rate_command_fraction": 0.3},
+    {**SHIPPED, "rate_command_shaping": "euler", "rate_command_fraction": 0.3},
+    {**SHIPPED, "rate_command_shaping": "axis"},
     {**SHIPPED, "moment_estimate_gain": 400.0, "moment_estimate_leakage": 0.5, "moment_estimate_max_radps2": 0.05},
     {**SHIPPED, "nominal_moment": "none", "input_weighting": "equalise"},
     {**SHIPPED, "nominal_moment": "aero", "input_weighting": "none", "rate_command_fraction": None},

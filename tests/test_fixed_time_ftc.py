@@ -333,3 +333,32 @@ def test_vector_rate_shaping_keeps_the_direction_of_the_virtual_control():
     ratio = lambda w: abs(w[0]) / abs(w[2])  # noqa: E731
     assert ratio(wc["axis"]) > 2 * ratio(wc["none"])
     assert ratio(wc["vector"]) == pytest.approx(ratio(wc["none"]), rel=1e-9)
+
+
+def test_euler_rate_limit_stops_the_heading_demand_leaking_into_roll():
+    """rate_command_shaping euler limits the Euler-rate demand of (54) to +-c F_k before R2: below
+    the limit it is the per-axis shaping exactly; a huge heading demand at a pitch angle leaks at
+    most sin(theta) c F_r into p (per-axis shaping lets -sin(theta) psi_c' through whole)."""
+    c = ctx()
+    F = (c.bounds.p_max, c.bounds.q_max, c.bounds.r_max)
+
+    def wc(s, ref, shaping):
+        f = FixedTimeFTC(c, FixedTimeGains(rate_command_fraction=0.7, rate_command_shaping=shaping))
+        f.update(0.0, s, ref, {})
+        tel = f.telemetry()
+        K1 = [(F[k] + w) * (F[k] - w) for k, w in enumerate((s.p, s.q, s.r))]
+        return [tel[f"xi_wc_{a}"] * K1[k] for k, a in enumerate("pqr")]
+
+    # a small error: the Euler-rate demand is under 2 F_k, so nothing changes
+    small = state(c.trim, phi=math.radians(0.3), theta=c.trim.theta + math.radians(0.2))
+    assert wc(small, REF(0.0), "euler") == wc(small, REF(0.0), "axis")
+    # a 143 deg heading error at 8 deg of pitch
+    theta = math.radians(8.0)
+    s = state(c.trim, theta=theta)
+    ref = PiecewiseReference([0.0], [(40.0, 0.0, theta, 2.5)], (40.0, 0.0, theta, 2.5), (1.0, 1.3, 1.3, 1.3))(0.0)
+    axis, euler = wc(s, ref, "axis"), wc(s, ref, "euler")
+    lim_p = 0.7 * F[0]
+    assert abs(axis[0]) > 0.9 * lim_p  # the leak saturates p
+    bound = lim_p * math.tanh(math.sin(theta) * 2.0 * F[2] / lim_p)  # phi' demand is 0 here
+    assert abs(euler[0]) <= bound * (1 + 1e-12)
+    assert abs(euler[2]) > 0.9 * 0.7 * F[2]  # the heading demand still gets its rate
