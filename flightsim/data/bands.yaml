@@ -14,56 +14,56 @@ tasks:
   paper_task1_penetration:
     controller: fixed-time-ftc
     metrics:
-      V.settling_time_s: {max: 11, diff: 0.1, unit: "s", why: "measured 8.233 + max(25 %, 0.1); diff measured 0.000108, band max(3 x, 0.1)"}
+      V.settling_time_s: {max: 11, diff: 0.1, unit: "s", why: "measured 8.233 + max(25 %, 0.1); diff measured 0.000191, band max(3 x, 0.1)"}
       V.overshoot_pct: {max: 1, diff: 1, unit: "%", why: "measured 0 + max(25 %, 1); diff measured 0, band max(3 x, 1)"}
-      V.steady_state_error: {max: 0.15, diff: 0.05, unit: "m/s", why: "measured 0.09091 + max(25 %, 0.05); diff measured 2.96e-05, band max(3 x, 0.05)"}
-      V.rmse: {max: 0.31, diff: 0.05, unit: "m/s", why: "measured 0.2401 + max(25 %, 0.05); diff measured 9.86e-05, band max(3 x, 0.05)"}
+      V.steady_state_error: {max: 0.15, diff: 0.05, unit: "m/s", why: "measured 0.0909 + max(25 %, 0.05); diff measured 2.95e-05, band max(3 x, 0.05)"}
+      V.rmse: {max: 0.31, diff: 0.05, unit: "m/s", why: "measured 0.2401 + max(25 %, 0.05); diff measured 9.82e-05, band max(3 x, 0.05)"}
       V.max_abs_error: {max: 1.1, diff: 0.05, unit: "m/s", why: "measured 0.8681 + max(25 %, 0.05); diff measured 0.00189, band max(3 x, 0.05)"}
-      phi.settling_time_s: {max: 0.3, diff: 0.1, unit: "s", why: "measured 0.1934 + max(25 %, 0.1); diff measured 0.000184, band max(3 x, 0.1)"}
-      phi.overshoot_pct: {max: 20, diff: 1, none_ok: true, unit: "%", why: "measured 15.86 + max(25 %, 1); diff measured 0.07, band max(3 x, 1); undefined on some UAV (a step smaller than its settling band has no overshoot)"}
-      phi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0003253 + max(25 %, 0.05); diff measured 0.000158, band max(3 x, 0.05)"}
-      phi.rmse: {max: 0.15, diff: 0.05, unit: "deg", why: "measured 0.09014 + max(25 %, 0.05); diff measured 0.000187, band max(3 x, 0.05)"}
-      phi.max_abs_error: {max: 1.3, diff: 0.05, unit: "deg", why: "measured 1 + max(25 %, 0.05); diff measured 0.000728, band max(3 x, 0.05)"}
-      theta.settling_time_s: {max: 3.3, diff: 0.1, unit: "s", why: "measured 2.577 + max(25 %, 0.1); diff measured 0.000519, band max(3 x, 0.1)"}
-      theta.overshoot_pct: {max: 1.3, diff: 1, unit: "%", why: "measured 0.247 + max(25 %, 1); diff measured 0.0736, band max(3 x, 1)"}
-      theta.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0007679 + max(25 %, 0.05); diff measured 0.000622, band max(3 x, 0.05)"}
-      theta.rmse: {max: 0.075, diff: 0.05, unit: "deg", why: "measured 0.02466 + max(25 %, 0.05); diff measured 0.000352, band max(3 x, 0.05)"}
-      theta.max_abs_error: {max: 0.14, diff: 0.05, unit: "deg", why: "measured 0.0879 + max(25 %, 0.05); diff measured 0.00926, band max(3 x, 0.05)"}
+      phi.settling_time_s: {max: 0.3, diff: 0.1, unit: "s", why: "measured 0.1934 + max(25 %, 0.1); diff measured 0.000186, band max(3 x, 0.1)"}
+      phi.overshoot_pct: {max: 20, diff: 1, none_ok: true, unit: "%", why: "measured 15.87 + max(25 %, 1); diff measured 0.0719, band max(3 x, 1); undefined on some UAV (a step smaller than its settling band has no overshoot)"}
+      phi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0006835 + max(25 %, 0.05); diff measured 0.000432, band max(3 x, 0.05)"}
+      phi.rmse: {max: 0.15, diff: 0.05, unit: "deg", why: "measured 0.09016 + max(25 %, 0.05); diff measured 0.000187, band max(3 x, 0.05)"}
+      phi.max_abs_error: {max: 1.3, diff: 0.05, unit: "deg", why: "measured 1 + max(25 %, 0.05); diff measured 0.000742, band max(3 x, 0.05)"}
+      theta.settling_time_s: {max: 3.3, diff: 0.1, unit: "s", why: "measured 2.577 + max(25 %, 0.1); diff measured 0.001, band max(3 x, 0.1)"}
+      theta.overshoot_pct: {max: 1.3, diff: 1, unit: "%", why: "measured 0.2339 + max(25 %, 1); diff measured 0.0594, band max(3 x, 1)"}
+      theta.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0005556 + max(25 %, 0.05); diff measured 0.000273, band max(3 x, 0.05)"}
+      theta.rmse: {max: 0.076, diff: 0.05, unit: "deg", why: "measured 0.02501 + max(25 %, 0.05); diff measured 0.000701, band max(3 x, 0.05)"}
+      theta.max_abs_error: {max: 0.15, diff: 0.05, unit: "deg", why: "measured 0.09371 + max(25 %, 0.05); diff measured 0.00936, band max(3 x, 0.05)"}
       psi.settling_time_s: {max: 0.1, diff: 0.1, unit: "s", why: "measured 0 + max(25 %, 0.1); diff measured 0, band max(3 x, 0.1)"}
       psi.overshoot_pct: {diff: 1, none_ok: true, unit: "%", why: "diff measured 0, band max(3 x, 1); undefined on some UAV (a step smaller than its settling band has no overshoot)"}
-      psi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0006299 + max(25 %, 0.05); diff measured 0.000328, band max(3 x, 0.05)"}
-      psi.rmse: {max: 0.057, diff: 0.05, unit: "deg", why: "measured 0.006944 + max(25 %, 0.05); diff measured 0.000979, band max(3 x, 0.05)"}
-      psi.max_abs_error: {max: 0.071, diff: 0.05, unit: "deg", why: "measured 0.02027 + max(25 %, 0.05); diff measured 0.000223, band max(3 x, 0.05)"}
-      margins.min: {min: 0.4, diff: 0.01, unit: "1", why: "paper: > 0 (no breach); band: measured 0.5431 - 25 %; diff measured 0.00249, band max(3 x, 0.01)"}
-      effort.thrust: {max: 6.800e+04, diff_rel: 0.01, unit: "N^2 s", why: "measured 5.434e+04 + max(25 %, 0); diff measured 0.056 % of analytic, band max(3 x, 1 %)"}
-      effort.aileron: {max: 2.0e-05, diff_rel: 0.42, unit: "rad^2 s", why: "measured 1.589e-05 + max(25 %, 0); diff measured 14 % of analytic, band max(3 x, 1 %)"}
-      effort.elevator: {max: 0.14, diff_rel: 0.01, unit: "rad^2 s", why: "measured 0.1113 + max(25 %, 0); diff measured 0.15 % of analytic, band max(3 x, 1 %)"}
-      effort.rudder: {max: 7.9e-05, diff_rel: 1.4, unit: "rad^2 s", why: "measured 6.309e-05 + max(25 %, 0); diff measured 44 % of analytic, band max(3 x, 1 %)"}
+      psi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0002311 + max(25 %, 0.05); diff measured 0.000209, band max(3 x, 0.05)"}
+      psi.rmse: {max: 0.057, diff: 0.05, unit: "deg", why: "measured 0.006747 + max(25 %, 0.05); diff measured 0.000421, band max(3 x, 0.05)"}
+      psi.max_abs_error: {max: 0.069, diff: 0.05, unit: "deg", why: "measured 0.01878 + max(25 %, 0.05); diff measured 0.00119, band max(3 x, 0.05)"}
+      margins.min: {min: 0.4, diff: 0.01, unit: "1", why: "paper: > 0 (no breach); band: measured 0.5451 - 25 %; diff measured 0.000662, band max(3 x, 0.01)"}
+      effort.thrust: {max: 6.800e+04, diff_rel: 0.01, unit: "N^2 s", why: "measured 5.434e+04 + max(25 %, 0); diff measured 0.058 % of analytic, band max(3 x, 1 %)"}
+      effort.aileron: {max: 2.0e-05, diff_rel: 0.16, unit: "rad^2 s", why: "measured 1.569e-05 + max(25 %, 0); diff measured 5.1 % of analytic, band max(3 x, 1 %)"}
+      effort.elevator: {max: 0.14, diff_rel: 0.01, unit: "rad^2 s", why: "measured 0.1113 + max(25 %, 0); diff measured 0.16 % of analytic, band max(3 x, 1 %)"}
+      effort.rudder: {max: 7.4e-05, diff_rel: 0.39, unit: "rad^2 s", why: "measured 5.903e-05 + max(25 %, 0); diff measured 13 % of analytic, band max(3 x, 1 %)"}
   paper_task2_turn_climb:
     controller: fixed-time-ftc
     metrics:
-      V.settling_time_s: {max: 2.8, diff: 0.1, unit: "s", why: "measured 2.212 + max(25 %, 0.1); diff measured 0.000296, band max(3 x, 0.1)"}
+      V.settling_time_s: {max: 2.8, diff: 0.1, unit: "s", why: "measured 2.212 + max(25 %, 0.1); diff measured 0.000384, band max(3 x, 0.1)"}
       V.overshoot_pct: {diff: 1, none_ok: true, unit: "%", why: "diff measured 0, band max(3 x, 1); undefined on some UAV (a step smaller than its settling band has no overshoot)"}
-      V.steady_state_error: {max: 0.21, diff: 0.05, unit: "m/s", why: "measured 0.1537 + max(25 %, 0.05); diff measured 2.12e-05, band max(3 x, 0.05)"}
-      V.rmse: {max: 0.36, diff: 0.05, unit: "m/s", why: "measured 0.2819 + max(25 %, 0.05); diff measured 2.05e-05, band max(3 x, 0.05)"}
+      V.steady_state_error: {max: 0.21, diff: 0.05, unit: "m/s", why: "measured 0.1536 + max(25 %, 0.05); diff measured 2.47e-05, band max(3 x, 0.05)"}
+      V.rmse: {max: 0.36, diff: 0.05, unit: "m/s", why: "measured 0.2816 + max(25 %, 0.05); diff measured 2.07e-05, band max(3 x, 0.05)"}
       V.max_abs_error: {max: 1.1, diff: 0.05, unit: "m/s", why: "measured 0.8288 + max(25 %, 0.05); diff measured 0.00107, band max(3 x, 0.05)"}
-      phi.settling_time_s: {max: 3.7, diff: 0.1, unit: "s", why: "measured 2.936 + max(25 %, 0.1); diff measured 0.000108, band max(3 x, 0.1)"}
-      phi.overshoot_pct: {max: 20, diff: 1, unit: "%", why: "measured 15.86 + max(25 %, 1); diff measured 0.07, band max(3 x, 1)"}
-      phi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.000803 + max(25 %, 0.05); diff measured 0.000351, band max(3 x, 0.05)"}
-      phi.rmse: {max: 0.17, diff: 0.05, unit: "deg", why: "measured 0.1158 + max(25 %, 0.05); diff measured 0.00031, band max(3 x, 0.05)"}
-      phi.max_abs_error: {max: 1.3, diff: 0.05, unit: "deg", why: "measured 1 + max(25 %, 0.05); diff measured 0.00105, band max(3 x, 0.05)"}
-      theta.settling_time_s: {max: 3.7, diff: 0.1, unit: "s", why: "measured 2.933 + max(25 %, 0.1); diff measured 7.25e-05, band max(3 x, 0.1)"}
-      theta.overshoot_pct: {max: 1.4, diff: 1, unit: "%", why: "measured 0.3729 + max(25 %, 1); diff measured 0.0171, band max(3 x, 1)"}
-      theta.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0004369 + max(25 %, 0.05); diff measured 8.07e-05, band max(3 x, 0.05)"}
-      theta.rmse: {max: 0.17, diff: 0.05, unit: "deg", why: "measured 0.1121 + max(25 %, 0.05); diff measured 0.000603, band max(3 x, 0.05)"}
-      theta.max_abs_error: {max: 0.54, diff: 0.05, unit: "deg", why: "measured 0.4253 + max(25 %, 0.05); diff measured 0.00184, band max(3 x, 0.05)"}
-      psi.settling_time_s: {max: 3.7, diff: 0.1, unit: "s", why: "measured 2.928 + max(25 %, 0.1); diff measured 6.19e-05, band max(3 x, 0.1)"}
-      psi.overshoot_pct: {max: 1.4, diff: 1, unit: "%", why: "measured 0.3269 + max(25 %, 1); diff measured 0.000946, band max(3 x, 1)"}
-      psi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0006583 + max(25 %, 0.05); diff measured 0.000161, band max(3 x, 0.05)"}
-      psi.rmse: {max: 0.17, diff: 0.05, unit: "deg", why: "measured 0.1154 + max(25 %, 0.05); diff measured 0.000557, band max(3 x, 0.05)"}
-      psi.max_abs_error: {max: 0.57, diff: 0.05, unit: "deg", why: "measured 0.4546 + max(25 %, 0.05); diff measured 0.00161, band max(3 x, 0.05)"}
-      margins.min: {min: 0.25, diff: 0.01, unit: "1", why: "paper: > 0 (no breach); band: measured 0.335 - 25 %; diff measured 0.000227, band max(3 x, 0.01)"}
-      effort.thrust: {max: 3.200e+04, diff_rel: 0.01, unit: "N^2 s", why: "measured 2.547e+04 + max(25 %, 0); diff measured 0.0031 % of analytic, band max(3 x, 1 %)"}
-      effort.aileron: {max: 0.0094, diff_rel: 0.01, unit: "rad^2 s", why: "measured 0.007468 + max(25 %, 0); diff measured 0.026 % of analytic, band max(3 x, 1 %)"}
-      effort.elevator: {max: 0.034, diff_rel: 0.023, unit: "rad^2 s", why: "measured 0.02711 + max(25 %, 0); diff measured 0.74 % of analytic, band max(3 x, 1 %)"}
-      effort.rudder: {max: 0.017, diff_rel: 0.01, unit: "rad^2 s", why: "measured 0.01337 + max(25 %, 0); diff measured 0.05 % of analytic, band max(3 x, 1 %)"}
+      phi.settling_time_s: {max: 3.7, diff: 0.1, unit: "s", why: "measured 2.922 + max(25 %, 0.1); diff measured 0.000154, band max(3 x, 0.1)"}
+      phi.overshoot_pct: {max: 20, diff: 1, unit: "%", why: "measured 15.87 + max(25 %, 1); diff measured 0.0718, band max(3 x, 1)"}
+      phi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0005062 + max(25 %, 0.05); diff measured 0.000315, band max(3 x, 0.05)"}
+      phi.rmse: {max: 0.14, diff: 0.05, unit: "deg", why: "measured 0.08564 + max(25 %, 0.05); diff measured 0.000217, band max(3 x, 0.05)"}
+      phi.max_abs_error: {max: 1.3, diff: 0.05, unit: "deg", why: "measured 1 + max(25 %, 0.05); diff measured 0.000742, band max(3 x, 0.05)"}
+      theta.settling_time_s: {max: 3.7, diff: 0.1, unit: "s", why: "measured 2.915 + max(25 %, 0.1); diff measured 0.000119, band max(3 x, 0.1)"}
+      theta.overshoot_pct: {max: 1.4, diff: 1, unit: "%", why: "measured 0.3667 + max(25 %, 1); diff measured 0.0185, band max(3 x, 1)"}
+      theta.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0005148 + max(25 %, 0.05); diff measured 0.000373, band max(3 x, 0.05)"}
+      theta.rmse: {max: 0.074, diff: 0.05, unit: "deg", why: "measured 0.02365 + max(25 %, 0.05); diff measured 9.08e-05, band max(3 x, 0.05)"}
+      theta.max_abs_error: {max: 0.18, diff: 0.05, unit: "deg", why: "measured 0.1242 + max(25 %, 0.05); diff measured 0.00647, band max(3 x, 0.05)"}
+      psi.settling_time_s: {max: 3.7, diff: 0.1, unit: "s", why: "measured 2.921 + max(25 %, 0.1); diff measured 0.000315, band max(3 x, 0.1)"}
+      psi.overshoot_pct: {max: 1.3, diff: 1, unit: "%", why: "measured 0.2965 + max(25 %, 1); diff measured 0.00473, band max(3 x, 1)"}
+      psi.steady_state_error: {max: 0.051, diff: 0.05, unit: "deg", why: "measured 0.0002696 + max(25 %, 0.05); diff measured 0.000219, band max(3 x, 0.05)"}
+      psi.rmse: {max: 0.14, diff: 0.05, unit: "deg", why: "measured 0.08113 + max(25 %, 0.05); diff measured 0.000968, band max(3 x, 0.05)"}
+      psi.max_abs_error: {max: 0.43, diff: 0.05, unit: "deg", why: "measured 0.3386 + max(25 %, 0.05); diff measured 0.00353, band max(3 x, 0.05)"}
+      margins.min: {min: 0.23, diff: 0.013, unit: "1", why: "paper: > 0 (no breach); band: measured 0.3101 - 25 %; diff measured 0.00404, band max(3 x, 0.01)"}
+      effort.thrust: {max: 3.200e+04, diff_rel: 0.01, unit: "N^2 s", why: "measured 2.555e+04 + max(25 %, 0); diff measured 0.00071 % of analytic, band max(3 x, 1 %)"}
+      effort.aileron: {max: 0.0094, diff_rel: 0.01, unit: "rad^2 s", why: "measured 0.007496 + max(25 %, 0); diff measured 0.032 % of analytic, band max(3 x, 1 %)"}
+      effort.elevator: {max: 0.034, diff_rel: 0.023, unit: "rad^2 s", why: "measured 0.02705 + max(25 %, 0); diff measured 0.75 % of analytic, band max(3 x, 1 %)"}
+      effort.rudder: {max: 0.017, diff_rel: 0.01, unit: "rad^2 s", why: "measured 0.01336 + max(25 %, 0); diff measured 0.14 % of analytic, band max(3 x, 1 %)"}
