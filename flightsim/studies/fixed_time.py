@@ -64,8 +64,10 @@ def rate_floor_s(kind: str, size: float) -> float | None:
 
 def run(plant: str, gains: dict) -> list[dict]:
     rows = []
-    sizes = {"V": [-20.0, -10.0, -5.0, -1.0, 1.0, 5.0, 10.0, 20.0, 30.0], "phi": [1.0, 5.0, 10.0, 20.0, 40.0, 55.0],
-             "theta": [1.0, 5.0, 10.0, 20.0, 30.0, 40.0, 55.0], "psi": [1.0, 5.0, 10.0, 30.0, 45.0, 90.0, 170.0]}  # fmt: skip
+    sizes = {"V": [-20.0, -10.0, -5.0, -1.0, 1.0, 5.0, 10.0, 20.0, 30.0],
+             "phi": [1.0, 5.0, 10.0, 20.0, 40.0, 55.0],
+             "theta": [1.0, 5.0, 10.0, 20.0, 30.0, 40.0, 55.0],
+             "psi": [1.0, 5.0, 10.0, 30.0, 45.0, 90.0, 170.0]}  # fmt: skip
     T_max = settling_bound(FixedTimeGains.model_validate(gains))["T_max_w_error"]
     for kind, vals in sizes.items():
         for size in vals:
