@@ -4,28 +4,19 @@ reference in one channel at a time, settles into the 0.5 deg / 0.5 m/s band befo
 (the tracking-error bounds computed from the gains), whatever the size of the error among those
 the rate constraints allow, and without reaching a constraint."""
 
-import math
-
 import pytest
 
 from controllers.fixed_time_ftc import FixedTimeGains, settling_bound
-from flightsim.studies.common import fly, paper_gains, series, settling_time
-from flightsim.studies.fixed_time import case, rate_floor_s
+from flightsim.studies.common import paper_gains
+from flightsim.studies.fixed_time import rate_floor_s, settle
 
 GAINS = paper_gains()
 T = settling_bound(FixedTimeGains.model_validate(GAINS))
 
 
 def _settle(kind: str, size: float, duration: float = 14.0) -> tuple[float, str]:
-    res, sink = fly(case(kind, size, GAINS, duration), "analytic")
-    t = series(sink, "/uav1/state", "t")
-    x = series(sink, "/uav1/state", kind)
-    ref = series(sink, "/uav1/reference", kind + "_step")
-    n = min(len(x), len(ref))
-    err = x[:n] - ref[:n]
-    if kind != "V":
-        err = [math.degrees((e + math.pi) % (2 * math.pi) - math.pi) for e in err]
-    return settling_time(t[:n], err, 0.5), res.reason.value
+    ts, res = settle(kind, size, GAINS, duration, "analytic")
+    return ts, res.reason.value
 
 
 @pytest.mark.parametrize(("kind", "sizes"), [("phi", (5.0, 40.0)), ("theta", (5.0, 40.0)), ("psi", (5.0, 30.0))])

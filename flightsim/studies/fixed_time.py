@@ -23,6 +23,7 @@ import json
 import math
 
 from controllers.fixed_time_ftc import FixedTimeGains, settling_bound
+from flightsim.sim import RunResult
 from flightsim.studies.common import fly, paper_gains, series, settling_time
 
 V_REF = 50.0
@@ -62,6 +63,19 @@ def rate_floor_s(kind: str, size: float) -> float | None:
     return abs(size) / RATE_BOUND_DEGPS[kind] if kind in RATE_BOUND_DEGPS else None
 
 
+def settle(kind: str, size: float, gains: dict, duration: float, plant: str) -> tuple[float, RunResult]:
+    """Fly one case; the settling time (s, nan if never) into 0.5 m/s or 0.5 deg and the result."""
+    res, sink = fly(case(kind, size, gains, duration), plant)
+    t = series(sink, "/uav1/state", "t")
+    x = series(sink, "/uav1/state", kind)
+    ref = series(sink, "/uav1/reference", kind + "_step")
+    n = min(len(x), len(ref))
+    err = x[:n] - ref[:n]
+    if kind != "V":
+        err = [math.degrees((e + math.pi) % (2 * math.pi) - math.pi) for e in err]
+    return settling_time(t[:n], err, 0.5), res
+
+
 def run(plant: str, gains: dict) -> list[dict]:
     rows = []
     sizes = {"V": [-20.0, -10.0, -5.0, -1.0, 1.0, 5.0, 10.0, 20.0, 30.0],
@@ -76,15 +90,7 @@ def run(plant: str, gains: dict) -> list[dict]:
             cap_floor = None if floor is None or frac is None else floor / frac
             long = floor is not None and max(floor, cap_floor or 0.0) > T_max
             duration = max(DURATION_S, 2.0 * floor + 10.0) if long else DURATION_S
-            res, sink = fly(case(kind, size, gains, duration), plant)
-            t = series(sink, "/uav1/state", "t")
-            x = series(sink, "/uav1/state", kind)
-            ref = series(sink, "/uav1/reference", kind + "_step")
-            n = min(len(x), len(ref))
-            err = x[:n] - ref[:n]
-            if kind != "V":
-                err = [math.degrees((e + math.pi) % (2 * math.pi) - math.pi) for e in err]
-            ts = settling_time(t[:n], err, 0.5)
+            ts, res = settle(kind, size, gains, duration, plant)
             rows.append({"channel": kind, "initial_error": size, "unit": "m/s" if kind == "V" else "deg",
                          "settling_s": ts, "rate_floor_s": floor, "cap_floor_s": cap_floor,
                          "floor_above_T_max": long, "duration_s": duration,
