@@ -164,8 +164,10 @@ class CascadeGains(Gains):
     # term of the rate loop is mu lambda_i R2^-T v. Any mu > 0 makes V decrease; a large mu lets an
     # initial attitude error push the rates past the shaped command (see docs/controller.md)
     coupling: float = Field(0.1, gt=0)
-    # shaping of the virtual rate command to this fraction of the rate bound (None: unshaped); the
-    # same element as fixed-time-ftc's rate_command_fraction, so comparisons isolate the laws
+    # shaping of the virtual rate command to this fraction of the rate bound, per body axis (None:
+    # unshaped); the element of fixed-time-ftc's rate_command_fraction with rate_command_shaping
+    # "axis". fixed-time-ftc ships 0.7 with the Euler-rate limit ("euler"); these baselines keep 0.8
+    # per axis, under which they were measured (docs/comparison.md)
     rate_command_fraction: float | None = Field(0.8, gt=0, le=1)
 
 
