@@ -147,7 +147,9 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
             from flightsim.log.foxglove import open_log
 
             partial = Path(spec.log_path + ".partial")
-            sink = TeeSink(rec, open_log(partial, sc))
+            # the MCAP writer on the run's own thread: the sweep's workers already use every core, and
+            # a writer process per run made the fault-severity sweep 5 % slower (62.5 s against 59.4 s)
+            sink = TeeSink(rec, open_log(partial, sc, writer="inline"))
         try:
             loaded = LoadedScenario(sc, None, spec.scenario_text)
             sim = Simulation(loaded, sink, plant=spec.plant, controller=spec.controller)
