@@ -155,3 +155,12 @@ def test_a_figure_for_each_shipped_scenario(path, tmp_path):
     assert [f.name for f in files] == ["fig4_states.png", "fig4_errors.png", "commands.png"]
     for f in files:
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f.stat().st_size > 10_000
+
+
+def test_adaptive_figure_names_are_estimates_the_controller_logs():
+    """Every estimate the adaptive figure plots is a logged fixed-time-ftc telemetry key, the
+    moment estimate D^ included (a renamed key would silently drop its panel)."""
+    from controllers._ftc_kernel import TEL_KEYS
+    from flightsim.analysis.plots import ADAPTIVE_FIELDS
+
+    assert {"D_hat_p", "D_hat_q", "D_hat_r", "Phi_w", "beta_w"} <= set(ADAPTIVE_FIELDS) <= set(TEL_KEYS)

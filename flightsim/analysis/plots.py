@@ -27,7 +27,7 @@ import numpy as np
 from flightsim.analysis.metrics import CHANNELS, wrap
 
 #: Controller telemetry fields plotted as adaptive estimates (fixed-time-ftc: (31)-(33), (35), (36)).
-ADAPTIVE_FIELDS = ("Phi_v", "g_v", "beta_v", "Phi_w", "beta_w")
+ADAPTIVE_FIELDS = ("Phi_v", "g_v", "beta_v", "Phi_w", "beta_w", "D_hat_p", "D_hat_q", "D_hat_r")
 COMMAND_CHANNELS = ("thrust", "aileron", "elevator", "rudder")
 _LABELS = {
     "V": ("$V$", "m/s"),
