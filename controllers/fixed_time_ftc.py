@@ -159,7 +159,6 @@ class FixedTimeGains(Gains):
     # with projection onto |D^_k| <= D_max; cancelled by the deflection -(J0^-1 C0)^-1 D^ added to
     # delta_0 of (34). 0 (the default) is the printed law.
     moment_estimate_gain: float = Field(0.0, ge=0)
-
     moment_estimate_leakage: float = Field(0.0, ge=0)
     moment_estimate_max_radps2: float = Field(10.0, gt=0)
     # Initial filter state of (55): "filter_at_virtual_control" (y = 0) or "trim" (bumpless: (34)
