@@ -444,6 +444,7 @@ class FixedTimeFTC(Controller):
         self._OUT[K.T_TAIL + 5 :] = tail
         self._INFO = W[K.W_INFO : K.W_INFO + 3]
         self._tel_keys = K.TEL_KEYS
+        self._tel_row_fields = ("t", *K.TEL_KEYS)
 
     _bounds_of = staticmethod(attrgetter(*BOUND_FIELDS))
 
@@ -701,6 +702,15 @@ class FixedTimeFTC(Controller):
         X[8:11] = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]
         X[11:14] = delta0
         return Command(T0, delta0[0], delta0[1], delta0[2])
+
+    def telemetry_row(self, t: float) -> tuple[tuple[str, ...], list[float]] | None:
+        """``{"t": t, **telemetry()}`` as (fields, values) after a kernel update (flightsim.control:
+        the kernel's OUT, in the keys' order of the Python law); None after a Python update."""
+        if not self._tel_pending:
+            return None
+        vals = self._OUT.tolist()
+        vals.insert(0, t)
+        return self._tel_row_fields, vals
 
     def telemetry(self) -> dict[str, float]:
         if self._tel_pending:  # the kernel's OUT, in the keys' order of the Python law

@@ -277,7 +277,7 @@ def bench_closed_loop(
         wall_nolog, _ = run(sim)
         # 3. instrumented, with the MCAP log
         buckets = {k: _Timer() for k in ("plant", "controller", "faults_network", "sink")}
-        sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc, writer), ("write",), buckets["sink"])
+        sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc, writer), ("write", "write_row"), buckets["sink"])
         sim = _make_sim(loaded, sink, plant, controller)
         sim.plants = [_Proxy(p, ("step",), buckets["plant"]) for p in sim.plants]
         sim.controllers = [_Proxy(c, ("update", "broadcast"), buckets["controller"]) for c in sim.controllers]

@@ -21,7 +21,10 @@ from __future__ import annotations
 
 import bisect
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+
+import numpy as np
 
 CHANNELS = ("V", "phi", "theta", "psi")
 
@@ -57,8 +60,18 @@ class Reference:
             "V_step": self.V_step, "phi_step": self.phi_step, "theta_step": self.theta_step, "psi_step": self.psi_step,
         }  # fmt: skip
 
+    def as_row(self, t: float) -> tuple[float, ...]:
+        """``t`` and the fields' values in REFERENCE_FIELDS order (the log's row of the record)."""
+        return (
+            t, self.V, self.phi, self.theta, self.psi, self.V_dot, self.phi_dot, self.theta_dot, self.psi_dot,
+            self.V_ddot, self.phi_ddot, self.theta_ddot, self.psi_ddot, self.V_step, self.phi_step,
+            self.theta_step, self.psi_step,
+        )  # fmt: skip
+
 
 REFERENCE_FIELDS = tuple(Reference.__slots__)  # type: ignore[attr-defined]
+#: The fields of the reference record (``/uav{i}/reference``): t, then REFERENCE_FIELDS.
+REFERENCE_RECORD_FIELDS: tuple[str, ...] = ("t", *REFERENCE_FIELDS)
 
 
 class PiecewiseReference:
@@ -93,10 +106,47 @@ class PiecewiseReference:
             if any(x != 0.0 for x in d):
                 self._steps.append((t0, d))
             prev = val
+        self._kernel_args: tuple | None = None  # block(): the compiled kernel and its arrays, once
         # per step, only the channels it moves, with their constants: (t_k, [(c, D, wn, R), ...])
         self._terms = [
             (t0, [(c, d[c], self.wn[c], self.max_rate[c]) for c in range(4) if d[c] != 0.0]) for t0, d in self._steps
         ]
+
+    def block(self, k0: int, n: int, dt: float) -> list[Reference]:
+        """The references at the ``n`` tick times ``(k0 + i) dt`` (s), i < n: the same objects as
+        ``self((k0 + i) * dt)``, float for float, computed by the compiled twin of :meth:`__call__`
+        (flightsim._reference_kernel) when numba imports, else by :meth:`__call__`."""
+        packed = self._packed()
+        if packed is None:
+            return [self((k0 + i) * dt) for i in range(n)]
+        kernel, args = packed
+        out = np.empty((n, 16))
+        kernel(*args, k0, n, dt, out)
+        return [Reference(*row) for row in out.tolist()]
+
+    def _packed(self) -> tuple[Callable[..., None], tuple[np.ndarray, ...]] | None:
+        """The kernel and the steps as arrays (packed once), or None without numba."""
+        if self._kernel_args is None:
+            try:
+                from flightsim._reference_kernel import reference_block
+            except ImportError:
+                self._kernel_args = ()
+                return None
+            t0 = np.array([t for t, _ in self._terms], dtype=np.float64)
+            first = np.cumsum([0] + [len(terms) for _, terms in self._terms]).astype(np.int64)
+            flat = [term for _, terms in self._terms for term in terms]
+            chan = np.array([c for c, _, _, _ in flat], dtype=np.int64)
+            d = np.array([dc for _, dc, _, _ in flat], dtype=np.float64)
+            wn = np.array([w for _, _, w, _ in flat], dtype=np.float64)
+            if any(R is not None and not R > 0.0 for _, _, _, R in flat):  # the kernel's "none" is R <= 0
+                self._kernel_args = ()
+                return None
+            rate = np.array([-1.0 if R is None else R for _, _, _, R in flat], dtype=np.float64)
+            init = np.array(self.initial, dtype=np.float64)
+            times = np.array(self.times, dtype=np.float64)
+            values = np.array(self.values, dtype=np.float64).reshape(len(self.values), 4)
+            self._kernel_args = (reference_block, (t0, first, chan, d, wn, rate, init, times, values))
+        return self._kernel_args or None
 
     def step_value(self, t: float) -> tuple[float, ...]:
         """The unsmoothed segment value active at t: segment k covers (t_k, t_k+1] as the paper

@@ -32,16 +32,27 @@ from flightsim.expressions import parse_expression, parse_expression_with_deriva
 from flightsim.faults import NO_FAULT_EFFECTS, ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.contract import uav_topic
 from flightsim.log.mcap_sink import epoch_ns
-from flightsim.log.sink import LogSink
+from flightsim.log.sink import LogSink, row_writer
 from flightsim.network import LinkNetwork, LinkSpec, Network
 from flightsim.plants import make_plant
-from flightsim.plants.base import ChannelEffects, Command, InitialCondition, Plant, State
-from flightsim.reference import PiecewiseReference
+from flightsim.plants.base import (
+    COMMAND_RECORD_FIELDS,
+    STATE_FIELDS,
+    ChannelEffects,
+    Command,
+    InitialCondition,
+    Plant,
+    State,
+)
+from flightsim.reference import REFERENCE_RECORD_FIELDS, PiecewiseReference
 from flightsim.scenario import LoadedScenario, Scenario
 from flightsim.trim import TrimPoint, trim
 
 #: The per-UAV topics the loop writes (``/uav{i}/<name>``, flightsim.log.contract).
 UAV_TOPICS = ("state", "reference", "command", "applied", "actuator", "margins", "controller", "fault", "network")
+
+#: The loop evaluates the reference this many ticks at a time (PiecewiseReference.block).
+REFERENCE_BLOCK_TICKS = 256
 
 #: A state beyond these is "diverged" (the models are meaningless there).
 DIVERGED_SPEED_MPS = 340.0
@@ -122,6 +133,24 @@ def margins(s: State, b: Bounds) -> dict[str, float]:
     )
     m["min"] = min(norm)
     return m
+
+
+#: The fields of the margins record (``/uav{i}/margins``): t, then the keys of :func:`margins`.
+MARGIN_RECORD_FIELDS: tuple[str, ...] = ("t", "V_min", "V_max", "phi", "theta", "psi", "p", "q", "r", "min")
+
+
+def margins_row(t: float, s: State, b: Bounds) -> tuple[float, ...]:
+    """``t`` and the values of :func:`margins` in MARGIN_RECORD_FIELDS order (the same operations,
+    so the same floats), without the dict."""
+    m0, m1 = s.V - b.V_min, b.V_max - s.V
+    m2, m3, m4 = b.phi_max - abs(s.phi), b.theta_max - abs(s.theta), b.psi_max - abs(s.psi)
+    m5, m6, m7 = b.p_max - abs(s.p), b.q_max - abs(s.q), b.r_max - abs(s.r)
+    half_v = 0.5 * (b.V_max - b.V_min)
+    low = min(
+        (m0 / half_v, m1 / half_v, m2 / b.phi_max, m3 / b.theta_max, m4 / b.psi_max)
+        + (m5 / b.p_max, m6 / b.q_max, m7 / b.r_max)
+    )
+    return (t, m0, m1, m2, m3, m4, m5, m6, m7, low)
 
 
 def min_margin_of(s: State, b: Bounds) -> float:
@@ -367,6 +396,7 @@ class Simulation:
         fault_cache: list[tuple[object, dict]] = [(None, {})] * len(ids)
         stop_on_breach = self.sc.constraints.on_breach == "stop"
         dec = self._decimation
+        write_row = row_writer(sink)  # the per-tick float records as rows (flightsim.log.sink.LogSink)
         min_margin = dict.fromkeys(ids, math.inf)
         reason, msg, k, t = EndReason.FINISHED, "", 0, 0.0
         error: BaseException | None = None
@@ -396,7 +426,17 @@ class Simulation:
         n_uav = len(ids)
         no_fault = [type(f) is NoFault for f in faults]  # NoFault ignores the actuator position: not read
         has_nbrs = [bool(nbrs[i]) for i in ids]
+        # a controller may give its internals as a row of floats: telemetry_row(t) -> (fields, values)
+        tel_rows = [getattr(c, "telemetry_row", None) for c in ctrls]
+        # the actuator record's fields per UAV, from the plant's first saturated map (its channels)
+        act_fields: list[tuple[str, ...] | None] = [None] * len(ids)
         const_bounds = self.schedule.constant
+        reference = self.reference
+        ref_block = getattr(reference, "block", None) or (
+            lambda k0, n, dt: [reference(j * dt) for j in range(k0, k0 + n)]
+        )
+        refs: list = []
+        ref_start = ref_end = 0
         b = sched.at(0.0)[0]
         # Ctrl-C (SIGINT) sets a flag that the loop checks at the start of each tick, so that no
         # KeyboardInterrupt can cut a log record in half; a second Ctrl-C interrupts at once.
@@ -417,7 +457,10 @@ class Simulation:
                 if interrupted[0]:
                     raise KeyboardInterrupt
                 t = k * dt
-                ref = self.reference(t)
+                if k >= ref_end:  # the next block of references (the same floats as reference(t))
+                    refs = ref_block(k, min(REFERENCE_BLOCK_TICKS, self.ticks + 1 - k), dt)
+                    ref_start, ref_end = k, k + len(refs)
+                ref = refs[k - ref_start]
                 if not const_bounds:
                     b = sched.at(t)[0]
                 ref_rec = None
@@ -434,10 +477,10 @@ class Simulation:
                         min_margin[i] = mg_min
                     topic, every = st_tp[idx]
                     if k % every == 0 or why:
-                        sink.write(topic, t, s.as_dict())
+                        write_row(topic, t, STATE_FIELDS, s.as_row())
                     topic, every = mg_tp[idx]
                     if k % every == 0:
-                        sink.write(topic, t, {"t": t, **margins(s, b)})
+                        write_row(topic, t, MARGIN_RECORD_FIELDS, margins_row(t, s, b))
                     if why is not None:
                         reason, msg = why[0], f"uav{i}: {why[1]} at t = {t:.3f} s"
                         break
@@ -482,21 +525,25 @@ class Simulation:
                     topic, every = rf_tp[idx]
                     if k % every == 0:
                         if ref_rec is None:
-                            ref_rec = {"t": t, **ref.as_dict()}
-                        sink.write(topic, t, ref_rec)
+                            ref_rec = ref.as_row(t)
+                        write_row(topic, t, REFERENCE_RECORD_FIELDS, ref_rec)
                     topic, every = cm_tp[idx]
                     if k % every == 0:
-                        sink.write(topic, t, {"t": t, "thrust": cmd.thrust, "aileron": cmd.aileron,
-                                              "elevator": cmd.elevator, "rudder": cmd.rudder})  # fmt: skip
+                        write_row(
+                            topic, t, COMMAND_RECORD_FIELDS, (t, cmd.thrust, cmd.aileron, cmd.elevator, cmd.rudder)
+                        )
                     topic, every = ap_tp[idx]
                     if k % every == 0:
-                        sink.write(topic, t, {"t": t, "thrust": ap.thrust, "aileron": ap.aileron,
-                                              "elevator": ap.elevator, "rudder": ap.rudder})  # fmt: skip
+                        write_row(topic, t, COMMAND_RECORD_FIELDS, (t, ap.thrust, ap.aileron, ap.elevator, ap.rudder))
                     topic, every = ct_tp[idx]
                     if k % every == 0:
-                        tel = ctrl.telemetry()
-                        if tel:
-                            sink.write(topic, t, {"t": t, **tel})
+                        row = tel_rows[idx](t) if tel_rows[idx] is not None else None
+                        if row is not None:  # the controller's internals as a row of floats
+                            write_row(topic, t, row[0], row[1])
+                        else:
+                            tel = ctrl.telemetry()
+                            if tel:
+                                sink.write(topic, t, {"t": t, **tel})
                 if reason is not EndReason.FINISHED:
                     break
                 # -- plants ----------------------------------------------------------------------
@@ -504,10 +551,13 @@ class Simulation:
                     states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t), surfaces[idx])
                     topic, every = ac_tp[idx]
                     if k % every == 0:
-                        rec = {"t": t, **plants[idx].actuator.as_dict()}
-                        for ch, on in plants[idx].saturated.items():
-                            rec[f"{ch}_saturated"] = 1.0 if on else 0.0
-                        sink.write(topic, t, rec)
+                        a = plants[idx].actuator
+                        sat = plants[idx].saturated
+                        fields = act_fields[idx]
+                        if fields is None:
+                            fields = act_fields[idx] = COMMAND_RECORD_FIELDS + tuple(f"{ch}_saturated" for ch in sat)
+                        write_row(topic, t, fields, (t, a.thrust, a.aileron, a.elevator, a.rudder,
+                                                     *[1.0 if on else 0.0 for on in sat.values()]))  # fmt: skip
                 if progress is not None and k % 250 == 0:
                     progress(k)
         except KeyboardInterrupt:

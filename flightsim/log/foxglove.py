@@ -28,14 +28,14 @@ ticks where the state is written and the tick is a multiple of their factor. Def
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from flightsim.frames import euler_to_quaternion
 from flightsim.log.contract import uav_topic
 from flightsim.log.mcap_sink import McapSink, epoch_ns, log_time_ns
-from flightsim.log.sink import LogSink
+from flightsim.log.sink import LogSink, row_writer
 
 if TYPE_CHECKING:
     from flightsim.scenario import Scenario
@@ -215,6 +215,7 @@ class FoxgloveSink:
     ) -> None:
         self.inner = inner
         self._inner_write = inner.write  # bound once: write runs several times per UAV-step
+        self._inner_write_row = row_writer(inner)
         self.t0_ns = t0_ns
         self.ids = list(uav_ids)
         self.origin = origin
@@ -256,28 +257,49 @@ class FoxgloveSink:
             length_m=0.6 * span,
         )
 
-    def write(self, topic: str, t: float, record: dict) -> None:
-        if t != self._t:  # the tick (and the scene check) once per new t: most records share it
-            self._t = t
-            k = self._k = round(t / self.dt)
-            if k >= self._next_scene_tick:  # before the first record of the tick, so it is there at t
-                ns = log_time_ns(self.t0_ns, t)
-                self.inner.write("/scene", t, scene_update(self.ids, self.labels, ns, self.span_m, self.length_m))
-                self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
-        self._inner_write(topic, t, record)
-        derived = self._state_topics.get(topic)
-        if derived is None:
-            return
+    def _tick(self, t: float) -> None:
+        """A new sim time: its tick, and the scene before the first record of the tick when due."""
+        self._t = t
+        k = self._k = round(t / self.dt)
+        if k >= self._next_scene_tick:
+            ns = log_time_ns(self.t0_ns, t)
+            self.inner.write("/scene", t, scene_update(self.ids, self.labels, ns, self.span_m, self.length_m))
+            self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
+
+    def _derive(self, derived: tuple[int, str, int, str, int], t: float, record: Callable[[], Mapping]) -> None:
+        """The tf and fix of a state record at t when due (``record()`` builds the state mapping);
+        none for a non-finite state (cos(inf) raises; the loop writes that state and stops)."""
         k = self._k
         i, tf, tf_every, fix, fix_every = derived
         on_tf, on_fix = k % tf_every == 0, k % fix_every == 0
         if not (on_tf or on_fix):
             return
         ns = log_time_ns(self.t0_ns, t)
+        state = record()
+        if not math.isfinite(
+            state["north"] + state["east"] + state["down"] + state["phi"] + state["theta"] + state["psi"]
+        ):
+            return  # a non-finite state (the run stops on it) has no pose: no tf, no fix
         if on_tf:
-            self._inner_write(tf, t, frame_transform(i, record, ns))
+            self._inner_write(tf, t, frame_transform(i, state, ns))
         if on_fix:
-            self._inner_write(fix, t, location_fix(i, record, self.origin, ns))
+            self._inner_write(fix, t, location_fix(i, state, self.origin, ns))
+
+    def write(self, topic: str, t: float, record: dict) -> None:
+        if t != self._t:  # the tick (and the scene check) once per new t: most records share it
+            self._tick(t)
+        self._inner_write(topic, t, record)
+        derived = self._state_topics.get(topic)
+        if derived is not None:
+            self._derive(derived, t, lambda: record)
+
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+        if t != self._t:
+            self._tick(t)
+        self._inner_write_row(topic, t, fields, values)
+        derived = self._state_topics.get(topic)
+        if derived is not None:
+            self._derive(derived, t, lambda: dict(zip(fields, values)))
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self.inner.metadata(name, data)

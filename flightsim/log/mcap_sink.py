@@ -32,6 +32,7 @@ import struct
 import subprocess
 import sys
 from array import array
+from collections.abc import Sequence
 from datetime import datetime
 from pathlib import Path
 from typing import BinaryIO
@@ -48,18 +49,23 @@ WRITERS = ("process", "inline")
 
 # frames on the pipe to the writer process: tag (1 byte), payload length (8 bytes), payload
 _FRAME = struct.Struct("<BQ")
-_F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH = 1, 2, 3, 4
-# a batch (_F_BATCH): message count n, mark count m, then the channel ids (n x uint16), the marks
-# (m x (message index, log time ns), int64) and the n JSON payloads, each followed by b"\n" (JSON as
-# orjson writes it never holds a raw newline: control characters in strings are escaped)
-_BATCH_HEAD = struct.Struct("<II")
+_F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH, _F_ROWS = 1, 2, 3, 4, 5
+# a batch (_F_BATCH): message count n, mark count m, float count v, then the channel ids (n x uint16;
+# ROW_FLAG set for a row message), the marks (m x (message index, log time ns), int64), the v floats
+# of the row messages (float64, one row after the other) and the JSON payloads of the other messages,
+# each followed by b"\n" (JSON as orjson writes it never holds a raw newline: control characters in
+# strings are escaped)
+_BATCH_HEAD = struct.Struct("<III")
+#: Set in a batch's channel id for a message sent as a row of floats (``McapSink.write_row``).
+ROW_FLAG = 0x8000
 _NEWLINE = orjson.OPT_APPEND_NEWLINE
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
 
 
-def _decode_batch(payload: bytes) -> tuple[array, array, list[bytes]]:
-    """The channel ids, marks and payloads of an _F_BATCH frame (its layout above)."""
-    n, m = _BATCH_HEAD.unpack_from(payload)
+def _decode_batch(payload: bytes) -> tuple[array, array, array, bytes]:
+    """The channel ids, marks, row floats and joined JSON payloads of an _F_BATCH frame (its layout
+    above)."""
+    n, m, v = _BATCH_HEAD.unpack_from(payload)
     o = _BATCH_HEAD.size
     cids = array("H")
     cids.frombytes(payload[o : o + 2 * n])
@@ -67,7 +73,10 @@ def _decode_batch(payload: bytes) -> tuple[array, array, list[bytes]]:
     marks = array("q")
     marks.frombytes(payload[o : o + 16 * m])
     o += 16 * m
-    return cids, marks, _split(payload[o:], n)
+    vals = array("d")
+    vals.frombytes(payload[o : o + 8 * v])
+    o += 8 * v
+    return cids, marks, vals, payload[o:]
 
 
 def _split(data: bytes, n: int) -> list[bytes]:
@@ -76,6 +85,33 @@ def _split(data: bytes, n: int) -> list[bytes]:
     if len(parts) != n + 1 or parts.pop():
         raise ValueError(f"batch: {len(parts)} payloads for {n} messages")
     return parts
+
+
+def _payloads(cids: array, vals: array, joined: bytes, rows: dict[int, tuple[str, ...]]) -> tuple[array, list[bytes]]:
+    """The channel ids and JSON payloads of a batch's messages in order: a row message (ROW_FLAG in
+    its id) is encoded here as ``orjson.dumps(dict(zip(fields, its floats)))``, the same bytes as
+    :meth:`McapSink.write` of that dict; the others are taken from ``joined``."""
+    if not vals:
+        return cids, _split(joined, len(cids))
+    plain = _split(joined, sum(1 for c in cids if not c & ROW_FLAG))
+    out_c, out = array("H"), []
+    flt = vals.tolist()
+    dumps = orjson.dumps
+    vi = pi = 0
+    for c in cids:
+        if c & ROW_FLAG:
+            c ^= ROW_FLAG
+            f = rows[c]
+            n = len(f)
+            out.append(dumps(dict(zip(f, flt[vi : vi + n]))))
+            vi += n
+        else:
+            out.append(plain[pi])
+            pi += 1
+        out_c.append(c)
+    if vi != len(flt):
+        raise ValueError(f"batch: {len(flt)} floats for rows of {vi}")
+    return out_c, out
 
 
 def epoch_ns(start_time_utc: str) -> int:
@@ -101,12 +137,17 @@ class _InlineWriter:
     def __init__(self, f: BinaryIO, chunk_size: int) -> None:
         self._f = f
         self._w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
+        self._rows: dict[int, tuple[str, ...]] = {}
 
     def messages(self, batch: bytes) -> None:
         self._w.add_messages(batch)
 
-    def batch(self, cids: array, marks: array, payloads: bytearray) -> None:
-        self._w.add_json_messages(cids, marks, _split(bytes(payloads), len(cids)))
+    def batch(self, cids: array, marks: array, vals: array, payloads: bytearray) -> None:
+        c, p = _payloads(cids, vals, bytes(payloads), self._rows)
+        self._w.add_json_messages(c, marks, p)
+
+    def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
+        self._rows[cid] = fields
 
     def call(self, name: str, *args: object) -> None:
         getattr(self._w, name)(*args)
@@ -167,8 +208,12 @@ class _ProcessWriter:
     def messages(self, batch: bytes) -> None:
         self._send(_F_MESSAGES, batch)
 
-    def batch(self, cids: array, marks: array, payloads: bytearray) -> None:
-        self._send(_F_BATCH, _BATCH_HEAD.pack(len(cids), len(marks) // 2), cids.tobytes(), marks.tobytes(), payloads)
+    def batch(self, cids: array, marks: array, vals: array, payloads: bytearray) -> None:
+        head = _BATCH_HEAD.pack(len(cids), len(marks) // 2, len(vals))
+        self._send(_F_BATCH, head, cids.tobytes(), marks.tobytes(), vals.tobytes(), payloads)
+
+    def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
+        self._send(_F_ROWS, pickle.dumps((cid, fields), protocol=pickle.HIGHEST_PROTOCOL))
 
     def call(self, name: str, *args: object) -> None:
         self._send(_F_CALL, pickle.dumps((name, args), protocol=pickle.HIGHEST_PROTOCOL))
@@ -220,6 +265,7 @@ def _writer_main() -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
+            rows: dict[int, tuple[str, ...]] = {}  # the field names of each row channel
             while True:
                 head = inp.read(_FRAME.size)
                 if len(head) < _FRAME.size:
@@ -229,7 +275,12 @@ def _writer_main() -> None:
                 if len(payload) < n:
                     break  # a frame cut short (the loop was killed inside a write): drop it
                 if tag == _F_BATCH:
-                    w.add_json_messages(*_decode_batch(payload))
+                    cids, marks, vals, joined = _decode_batch(payload)
+                    c, p = _payloads(cids, vals, joined, rows)
+                    w.add_json_messages(c, marks, p)
+                elif tag == _F_ROWS:
+                    cid, fields = pickle.loads(payload)
+                    rows[cid] = fields
                 elif tag == _F_MESSAGES:
                     w.add_messages(payload)
                 elif tag == _F_CALL:
@@ -274,14 +325,20 @@ class McapSink:
         self._payloads = bytearray()
         self._cids = array("H")
         self._marks = array("q")  # (index in the batch, log time ns) where the sim time changes
+        self._vals: list[float] = []  # the floats of the batch's row messages (packed when shipped)
+        self._rows: dict[str, tuple[int, tuple[str, ...]]] = {}  # topic -> (id | ROW_FLAG, fields)
         self._t = float("nan")  # the sim time of the last mark
         self._closed = False
 
     def _ship(self) -> None:
         if self._cids:
-            payloads, cids, marks = self._payloads, self._cids, self._marks
-            self._payloads, self._cids, self._marks = bytearray(), array("H"), array("q")
-            self._back.batch(cids, marks, payloads)
+            payloads, cids, marks, vals = self._payloads, self._cids, self._marks, self._vals
+            self._payloads, self._cids, self._marks, self._vals = bytearray(), array("H"), array("q"), []
+            try:
+                packed = array("d", vals)
+            except TypeError as e:
+                raise ValueError(f"{self.path}: a row held a value that is not a float: {e}") from None
+            self._back.batch(cids, marks, packed, payloads)
 
     def _channel(self, topic: str, record: dict) -> int:
         name, schema = schema_for(topic, record)
@@ -310,6 +367,46 @@ class McapSink:
         cids.append(cid)
         if len(cids) >= BATCH_MESSAGES:
             self._ship()
+
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+        """The record ``dict(zip(fields, values))`` (floats; flightsim.log.sink.LogSink): the floats
+        are packed into the batch and the writer encodes the JSON, the same bytes as :meth:`write`."""
+        row = self._rows.get(topic)
+        if row is None or row[1] is not fields or len(values) != len(fields):
+            row = self._row_channel(topic, fields, values)
+        cids = self._cids
+        if t != self._t:
+            self._t = t
+            self._marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
+        self._vals.extend(values)
+        cids.append(row[0])
+        if len(cids) >= BATCH_MESSAGES:
+            self._ship()
+
+    def _row_channel(self, topic: str, fields: tuple[str, ...], values: Sequence[float]) -> tuple[int, tuple[str, ...]]:
+        """The first row of a topic (registers its channel if no record came first and tells the
+        writer its fields), or a row whose fields tuple is another object (the same names are
+        accepted, other names are an error: a channel has one schema)."""
+        fields = tuple(fields)
+        if len(values) != len(fields):
+            raise ValueError(f"{self.path}: topic {topic}: {len(values)} values for {len(fields)} fields")
+        for f, v in zip(fields, values):  # checked on a topic's first row (later ones are packed as they come)
+            if type(v) is not float:
+                raise ValueError(f"{self.path}: topic {topic}: field {f}: a row holds floats, got {type(v).__name__}")
+        row = self._rows.get(topic)
+        if row is not None:
+            if row[1] != fields:
+                raise ValueError(f"{self.path}: topic {topic}: row fields changed from {row[1]} to {fields}")
+            row = self._rows[topic] = (row[0], fields)  # this tuple object from now on
+            return row
+        cid = self._channels.get(topic)
+        if cid is None:
+            cid = self._channel(topic, dict(zip(fields, values)))
+        if cid >= ROW_FLAG:
+            raise ValueError(f"{self.path}: topic {topic}: more than {ROW_FLAG} channels")
+        self._back.row_fields(cid, fields)
+        row = self._rows[topic] = (cid | ROW_FLAG, fields)
+        return row
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self._ship()

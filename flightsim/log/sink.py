@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 
@@ -12,9 +13,18 @@ class LogSink(Protocol):
     ``write(topic, t, record)`` stores one record (a flat mapping of JSON-able values) stamped with
     simulation time ``t`` (s); calls come in non-decreasing t. ``metadata`` stores a named string map;
     ``attach`` a named file; ``close`` finishes the log so it can be read even after an error.
+
+    ``write_row(topic, t, fields, values)`` is the same record as ``write(topic, t, dict(zip(fields,
+    values)))`` for records of floats with a fixed set of fields (the loop's per-tick topics: state,
+    reference, command, applied), given as a tuple of names (the same for every row of a topic) and a
+    sequence of floats. A sink may store it without building the dict (:class:`McapSink` packs the
+    floats and leaves the JSON to its writer process). It is optional: the loop calls
+    :func:`row_writer`, which falls back on ``write`` for a sink without it.
     """
 
     def write(self, topic: str, t: float, record: dict) -> None: ...
+
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None: ...
 
     def metadata(self, name: str, data: dict[str, str]) -> None: ...
 
@@ -23,10 +33,29 @@ class LogSink(Protocol):
     def close(self) -> None: ...
 
 
+RowWriter = Callable[[str, float, tuple[str, ...], Sequence[float]], None]
+
+
+def row_writer(sink: LogSink) -> RowWriter:
+    """``sink.write_row`` if the sink has it, else a function writing the row as a dict record."""
+    wr = getattr(sink, "write_row", None)
+    if wr is not None:
+        return wr
+    write = sink.write
+
+    def as_record(topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+        write(topic, t, dict(zip(fields, values, strict=True)))
+
+    return as_record
+
+
 class NullSink:
     """Discards everything (benchmarks of the bare loop)."""
 
     def write(self, topic: str, t: float, record: dict) -> None:
+        pass
+
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         pass
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
@@ -74,6 +103,10 @@ class TeeSink:
     def write(self, topic: str, t: float, record: dict) -> None:
         for s in self.sinks:
             s.write(topic, t, record)
+
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+        for s in self.sinks:
+            row_writer(s)(topic, t, fields, values)
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         for s in self.sinks:

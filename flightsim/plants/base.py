@@ -46,8 +46,17 @@ class State:
             "theta": self.theta, "psi": self.psi, "p": self.p, "q": self.q, "r": self.r,
         }  # fmt: skip
 
+    def as_row(self) -> tuple[float, ...]:
+        """The fields' values in STATE_FIELDS order (the log's row of this record)."""
+        return (
+            self.t, self.north, self.east, self.down, self.h, self.u, self.v, self.w, self.V, self.alpha,
+            self.beta, self.phi, self.theta, self.psi, self.p, self.q, self.r,
+        )  # fmt: skip
+
 
 STATE_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(State))
+#: The fields of the command and applied records (``/uav{i}/command``, ``/uav{i}/applied``).
+COMMAND_RECORD_FIELDS: tuple[str, ...] = ("t", "thrust", "aileron", "elevator", "rudder")
 
 
 @dataclass(slots=True)

@@ -1,0 +1,215 @@
+"""Records as rows of floats (LogSink.write_row) are the records as dicts: McapSink gives the same
+bytes with either writer, FoxgloveSink derives the same tf and fix, a sink without write_row gets the
+dicts; the loop's row builders (margins, the reference block, the controller's telemetry row) give
+the plain code's floats, bit for bit."""
+
+import math
+import random
+
+import pytest
+
+from conftest import SCENARIOS, write_scenario
+from flightsim.control import Bounds
+from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
+from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
+from flightsim.log.reader import read_log
+from flightsim.log.sink import MemorySink, TeeSink, row_writer
+from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, State
+from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference
+from flightsim.scenario import load_scenario
+from flightsim.sim import MARGIN_RECORD_FIELDS, Simulation, build_reference, margins, margins_row
+
+SPECIAL = (math.nan, math.inf, -math.inf, -0.0, 0.0, 1e-300, 5e-324, 1.7976931348623157e308, 1 / 3)
+
+
+def _rows(n: int, seed: int = 0) -> list[tuple[str, float, tuple[str, ...], tuple[float, ...]]]:
+    """A stream of state and command rows, with special floats, plus plain dict records between."""
+    rng = random.Random(seed)
+    out = []
+    for k in range(n):
+        t = k * 0.002
+        vals = [t] + [rng.uniform(-1e3, 1e3) for _ in STATE_FIELDS[1:]]
+        if k % 17 == 3:
+            vals[rng.randrange(1, len(vals))] = rng.choice(SPECIAL)
+        if k == 3:
+            vals[STATE_FIELDS.index("V")] = math.nan
+        out.append(("/uav1/state", t, STATE_FIELDS, tuple(vals)))
+        out.append(("/uav1/command", t, COMMAND_RECORD_FIELDS, (t, rng.random(), -rng.random(), 0.0, -0.0)))
+        if k % 40 == 0:  # a dict record between the rows, and the same topic once as a dict
+            out.append(("/note", t, None, {"text": f"k = {k}\nnext", "k": k}))
+        if k == 11:
+            out.append(
+                ("/uav1/command", t, None, {"t": t, "thrust": 1.0, "aileron": 2.0, "elevator": 3.0, "rudder": 4.0})
+            )
+    return out
+
+
+def _feed(sink, stream, as_rows: bool) -> None:
+    sink.metadata("run", {"seed": "1"})
+    for topic, t, fields, vals in stream:
+        if fields is None:
+            sink.write(topic, t, vals)
+        elif as_rows:
+            sink.write_row(topic, t, fields, vals)
+        else:
+            sink.write(topic, t, dict(zip(fields, vals)))
+    sink.close()
+
+
+@pytest.mark.parametrize("writer", ["process", "inline"])
+def test_mcap_rows_give_the_bytes_of_dict_records(tmp_path, writer):
+    stream = _rows(3 * BATCH_MESSAGES // 2)  # several batches
+    a, b = tmp_path / "rows.mcap", tmp_path / "dicts.mcap"
+    _feed(McapSink(a, 10**18, chunk_size=4000, writer=writer), stream, True)
+    _feed(McapSink(b, 10**18, chunk_size=4000, writer=writer), stream, False)
+    assert a.read_bytes() == b.read_bytes()
+    L = read_log(a)
+    assert len(L["/uav1/state"]["t"]) == 3 * BATCH_MESSAGES // 2
+    assert math.isnan(L["/uav1/state"]["V"][3])  # written as null, read back as NaN
+    got = L["/uav1/command"]["rudder"]
+    assert got[0] == 0.0 and math.copysign(1.0, got[0]) == -1.0  # -0.0 survives the packing
+
+
+def test_mcap_rows_are_checked(tmp_path):
+    sink = McapSink(tmp_path / "x.mcap", 0, writer="inline")
+    sink.write_row("/a", 0.0, ("t", "x"), (0.0, 1.0))
+    sink.write_row("/a", 0.0, tuple(["t", "x"]), (0.0, 2.0))  # another tuple with the same names: fine
+    with pytest.raises(ValueError, match="topic /a: 1 values for 2 fields"):
+        sink.write_row("/a", 0.0, ("t", "x"), (0.0,))
+    with pytest.raises(ValueError, match="topic /a: row fields changed"):
+        sink.write_row("/a", 0.0, ("t", "y"), (0.0, 1.0))
+    with pytest.raises(ValueError, match="topic /b: field s: a row holds floats, got str"):
+        sink.write_row("/b", 0.0, ("t", "s"), (0.0, "text"))
+    sink.close()
+    assert list(read_log(tmp_path / "x.mcap")["/a"]["x"]) == [1.0, 2.0]
+
+
+def test_foxglove_rows_derive_the_same_topics(tmp_path):
+    stream = _rows(600, seed=3)
+    paths = []
+    for as_rows in (True, False):
+        p = tmp_path / f"fox{as_rows}.mcap"
+        fox = FoxgloveSink(McapSink(p, 10**18, writer="inline"), 10**18, uav_ids=[1],
+                           origin=GeodeticOrigin(47.0, 8.0, 400.0), dt_s=0.002)  # fmt: skip
+        _feed(fox, stream, as_rows)
+        paths.append(p)
+    assert paths[0].read_bytes() == paths[1].read_bytes()
+    L = read_log(paths[0])
+    pose = [STATE_FIELDS.index(f) for f in ("north", "east", "down", "phi", "theta", "psi")]
+    finite = [k for k, (topic, _, _, v) in enumerate(x for x in stream if x[0] == "/uav1/state")
+              if all(math.isfinite(v[i]) for i in pose)]  # fmt: skip
+    assert len(finite) < 600  # some poses are not finite: they get no tf and no fix
+    assert L["/uav1/tf"].n == sum(1 for k in finite if k % 5 == 0)  # 100 Hz
+    assert L["/uav1/fix"].n == sum(1 for k in finite if k % 50 == 0)  # 10 Hz
+
+
+def test_sinks_without_write_row_get_the_dict():
+    class Plain:
+        def __init__(self):
+            self.got = []
+
+        def write(self, topic, t, record):
+            self.got.append((topic, t, record))
+
+    p, m = Plain(), MemorySink()
+    row_writer(p)("/x", 0.5, ("t", "a"), (0.5, 2.0))
+    TeeSink(p, m).write_row("/x", 1.0, ("t", "a"), (1.0, 3.0))
+    assert p.got == [("/x", 0.5, {"t": 0.5, "a": 2.0}), ("/x", 1.0, {"t": 1.0, "a": 3.0})]
+    assert m.records["/x"] == [(1.0, {"t": 1.0, "a": 3.0})]
+    with pytest.raises(ValueError):  # a row of the wrong length is an error, not a short record
+        row_writer(p)("/x", 0.5, ("t", "a"), (0.5,))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_margins_row_is_the_margins_dict(seed):
+    rng = random.Random(seed)
+    b = Bounds(25.0, 55.0, 0.8, 0.6, 3.0, 2.0, 2.0, 1.5)
+    for k in range(200):
+        vals = {f: rng.uniform(-2.0, 2.0) for f in STATE_FIELDS}
+        vals["V"] = rng.uniform(20.0, 60.0)
+        if k % 20 == 0:
+            vals[rng.choice(["V", "phi", "q"])] = rng.choice(SPECIAL)
+        s = State(**vals)
+        row, want = margins_row(k * 0.002, s, b), {"t": k * 0.002, **margins(s, b)}
+        assert tuple(want) == MARGIN_RECORD_FIELDS
+        assert all(a == w or (math.isnan(a) and math.isnan(w)) for a, w in zip(row, want.values()))
+
+
+def _references() -> list[PiecewiseReference]:
+    refs = [build_reference(load_scenario(p).model) for p in sorted(SCENARIOS.glob("*.yaml"))]
+    rng = random.Random(5)
+    for rate in ((None,) * 4, (2.0, 0.05, 0.06, None)):  # random steps, close together, with and without ramps
+        times = [0.0] + sorted(rng.uniform(0.1, 3.0) for _ in range(5))
+        vals = [tuple(rng.uniform(-1, 1) for _ in range(4)) for _ in times]
+        refs.append(PiecewiseReference(times, vals, vals[0], (2.0, 1.5, 3.0, 0.7), rate))
+    return refs
+
+
+@pytest.mark.parametrize("ref", _references(), ids=lambda r: f"{len(r.times)} segments")
+def test_reference_block_is_the_reference_at_every_tick(ref, monkeypatch):
+    dt, n = 0.002, 2600  # past every step of the random ones, and blocks that do not start at 0
+    blocks = ref.block(0, 1000, dt) + ref.block(1000, 1, dt) + ref.block(1001, n - 1001, dt)
+    plain = [ref(k * dt) for k in range(n)]
+    assert len(blocks) == n
+    for got, want in zip(blocks, plain):
+        for f in REFERENCE_FIELDS:
+            assert getattr(got, f) == getattr(want, f), f
+    ref._kernel_args = ()  # numba missing: the block is the Python method's
+    assert ref.block(7, 3, dt) == plain[7:10]
+
+
+def test_the_loop_logs_what_the_plain_records_hold(tmp_path, base_scenario):
+    """A fixed-time-ftc run: the rows the loop wrote (state, reference, command, margins, the
+    controller's telemetry row, the actuator) are the dicts of the plain code at the last tick."""
+    base_scenario["controller"] = {"name": "fixed-time-ftc"}
+    base_scenario["duration_s"] = 0.1
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), MemorySink(), plant="analytic")
+    res = sim.run()
+    assert res.ok
+    rec = sim.sink.records
+    ctrl, plant = sim.controllers[0], sim.plants[0]
+    t_last, tel = rec["/uav1/controller"][-1]
+    assert tel == {"t": t_last, **ctrl.telemetry()} and list(tel) == ["t", *ctrl.telemetry()]
+    t_act, act = rec["/uav1/actuator"][-1]
+    want = {"t": t_act, **plant.actuator.as_dict(), **{f"{c}_saturated": float(v) for c, v in plant.saturated.items()}}
+    assert act == want and list(act) == list(want)
+    t_s, st = rec["/uav1/state"][-1]
+    assert st == plant.state.as_dict() and t_s == pytest.approx(0.1)
+    t_r, rf = rec["/uav1/reference"][-1]
+    assert rf == {"t": t_r, **sim.reference(t_r).as_dict()}
+
+
+class _NanAt:
+    """A plant wrapper whose state turns non-finite at its 5th step (t = 0.01 s, a 100 Hz tf tick)."""
+
+    def __init__(self, inner):
+        self.inner, self.k = inner, 0
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+    def step(self, *a):
+        s = self.inner.step(*a)
+        self.k += 1
+        if self.k == 5:
+            vals = s.as_dict()
+            vals["phi"] = math.inf
+            s = State(**vals)
+        return s
+
+
+def test_a_non_finite_state_on_a_tf_tick_ends_the_run_as_non_finite(tmp_path, base_scenario):
+    """The loop logs the state it stops on; the Foxglove topics skip its pose (cos(inf) would raise and
+    turn the stop into an error)."""
+    from flightsim.log.foxglove import open_log
+
+    loaded = load_scenario(write_scenario(tmp_path, base_scenario))
+    path = tmp_path / "nan.mcap"
+    sim = Simulation(loaded, open_log(path, loaded.model, writer="inline"), plant="analytic")
+    sim.plants[0] = _NanAt(sim.plants[0])
+    res = sim.run()
+    assert res.reason.value == "non_finite" and res.ticks == 5
+    L = read_log(path)
+    assert L["/uav1/state"].n == 6 and math.isnan(L["/uav1/state"]["phi"][-1])  # inf is written as null
+    assert L["/uav1/tf"].n == 1  # t = 0 only: the pose at t = 0.01 s is not finite
+    assert L["/uav2/state"].n == 5 and L["/uav2/tf"].n == 1  # the loop stopped at uav1's check
