@@ -41,6 +41,23 @@ def test_tf_rotation_is_body_flu_in_world_enu(phi, theta, psi):
     np.testing.assert_allclose(_qmat(q), ENU_NED @ R1(phi, theta, psi) @ FRD_FLU, atol=1e-12)
 
 
+def test_tf_quaternion_closed_form_is_the_product_of_the_three_rotations():
+    """enu_flu_quaternion writes q(ENU <- NED) q q(FRD <- FLU) without the zero products: the same
+    floats as the two Hamilton products (== ignores only the sign of a zero)."""
+    from flightsim.frames import euler_to_quaternion
+    from flightsim.log.foxglove import Q_ENU_NED, Q_FRD_FLU, qmul
+
+    rng = np.random.default_rng(4)
+    angles = [(0.0, 0.0, 0.0), (math.pi, 0.0, -math.pi), (0.0, math.pi / 2, 0.0)] + [
+        tuple(rng.uniform(-4.0, 4.0, 3)) for _ in range(2000)
+    ]
+    for phi, theta, psi in angles:
+        w, x, y, z = qmul(qmul(Q_ENU_NED, euler_to_quaternion(phi, theta, psi)), Q_FRD_FLU)
+        if w < 0.0:
+            w, x, y, z = -w, -x, -y, -z
+        assert enu_flu_quaternion(phi, theta, psi) == {"x": x, "y": y, "z": z, "w": w}
+
+
 def test_tf_points_the_nose_where_the_aircraft_flies():
     fwd = np.array([1.0, 0.0, 0.0])  # base_link x (FLU forward)
     np.testing.assert_allclose(_qmat(enu_flu_quaternion(0, 0, 0)) @ fwd, [0, 1, 0], atol=1e-12)  # north = ENU y

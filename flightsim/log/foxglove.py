@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping, Sequence
+from operator import itemgetter
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -36,6 +37,7 @@ from flightsim.frames import euler_to_quaternion
 from flightsim.log.contract import uav_topic
 from flightsim.log.mcap_sink import McapSink, epoch_ns, log_time_ns
 from flightsim.log.sink import LogSink, row_writer
+from flightsim.plants.base import STATE_FIELDS
 
 if TYPE_CHECKING:
     from flightsim.scenario import Scenario
@@ -44,6 +46,9 @@ if TYPE_CHECKING:
 DEFAULT_RATES_HZ = {"tf": 100.0, "fix": 10.0, "scene": 1.0}
 
 _S = math.sqrt(0.5)
+#: The pose fields of a state record and their places in STATE_FIELDS.
+_POSE = ("north", "east", "down", "phi", "theta", "psi")
+_POSE_INDEX = tuple(STATE_FIELDS.index(f) for f in _POSE)
 #: q(ENU <- NED) as (w, x, y, z): 180 deg about (1, 1, 0)/sqrt(2) (swaps x/y, flips z).
 Q_ENU_NED = (0.0, _S, _S, 0.0)
 #: q(FRD <- FLU) as (w, x, y, z): 180 deg about x.
@@ -74,8 +79,12 @@ def qmul(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float, f
 
 def enu_flu_quaternion(phi: float, theta: float, psi: float) -> dict[str, float]:
     """Orientation of body FLU in world ENU from the Z-Y-X Euler angles (rad) of body FRD in NED,
-    as a Foxglove quaternion ``{"x", "y", "z", "w"}``."""
-    w, x, y, z = qmul(qmul(Q_ENU_NED, euler_to_quaternion(phi, theta, psi)), Q_FRD_FLU)
+    as a Foxglove quaternion ``{"x", "y", "z", "w"}``: q(ENU <- NED) q(NED <- FRD) q(FRD <- FLU)."""
+    qw, qx, qy, qz = euler_to_quaternion(phi, theta, psi)
+    # qmul(qmul(Q_ENU_NED, q), Q_FRD_FLU) with the zero products left out (the same floats, up to the
+    # sign of a zero; tests/test_foxglove.py): the constant quaternions only permute and scale by sqrt(1/2)
+    a, b, c, d = _S * qw, _S * qz, _S * qx, _S * qy
+    w, x, y, z = -(a + b), -c - d, d - c, -(a - b)
     if w < 0.0:  # q and -q are the same rotation: report the one with w >= 0
         w, x, y, z = -w, -x, -y, -z
     return {"x": x, "y": y, "z": z, "w": w}
@@ -88,12 +97,21 @@ def stamp(ns: int) -> dict[str, int]:
 
 def frame_transform(i: int, state: Mapping[str, float], ns: int) -> dict:
     """``foxglove.FrameTransform`` world -> ``uav{i}/base_link`` of a state record (NED, rad)."""
+    return pose_transform(
+        i, state["north"], state["east"], state["down"], state["phi"], state["theta"], state["psi"], ns
+    )
+
+
+def pose_transform(
+    i: int, north: float, east: float, down: float, phi: float, theta: float, psi: float, ns: int
+) -> dict:
+    """``foxglove.FrameTransform`` world -> ``uav{i}/base_link`` of a pose (NED m, Euler rad)."""
     return {
-        "timestamp": stamp(ns),
+        "timestamp": {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000},  # stamp(ns)
         "parent_frame_id": "world",
         "child_frame_id": f"uav{i}/base_link",
-        "translation": {"x": state["east"], "y": state["north"], "z": -state["down"]},
-        "rotation": enu_flu_quaternion(state["phi"], state["theta"], state["psi"]),
+        "translation": {"x": east, "y": north, "z": -down},
+        "rotation": enu_flu_quaternion(phi, theta, psi),
     }
 
 
@@ -266,24 +284,24 @@ class FoxgloveSink:
             self.inner.write("/scene", t, scene_update(self.ids, self.labels, ns, self.span_m, self.length_m))
             self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
 
-    def _derive(self, derived: tuple[int, str, int, str, int], t: float, record: Callable[[], Mapping]) -> None:
-        """The tf and fix of a state record at t when due (``record()`` builds the state mapping);
-        none for a non-finite state (cos(inf) raises; the loop writes that state and stops)."""
+    def _derive(
+        self, derived: tuple[int, str, int, str, int], t: float, pose: Sequence[float], record: Callable[[], Mapping]
+    ) -> None:
+        """The tf and fix of a state at t when due: ``pose`` its north, east, down, phi, theta, psi
+        (m, rad), ``record()`` the state mapping (for the fix); none for a non-finite pose (cos(inf)
+        raises; the loop writes that state and stops)."""
         k = self._k
         i, tf, tf_every, fix, fix_every = derived
         on_tf, on_fix = k % tf_every == 0, k % fix_every == 0
         if not (on_tf or on_fix):
             return
+        if not math.isfinite(sum(pose)):
+            return
         ns = log_time_ns(self.t0_ns, t)
-        state = record()
-        if not math.isfinite(
-            state["north"] + state["east"] + state["down"] + state["phi"] + state["theta"] + state["psi"]
-        ):
-            return  # a non-finite state (the run stops on it) has no pose: no tf, no fix
         if on_tf:
-            self._inner_write(tf, t, frame_transform(i, state, ns))
+            self._inner_write(tf, t, pose_transform(i, *pose, ns))
         if on_fix:
-            self._inner_write(fix, t, location_fix(i, state, self.origin, ns))
+            self._inner_write(fix, t, location_fix(i, record(), self.origin, ns))
 
     def write(self, topic: str, t: float, record: dict) -> None:
         if t != self._t:  # the tick (and the scene check) once per new t: most records share it
@@ -291,7 +309,8 @@ class FoxgloveSink:
         self._inner_write(topic, t, record)
         derived = self._state_topics.get(topic)
         if derived is not None:
-            self._derive(derived, t, lambda: record)
+            pose = (record["north"], record["east"], record["down"], record["phi"], record["theta"], record["psi"])
+            self._derive(derived, t, pose, lambda: record)
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         if t != self._t:
@@ -299,7 +318,11 @@ class FoxgloveSink:
         self._inner_write_row(topic, t, fields, values)
         derived = self._state_topics.get(topic)
         if derived is not None:
-            self._derive(derived, t, lambda: dict(zip(fields, values)))
+            if fields is STATE_FIELDS:
+                pose = itemgetter(*_POSE_INDEX)(values)
+            else:
+                pose = tuple(values[fields.index(f)] for f in _POSE)
+            self._derive(derived, t, pose, lambda: dict(zip(fields, values)))
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self.inner.metadata(name, data)
