@@ -396,7 +396,6 @@ class Simulation:
         fault_cache: list[tuple[object, dict]] = [(None, {})] * len(ids)
         stop_on_breach = self.sc.constraints.on_breach == "stop"
         dec = self._decimation
-        write_row = row_writer(sink)  # the per-tick float records as rows (flightsim.log.sink.LogSink)
         min_margin = dict.fromkeys(ids, math.inf)
         reason, msg, k, t = EndReason.FINISHED, "", 0, 0.0
         error: BaseException | None = None
@@ -408,9 +407,10 @@ class Simulation:
         for c, s in zip(ctrls, states):
             c.reset(s, ref0)
         topics = {i: {n: uav_topic(i, n) for n in UAV_TOPICS} for i in ids}
-        # per UAV: each topic's name and decimation factor, looked up once (the loop reads them per tick)
+        # per UAV: each topic's name, decimation factor and the sink's row writer for it, looked up once
+        # (the loop reads them per tick; flightsim.log.sink.row_writer)
         (st_tp, mg_tp, nw_tp, ft_tp, rf_tp, cm_tp, ap_tp, ct_tp, ac_tp) = (
-            [(topics[i][n], dec[topics[i][n]]) for i in ids]
+            [(topics[i][n], dec[topics[i][n]], row_writer(sink, topics[i][n])) for i in ids]
             for n in (
                 "state",
                 "margins",
@@ -475,12 +475,12 @@ class Simulation:
                     mg_min = min_margin_of(s, b)
                     if mg_min < min_margin[i]:
                         min_margin[i] = mg_min
-                    topic, every = st_tp[idx]
+                    topic, every, wr = st_tp[idx]
                     if k % every == 0 or why:
-                        write_row(topic, t, STATE_FIELDS, s.as_row())
-                    topic, every = mg_tp[idx]
+                        wr(topic, t, STATE_FIELDS, s.as_row())
+                    topic, every, wr = mg_tp[idx]
                     if k % every == 0:
-                        write_row(topic, t, MARGIN_RECORD_FIELDS, margins_row(t, s, b))
+                        wr(topic, t, MARGIN_RECORD_FIELDS, margins_row(t, s, b))
                     if why is not None:
                         reason, msg = why[0], f"uav{i}: {why[1]} at t = {t:.3f} s"
                         break
@@ -500,7 +500,7 @@ class Simulation:
                     ctrl = ctrls[idx]
                     inbox = net.inbox(k, i)
                     if has_nbrs[idx]:
-                        topic, every = nw_tp[idx]
+                        topic, every, wr = nw_tp[idx]
                         if k % every == 0:
                             sink.write(topic, t, {"t": t, **net.record(k, i)})
                     try:
@@ -517,29 +517,27 @@ class Simulation:
                         ap = fx.apply_command(cmd)
                     applied.append(ap)
                     surfaces.append(fx.surface)
-                    topic, every = ft_tp[idx]
+                    topic, every, wr = ft_tp[idx]
                     if k % every == 0:
                         if fault_cache[idx][0] is not fx:
                             fault_cache[idx] = (fx, fx.record())
                         sink.write(topic, t, {"t": t, **fault_cache[idx][1]})
-                    topic, every = rf_tp[idx]
+                    topic, every, wr = rf_tp[idx]
                     if k % every == 0:
                         if ref_rec is None:
                             ref_rec = ref.as_row(t)
-                        write_row(topic, t, REFERENCE_RECORD_FIELDS, ref_rec)
-                    topic, every = cm_tp[idx]
+                        wr(topic, t, REFERENCE_RECORD_FIELDS, ref_rec)
+                    topic, every, wr = cm_tp[idx]
                     if k % every == 0:
-                        write_row(
-                            topic, t, COMMAND_RECORD_FIELDS, (t, cmd.thrust, cmd.aileron, cmd.elevator, cmd.rudder)
-                        )
-                    topic, every = ap_tp[idx]
+                        wr(topic, t, COMMAND_RECORD_FIELDS, (t, cmd.thrust, cmd.aileron, cmd.elevator, cmd.rudder))
+                    topic, every, wr = ap_tp[idx]
                     if k % every == 0:
-                        write_row(topic, t, COMMAND_RECORD_FIELDS, (t, ap.thrust, ap.aileron, ap.elevator, ap.rudder))
-                    topic, every = ct_tp[idx]
+                        wr(topic, t, COMMAND_RECORD_FIELDS, (t, ap.thrust, ap.aileron, ap.elevator, ap.rudder))
+                    topic, every, wr = ct_tp[idx]
                     if k % every == 0:
                         row = tel_rows[idx](t) if tel_rows[idx] is not None else None
                         if row is not None:  # the controller's internals as a row of floats
-                            write_row(topic, t, row[0], row[1])
+                            wr(topic, t, row[0], row[1])
                         else:
                             tel = ctrl.telemetry()
                             if tel:
@@ -549,14 +547,14 @@ class Simulation:
                 # -- plants ----------------------------------------------------------------------
                 for idx in range(n_uav):
                     states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t), surfaces[idx])
-                    topic, every = ac_tp[idx]
+                    topic, every, wr = ac_tp[idx]
                     if k % every == 0:
                         a = plants[idx].actuator
                         sat = plants[idx].saturated
                         fields = act_fields[idx]
                         if fields is None:
                             fields = act_fields[idx] = COMMAND_RECORD_FIELDS + tuple(f"{ch}_saturated" for ch in sat)
-                        write_row(topic, t, fields, (t, a.thrust, a.aileron, a.elevator, a.rudder,
+                        wr(topic, t, fields, (t, a.thrust, a.aileron, a.elevator, a.rudder,
                                                      *[1.0 if on else 0.0 for on in sat.values()]))  # fmt: skip
                 if progress is not None and k % 250 == 0:
                     progress(k)

@@ -44,11 +44,18 @@ def _rows(n: int, seed: int = 0) -> list[tuple[str, float, tuple[str, ...], tupl
     return out
 
 
-def _feed(sink, stream, as_rows: bool) -> None:
+def _feed(sink, stream, as_rows: bool | str) -> None:
+    """The stream into ``sink``: rows by ``write_row`` (True), by the per-topic writers of
+    ``row_writer(sink, topic)`` ("per_topic", as the loop does), or as dicts (False)."""
     sink.metadata("run", {"seed": "1"})
+    writers: dict = {}
     for topic, t, fields, vals in stream:
         if fields is None:
             sink.write(topic, t, vals)
+        elif as_rows == "per_topic":
+            if topic not in writers:
+                writers[topic] = row_writer(sink, topic)
+            writers[topic](topic, t, fields, vals)
         elif as_rows:
             sink.write_row(topic, t, fields, vals)
         else:
@@ -59,10 +66,11 @@ def _feed(sink, stream, as_rows: bool) -> None:
 @pytest.mark.parametrize("writer", ["process", "inline"])
 def test_mcap_rows_give_the_bytes_of_dict_records(tmp_path, writer):
     stream = _rows(3 * BATCH_MESSAGES // 2)  # several batches
-    a, b = tmp_path / "rows.mcap", tmp_path / "dicts.mcap"
+    a, b, c = tmp_path / "rows.mcap", tmp_path / "dicts.mcap", tmp_path / "per_topic.mcap"
     _feed(McapSink(a, 10**18, chunk_size=4000, writer=writer), stream, True)
     _feed(McapSink(b, 10**18, chunk_size=4000, writer=writer), stream, False)
-    assert a.read_bytes() == b.read_bytes()
+    _feed(McapSink(c, 10**18, chunk_size=4000, writer=writer), stream, "per_topic")
+    assert a.read_bytes() == b.read_bytes() == c.read_bytes()
     L = read_log(a)
     assert len(L["/uav1/state"]["t"]) == 3 * BATCH_MESSAGES // 2
     assert math.isnan(L["/uav1/state"]["V"][3])  # written as null, read back as NaN
@@ -87,13 +95,13 @@ def test_mcap_rows_are_checked(tmp_path):
 def test_foxglove_rows_derive_the_same_topics(tmp_path):
     stream = _rows(600, seed=3)
     paths = []
-    for as_rows in (True, False):
+    for as_rows in (True, False, "per_topic"):
         p = tmp_path / f"fox{as_rows}.mcap"
         fox = FoxgloveSink(McapSink(p, 10**18, writer="inline"), 10**18, uav_ids=[1],
                            origin=GeodeticOrigin(47.0, 8.0, 400.0), dt_s=0.002)  # fmt: skip
         _feed(fox, stream, as_rows)
         paths.append(p)
-    assert paths[0].read_bytes() == paths[1].read_bytes()
+    assert paths[0].read_bytes() == paths[1].read_bytes() == paths[2].read_bytes()
     L = read_log(paths[0])
     pose = [STATE_FIELDS.index(f) for f in ("north", "east", "down", "phi", "theta", "psi")]
     finite = [k for k, (topic, _, _, v) in enumerate(x for x in stream if x[0] == "/uav1/state")

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING
 from flightsim.frames import euler_to_quaternion
 from flightsim.log.contract import uav_topic
 from flightsim.log.mcap_sink import McapSink, epoch_ns, log_time_ns
-from flightsim.log.sink import LogSink, row_writer
+from flightsim.log.sink import LogSink, RowWriter, row_writer
 from flightsim.plants.base import STATE_FIELDS
 
 if TYPE_CHECKING:
@@ -48,7 +48,7 @@ DEFAULT_RATES_HZ = {"tf": 100.0, "fix": 10.0, "scene": 1.0}
 _S = math.sqrt(0.5)
 #: The pose fields of a state record and their places in STATE_FIELDS.
 _POSE = ("north", "east", "down", "phi", "theta", "psi")
-_POSE_INDEX = tuple(STATE_FIELDS.index(f) for f in _POSE)
+_pose_of_state_row = itemgetter(*(STATE_FIELDS.index(f) for f in _POSE))
 #: q(ENU <- NED) as (w, x, y, z): 180 deg about (1, 1, 0)/sqrt(2) (swaps x/y, flips z).
 Q_ENU_NED = (0.0, _S, _S, 0.0)
 #: q(FRD <- FLU) as (w, x, y, z): 180 deg about x.
@@ -287,20 +287,17 @@ class FoxgloveSink:
     def _derive(
         self, derived: tuple[int, str, int, str, int], t: float, pose: Sequence[float], record: Callable[[], Mapping]
     ) -> None:
-        """The tf and fix of a state at t when due: ``pose`` its north, east, down, phi, theta, psi
-        (m, rad), ``record()`` the state mapping (for the fix); none for a non-finite pose (cos(inf)
-        raises; the loop writes that state and stops)."""
-        k = self._k
-        i, tf, tf_every, fix, fix_every = derived
-        on_tf, on_fix = k % tf_every == 0, k % fix_every == 0
-        if not (on_tf or on_fix):
-            return
+        """The tf and fix of a state at t, one of them due: ``pose`` its north, east, down, phi,
+        theta, psi (m, rad), ``record()`` the state mapping (for the fix); none for a non-finite pose
+        (cos(inf) raises; the loop writes that state and stops)."""
         if not math.isfinite(sum(pose)):
             return
+        k = self._k
+        i, tf, tf_every, fix, fix_every = derived
         ns = log_time_ns(self.t0_ns, t)
-        if on_tf:
+        if k % tf_every == 0:
             self._inner_write(tf, t, pose_transform(i, *pose, ns))
-        if on_fix:
+        if k % fix_every == 0:
             self._inner_write(fix, t, location_fix(i, record(), self.origin, ns))
 
     def write(self, topic: str, t: float, record: dict) -> None:
@@ -308,18 +305,27 @@ class FoxgloveSink:
             self._tick(t)
         self._inner_write(topic, t, record)
         derived = self._state_topics.get(topic)
-        if derived is not None:
+        if derived is not None and (self._k % derived[2] == 0 or self._k % derived[4] == 0):  # tf or fix due
             pose = (record["north"], record["east"], record["down"], record["phi"], record["theta"], record["psi"])
             self._derive(derived, t, pose, lambda: record)
+
+    def row_writer_for(self, topic: str) -> RowWriter:
+        """The writer of ``topic``'s rows (flightsim.log.sink.row_writer): this sink's for the state
+        topics, whose rows give the tf and the fix and check the scene, the inner sink's for the
+        others. So the scene is due at the first state row or dict record of a tick (the first record
+        of every tick, unless a scenario decimates the state and not the other rows)."""
+        if topic in self._state_topics:
+            return self.write_row
+        return row_writer(self.inner, topic)
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         if t != self._t:
             self._tick(t)
         self._inner_write_row(topic, t, fields, values)
         derived = self._state_topics.get(topic)
-        if derived is not None:
+        if derived is not None and (self._k % derived[2] == 0 or self._k % derived[4] == 0):  # tf or fix due
             if fields is STATE_FIELDS:
-                pose = itemgetter(*_POSE_INDEX)(values)
+                pose = _pose_of_state_row(values)
             else:
                 pose = tuple(values[fields.index(f)] for f in _POSE)
             self._derive(derived, t, pose, lambda: dict(zip(fields, values)))

@@ -32,7 +32,7 @@ import struct
 import subprocess
 import sys
 from array import array
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
 from typing import BinaryIO
@@ -142,8 +142,10 @@ class _InlineWriter:
     def messages(self, batch: bytes) -> None:
         self._w.add_messages(batch)
 
-    def batch(self, cids: array, marks: array, vals: array, payloads: bytearray) -> None:
-        c, p = _payloads(cids, vals, bytes(payloads), self._rows)
+    def batch(self, cids: array, marks: array, vals: bytes, payloads: bytearray) -> None:
+        floats = array("d")
+        floats.frombytes(vals)
+        c, p = _payloads(cids, floats, bytes(payloads), self._rows)
         self._w.add_json_messages(c, marks, p)
 
     def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
@@ -208,9 +210,9 @@ class _ProcessWriter:
     def messages(self, batch: bytes) -> None:
         self._send(_F_MESSAGES, batch)
 
-    def batch(self, cids: array, marks: array, vals: array, payloads: bytearray) -> None:
-        head = _BATCH_HEAD.pack(len(cids), len(marks) // 2, len(vals))
-        self._send(_F_BATCH, head, cids.tobytes(), marks.tobytes(), vals.tobytes(), payloads)
+    def batch(self, cids: array, marks: array, vals: bytes, payloads: bytearray) -> None:
+        head = _BATCH_HEAD.pack(len(cids), len(marks) // 2, len(vals) // 8)
+        self._send(_F_BATCH, head, cids.tobytes(), marks.tobytes(), vals, payloads)
 
     def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
         self._send(_F_ROWS, pickle.dumps((cid, fields), protocol=pickle.HIGHEST_PROTOCOL))
@@ -331,14 +333,19 @@ class McapSink:
         self._closed = False
 
     def _ship(self) -> None:
-        if self._cids:
-            payloads, cids, marks, vals = self._payloads, self._cids, self._marks, self._vals
-            self._payloads, self._cids, self._marks, self._vals = bytearray(), array("H"), array("q"), []
+        # the buffers are emptied in place (the per-topic row writers hold them); the writer has
+        # copied or used what it needs when batch() returns, and a batch that failed is dropped
+        cids = self._cids
+        if cids:
+            vals = self._vals
             try:
-                packed = array("d", vals)
-            except TypeError as e:
-                raise ValueError(f"{self.path}: a row held a value that is not a float: {e}") from None
-            self._back.batch(cids, marks, packed, payloads)
+                try:
+                    packed = struct.pack(f"<{len(vals)}d", *vals)  # float64, one row after the other
+                except struct.error as e:
+                    raise ValueError(f"{self.path}: a row held a value that is not a float: {e}") from None
+                self._back.batch(cids, self._marks, packed, self._payloads)
+            finally:
+                del cids[:], self._marks[:], vals[:], self._payloads[:]
 
     def _channel(self, topic: str, record: dict) -> int:
         name, schema = schema_for(topic, record)
@@ -382,6 +389,28 @@ class McapSink:
         cids.append(row[0])
         if len(cids) >= BATCH_MESSAGES:
             self._ship()
+
+    def row_writer_for(self, topic: str) -> Callable[[str, float, tuple[str, ...], Sequence[float]], None]:
+        """:meth:`write_row` for ``topic``'s rows only (flightsim.log.sink.row_writer), with the
+        topic's channel and the batch's buffers bound once: the loop's per-tick rows. The topic
+        argument it is called with is ignored (it is the bound one)."""
+        cids, marks, vals = self._cids, self._marks, self._vals
+        append, extend = cids.append, vals.extend
+        row: tuple[int, tuple[str, ...]] | None = self._rows.get(topic)
+
+        def write_row(_topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+            nonlocal row
+            if row is None or row[1] is not fields or len(values) != len(fields):
+                row = self._row_channel(topic, fields, values)
+            if t != self._t:
+                self._t = t
+                marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
+            extend(values)
+            append(row[0])
+            if len(cids) >= BATCH_MESSAGES:
+                self._ship()
+
+        return write_row
 
     def _row_channel(self, topic: str, fields: tuple[str, ...], values: Sequence[float]) -> tuple[int, tuple[str, ...]]:
         """The first row of a topic (registers its channel if no record came first and tells the

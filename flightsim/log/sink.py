@@ -19,7 +19,8 @@ class LogSink(Protocol):
     reference, command, applied), given as a tuple of names (the same for every row of a topic) and a
     sequence of floats. A sink may store it without building the dict (:class:`McapSink` packs the
     floats and leaves the JSON to its writer process). It is optional: the loop calls
-    :func:`row_writer`, which falls back on ``write`` for a sink without it.
+    :func:`row_writer`, which falls back on ``write`` for a sink without it, and which asks a sink
+    with ``row_writer_for(topic)`` for a writer per topic.
     """
 
     def write(self, topic: str, t: float, record: dict) -> None: ...
@@ -36,8 +37,16 @@ class LogSink(Protocol):
 RowWriter = Callable[[str, float, tuple[str, ...], Sequence[float]], None]
 
 
-def row_writer(sink: LogSink) -> RowWriter:
-    """``sink.write_row`` if the sink has it, else a function writing the row as a dict record."""
+def row_writer(sink: LogSink, topic: str | None = None) -> RowWriter:
+    """``sink.write_row`` if the sink has it, else a function writing the row as a dict record.
+
+    With a ``topic``, a sink's ``row_writer_for(topic)`` if it has one: a writer for the rows of that
+    topic only (a wrapper that adds nothing to a topic hands out its inner sink's writer, so the
+    loop's per-tick rows skip a call), called with the same arguments as ``write_row``."""
+    if topic is not None:
+        per_topic = getattr(sink, "row_writer_for", None)
+        if per_topic is not None:
+            return per_topic(topic)
     wr = getattr(sink, "write_row", None)
     if wr is not None:
         return wr
