@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import struct
 from collections.abc import Mapping
 from operator import attrgetter
 from typing import Annotated, Literal
@@ -430,6 +431,10 @@ class FixedTimeFTC(Controller):
         W[K.W_X : K.W_X + K.X_SIZE] = self.X
         self.X = W[K.W_X : K.W_X + K.X_SIZE]
         self._NB_flat = W[K.W_NB : K.W_NB + 7 * n]  # per neighbour: err, err_rate, 1.0 when received
+        # the rows are written with one struct.pack_into (float64, native order: W's own layout),
+        # about half the cost of assigning a list to the numpy slice
+        self._NB_pack = struct.Struct(f"={7 * n}d").pack_into
+        self._NB_offset = K.W_NB * W.itemsize
         self._IN = W[K.W_IN : K.W_IN + K.IN_SIZE]
         self._MSG = W[K.W_MSG : K.W_MSG + 6]
         self._msg_of: tuple[object, object] | None = None  # (state, reference) MSG was computed from
@@ -479,7 +484,7 @@ class FixedTimeFTC(Controller):
                     flat += m.err
                     flat += m.err_rate
                     flat.append(1.0)
-            self._NB_flat[:] = flat
+            self._NB_pack(self._W, self._NB_offset, *flat)
         code, T0, da, de, dr = self._kernel(
             self._W, self._C, s.u, s.v, s.w, s.V, s.phi, s.theta, s.psi, s.p, s.q, s.r,
             ref.V, ref.V_dot, ref.phi, ref.theta, ref.psi, ref.phi_dot, ref.theta_dot, ref.psi_dot,

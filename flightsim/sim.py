@@ -598,7 +598,13 @@ def _check_state(s: State) -> tuple[EndReason, str] | None:
         vals = (s.north, s.east, s.down, s.u, s.v, s.w, s.phi, s.theta, s.psi, s.p, s.q, s.r)
         if not all(math.isfinite(x) for x in vals):
             return EndReason.NON_FINITE, "state is not finite"
-    if s.V > DIVERGED_SPEED_MPS or max(abs(s.p), abs(s.q), abs(s.r)) > DIVERGED_RATE_RADPS:
+    # (the state is finite here, so "any rate beyond" is "the largest beyond", without the max call)
+    if (
+        s.V > DIVERGED_SPEED_MPS
+        or abs(s.p) > DIVERGED_RATE_RADPS
+        or abs(s.q) > DIVERGED_RATE_RADPS
+        or abs(s.r) > DIVERGED_RATE_RADPS
+    ):
         w = max(abs(s.p), abs(s.q), abs(s.r))
         return EndReason.DIVERGED, f"state diverged (V = {s.V:.1f} m/s, |omega| up to {w:.1f} rad/s)"
     if s.h <= 0.0:
