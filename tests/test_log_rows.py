@@ -221,3 +221,45 @@ def test_a_non_finite_state_on_a_tf_tick_ends_the_run_as_non_finite(tmp_path, ba
     assert L["/uav1/state"].n == 6 and math.isnan(L["/uav1/state"]["phi"][-1])  # inf is written as null
     assert L["/uav1/tf"].n == 1  # t = 0 only: the pose at t = 0.01 s is not finite
     assert L["/uav2/state"].n == 5 and L["/uav2/tf"].n == 1  # the loop stopped at uav1's check
+
+
+class _DictsOnly:
+    """A sink that offers only ``write``: the loop falls back on dict records (the plain path)."""
+
+    def __init__(self, inner):
+        self.inner = inner
+
+    def write(self, topic, t, record):
+        self.inner.write(topic, t, record)
+
+    def metadata(self, name, data):
+        self.inner.metadata(name, data)
+
+    def attach(self, name, data, media_type):
+        self.inner.attach(name, data, media_type)
+
+    def close(self):
+        self.inner.close()
+
+
+@pytest.mark.parametrize("writer", ["process", "inline"])
+def test_the_fast_log_is_the_plain_log_byte_for_byte(tmp_path, base_scenario, writer):
+    """A fixed-time-ftc run logged through rows, per-topic writers and reference blocks gives the
+    same MCAP bytes as the plain path: dict records only and the reference by its Python method."""
+    from flightsim.log.foxglove import FoxgloveSink
+
+    base_scenario["controller"] = {"name": "fixed-time-ftc"}
+    base_scenario["duration_s"] = 0.6
+    loaded = load_scenario(write_scenario(tmp_path, base_scenario))
+    sc = loaded.model
+    paths = {}
+    for mode in ("fast", "plain"):
+        paths[mode] = tmp_path / f"{mode}.mcap"
+        mcap = McapSink(paths[mode], 10**18, writer=writer)
+        fox = FoxgloveSink.for_scenario(mcap if mode == "fast" else _DictsOnly(mcap), sc, 10**18)
+        sim = Simulation(loaded, fox, plant="analytic")
+        if mode == "plain":
+            sim.reference = sim.reference.__call__  # no block(): one call per tick
+        assert sim.run().ok
+    assert paths["fast"].read_bytes() == paths["plain"].read_bytes()
+    assert read_log(paths["fast"])["/uav2/controller"].n == 300  # a record per control tick
