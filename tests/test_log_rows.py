@@ -122,8 +122,13 @@ def test_sinks_without_write_row_get_the_dict():
     p, m = Plain(), MemorySink()
     row_writer(p)("/x", 0.5, ("t", "a"), (0.5, 2.0))
     TeeSink(p, m).write_row("/x", 1.0, ("t", "a"), (1.0, 3.0))
-    assert p.got == [("/x", 0.5, {"t": 0.5, "a": 2.0}), ("/x", 1.0, {"t": 1.0, "a": 3.0})]
-    assert m.records["/x"] == [(1.0, {"t": 1.0, "a": 3.0})]
+    row_writer(TeeSink(p, m), "/x")("/x", 1.5, ("t", "a"), (1.5, 4.0))  # the tee's per-topic writer
+    assert p.got == [
+        ("/x", 0.5, {"t": 0.5, "a": 2.0}),
+        ("/x", 1.0, {"t": 1.0, "a": 3.0}),
+        ("/x", 1.5, {"t": 1.5, "a": 4.0}),
+    ]
+    assert m.records["/x"] == [(1.0, {"t": 1.0, "a": 3.0}), (1.5, {"t": 1.5, "a": 4.0})]
     with pytest.raises(ValueError):  # a row of the wrong length is an error, not a short record
         row_writer(p)("/x", 0.5, ("t", "a"), (0.5,))
 

@@ -420,7 +420,7 @@ class McapSink:
         if len(values) != len(fields):
             raise ValueError(f"{self.path}: topic {topic}: {len(values)} values for {len(fields)} fields")
         for f, v in zip(fields, values):  # checked on a topic's first row (later ones are packed as they come)
-            if type(v) is not float:
+            if not isinstance(v, float):  # a bool or an int would be written as 1.0
                 raise ValueError(f"{self.path}: topic {topic}: field {f}: a row holds floats, got {type(v).__name__}")
         row = self._rows.get(topic)
         if row is not None:

@@ -16,7 +16,8 @@ class LogSink(Protocol):
 
     ``write_row(topic, t, fields, values)`` is the same record as ``write(topic, t, dict(zip(fields,
     values)))`` for records of floats with a fixed set of fields (the loop's per-tick topics: state,
-    reference, command, applied), given as a tuple of names (the same for every row of a topic) and a
+    reference, command, applied, margins, actuator, and a controller's telemetry when it gives a
+    row), given as a tuple of names (the same for every row of a topic) and a
     sequence of floats. A sink may store it without building the dict (:class:`McapSink` packs the
     floats and leaves the JSON to its writer process). It is optional: the loop calls
     :func:`row_writer`, which falls back on ``write`` for a sink without it, and which asks a sink
@@ -116,6 +117,16 @@ class TeeSink:
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         for s in self.sinks:
             row_writer(s)(topic, t, fields, values)
+
+    def row_writer_for(self, topic: str) -> RowWriter:
+        """Each sink's writer for ``topic`` (:func:`row_writer`), called in turn."""
+        writers = [row_writer(s, topic) for s in self.sinks]
+
+        def write_row(topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+            for w in writers:
+                w(topic, t, fields, values)
+
+        return write_row
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         for s in self.sinks:
