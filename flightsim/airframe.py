@@ -10,7 +10,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 from functools import cache
-from importlib.resources import files
 from pathlib import Path
 
 import yaml
@@ -105,10 +104,9 @@ def aircraft_root() -> Path:
     (the same folder in a source tree, an editable and a regular install). Found through
     ``flightsim``'s own location, never by importing ``aircraft``, so a folder named ``aircraft`` in
     the working directory cannot shadow it."""
-    here = Path(__file__).resolve().parent.parent / "aircraft"
-    if (here / "__init__.py").is_file():
-        return here
-    return Path(str(files("aircraft")))  # unusual layouts: fall back to the import system
+    from flightsim.resources import shipped_dir
+
+    return shipped_dir("aircraft")
 
 
 def aircraft_dir(name: str) -> Path:

@@ -33,8 +33,10 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from flightsim.resources import shipped_dir
+
 #: Default scenario of ``flightsim bench`` (in a source checkout).
-DEFAULT_SCENARIO = Path(__file__).resolve().parents[1] / "scenarios" / "paper_task1_penetration.yaml"
+DEFAULT_SCENARIO = shipped_dir("scenarios") / "paper_task1_penetration.yaml"
 
 
 def _trimmed_plant(dt: float = 0.002, V: float = 40.0, height: float = 150.0) -> Any:

@@ -4,16 +4,16 @@ from __future__ import annotations
 
 import copy
 import math
-from pathlib import Path
 
 import numpy as np
 import yaml
 
 from flightsim.log.sink import MemorySink
+from flightsim.resources import shipped_dir
 from flightsim.scenario import LoadedScenario, load_scenario, parse_scenario
 from flightsim.sim import RunResult, Simulation
 
-SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+SCENARIOS = shipped_dir("scenarios")
 
 
 def paper_gains(controller: str = "fixed-time-ftc") -> dict:

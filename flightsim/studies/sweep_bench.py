@@ -23,8 +23,9 @@ import yaml
 
 from flightsim.campaigns.runner import run_sweep
 from flightsim.campaigns.spec import load_sweep
+from flightsim.resources import shipped_dir
 
-SWEEP = Path(__file__).resolve().parents[2] / "sweeps" / "fixed_time_initial_error.yaml"
+SWEEP = shipped_dir("sweeps") / "fixed_time_initial_error.yaml"
 
 
 def bench(runs: int, duration_s: float, workers: tuple[int, ...] = (1, 2), engines: tuple[str, ...] = ("local", "ray")):
