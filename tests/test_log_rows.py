@@ -6,6 +6,7 @@ the plain code's floats, bit for bit."""
 import math
 import random
 
+import numpy as np
 import pytest
 
 from conftest import SCENARIOS, write_scenario
@@ -268,3 +269,26 @@ def test_the_fast_log_is_the_plain_log_byte_for_byte(tmp_path, base_scenario, wr
         assert sim.run().ok
     assert paths["fast"].read_bytes() == paths["plain"].read_bytes()
     assert read_log(paths["fast"])["/uav2/controller"].n == 300  # a record per control tick
+
+
+def test_run_log_sink_rows_are_its_dict_records():
+    """RunLogSink packs rows straight into its float blocks: the RunLog equals the one built from
+    the same records as dicts (more than one block, special floats, a dict record of the same topic
+    between the rows, a skipped topic)."""
+    from flightsim.log.reader import RunLogSink
+
+    stream = _rows(5000, seed=7)  # > 4096 rows per topic: several blocks
+    logs = []
+    for as_rows in (True, False, "per_topic"):
+        sink = RunLogSink(t0_ns=10**18, topics=("state", "command"))
+        _feed(sink, stream + [("/uav1/margins", 1.0, MARGIN_RECORD_FIELDS, (1.0,) * 10)], as_rows)
+        logs.append(sink.log())
+    for L in logs[1:]:
+        assert sorted(L.topics) == sorted(logs[0].topics) == ["/uav1/command", "/uav1/state"]
+        for topic in L.topics:
+            a, b = logs[0][topic], L[topic]
+            assert list(a) == list(b)
+            assert (logs[0].log_time_ns[topic] == L.log_time_ns[topic]).all()
+            for f in a:
+                assert np.array_equal(a[f], b[f], equal_nan=True), (topic, f)
+    assert logs[0]["/uav1/state"].n == 5000

@@ -26,7 +26,7 @@ the record's own ``t`` field where it has one, else ``(log_time - t0_ns) / 1e9``
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -289,6 +289,23 @@ class RunLogSink:
             c = self._cols[topic] = _Columns()
             self._nested[topic] = any(isinstance(v, dict) for v in record.values())
         c.add(_flatten(record, "", {}) if self._nested[topic] else record, self.t0_ns + int(round(t * 1e9)))
+
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+        """``write(topic, t, dict(zip(fields, values)))`` (flightsim.log.sink.LogSink) without the
+        dict once the topic's columns hold float rows of these fields."""
+        if topic in self._skip:
+            return
+        c = self._cols.get(topic)
+        if c is None or c.lists is not None or c.keys is not fields or len(values) != len(fields):
+            self.write(topic, t, dict(zip(fields, values, strict=True)))
+            c = self._cols.get(topic)
+            if c is not None and c.keys == fields:
+                c.keys = fields  # this tuple object: the next rows of the topic take the path below
+            return
+        c.times.append(self.t0_ns + int(round(t * 1e9)))
+        c.rows.append(list(values))
+        if len(c.rows) >= _BLOCK:
+            c._pack()
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self._meta[name] = {k: str(v) for k, v in data.items()}
