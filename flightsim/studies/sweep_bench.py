@@ -12,6 +12,7 @@ timer (its start-up, several seconds, is reported on its own as ``ray_init_s``).
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import platform
@@ -67,8 +68,14 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=8)
     ap.add_argument("--duration", type=float, default=5.0, help="sim time per run (s)")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--engines", default="local,ray", help="comma-separated: local, ray (default both)")
     a = ap.parse_args()
-    res = bench(a.runs, a.duration)
+    engines = tuple(e.strip() for e in a.engines.split(",") if e.strip())
+    if any(e not in ("local", "ray") for e in engines):
+        ap.error(f"--engines: expected local and/or ray, got {a.engines!r}")
+    if "ray" in engines and importlib.util.find_spec("ray") is None:
+        ap.error('--engines: ray is not installed (pip install "flightsim[ray]", or --engines local)')
+    res = bench(a.runs, a.duration, engines=engines)
     res.update(cpu_count=os.cpu_count(), load_before=os.getloadavg(), python=platform.python_version())
     if a.json:
         print(json.dumps(res, indent=1))
