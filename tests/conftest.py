@@ -62,3 +62,35 @@ class PaperRuns:
 @pytest.fixture(scope="session")
 def paper_runs() -> PaperRuns:
     return PaperRuns()
+
+
+class AtCall:
+    """A wrapper of ``inner`` (a controller or a plant) whose method ``method`` runs ``before()``
+    ahead of its ``n``-th call (1-based) and passes that call's result through ``after``; every other
+    attribute is ``inner``'s. The tests' way to fail, interrupt or corrupt a run at a chosen tick."""
+
+    def __init__(self, inner, method: str, n: int, before=None, after=None) -> None:
+        self.inner, self.k = inner, 0
+        f = getattr(inner, method)
+
+        def call(*a):
+            self.k += 1
+            hit = self.k == n
+            if hit and before is not None:
+                before()
+            r = f(*a)
+            return after(r) if hit and after is not None else r
+
+        setattr(self, method, call)
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+
+def raising(exc: BaseException):
+    """A ``before`` for :class:`AtCall` that raises ``exc``."""
+
+    def f():
+        raise exc
+
+    return f

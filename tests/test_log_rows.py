@@ -9,7 +9,7 @@ import random
 import numpy as np
 import pytest
 
-from conftest import SCENARIOS, write_scenario
+from conftest import SCENARIOS, AtCall, write_scenario
 from flightsim.control import Bounds
 from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
@@ -193,23 +193,9 @@ def test_the_loop_logs_what_the_plain_records_hold(tmp_path, base_scenario):
     assert rf == {"t": t_r, **sim.reference(t_r).as_dict()}
 
 
-class _NanAt:
+def _NanAt(inner):
     """A plant wrapper whose state turns non-finite at its 5th step (t = 0.01 s, a 100 Hz tf tick)."""
-
-    def __init__(self, inner):
-        self.inner, self.k = inner, 0
-
-    def __getattr__(self, name):
-        return getattr(self.inner, name)
-
-    def step(self, *a):
-        s = self.inner.step(*a)
-        self.k += 1
-        if self.k == 5:
-            vals = s.as_dict()
-            vals["phi"] = math.inf
-            s = State(**vals)
-        return s
+    return AtCall(inner, "step", 5, after=lambda s: State(**{**s.as_dict(), "phi": math.inf}))
 
 
 def test_a_non_finite_state_on_a_tf_tick_ends_the_run_as_non_finite(tmp_path, base_scenario):

@@ -11,7 +11,7 @@ import textwrap
 import pytest
 from mcap.reader import SeekingReader
 
-from conftest import ROOT, write_scenario
+from conftest import ROOT, AtCall, raising, write_scenario
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink, WriterError, log_time_ns
 from flightsim.log.mcap_writer import McapWriter
 from flightsim.log.reader import read_log
@@ -95,20 +95,9 @@ def test_run_logs_are_identical_with_either_writer(tmp_path, base_scenario):
     assert out["process"].read_bytes() == out["inline"].read_bytes()
 
 
-class _FailAt:
+def _FailAt(inner):
     """A controller wrapper that raises at its 60th update."""
-
-    def __init__(self, inner):
-        self.inner, self.k = inner, 0
-
-    def __getattr__(self, name):
-        return getattr(self.inner, name)
-
-    def update(self, *a):
-        self.k += 1
-        if self.k == 60:
-            raise RuntimeError("boom")
-        return self.inner.update(*a)
+    return AtCall(inner, "update", 60, before=raising(RuntimeError("boom")))
 
 
 @pytest.mark.parametrize("writer", ["process", "inline"])
@@ -209,16 +198,9 @@ def test_interrupted_run_keeps_the_writer_running(tmp_path, base_scenario):
     """KeyboardInterrupt in the loop: the run ends as interrupted and the log (written by the child,
     which a Ctrl-C does not reach) is complete."""
 
-    class _Int(_FailAt):
-        def update(self, *a):
-            self.k += 1
-            if self.k == 40:
-                raise KeyboardInterrupt
-            return self.inner.update(*a)
-
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / "i.mcap"
     sim = Simulation(loaded, McapSink(path, 0), plant="analytic")
-    sim.controllers[0] = _Int(sim.controllers[0])
+    sim.controllers[0] = AtCall(sim.controllers[0], "update", 40, before=raising(KeyboardInterrupt()))
     assert sim.run().reason is EndReason.INTERRUPTED
     assert read_log(path).metadata["result"]["reason"] == "interrupted"

@@ -12,7 +12,7 @@ import jsonschema
 import numpy as np
 import pytest
 
-from conftest import SCENARIOS, write_scenario
+from conftest import SCENARIOS, AtCall, raising, write_scenario
 from flightsim.cli import main
 from flightsim.log.mcap_sink import McapSink, epoch_ns
 from flightsim.log.reader import read_log
@@ -172,20 +172,9 @@ def test_constraint_breach_stops_when_asked(tmp_path, base_scenario):
     assert res.reason is EndReason.FINISHED and res.min_margin[1] <= 0.0
 
 
-class _Boom:
+def _Boom(inner, exc):
     """A controller wrapper raising KeyboardInterrupt (Ctrl-C) or an error at tick 100."""
-
-    def __init__(self, inner, exc):
-        self.inner, self.exc, self.k = inner, exc, 0
-
-    def __getattr__(self, name):
-        return getattr(self.inner, name)
-
-    def update(self, *a):
-        self.k += 1
-        if self.k == 100:
-            raise self.exc
-        return self.inner.update(*a)
+    return AtCall(inner, "update", 100, before=raising(exc))
 
 
 @pytest.mark.parametrize("exc", [KeyboardInterrupt(), RuntimeError("boom")])
@@ -204,20 +193,9 @@ def test_interrupted_or_failed_run_leaves_a_readable_log(tmp_path, base_scenario
     assert 95 <= len(L["/uav1/state"]["t"]) <= 101
 
 
-class _SigintAt:
+def _SigintAt(inner):
     """A controller wrapper that sends this process a real SIGINT during its update at tick 100."""
-
-    def __init__(self, inner):
-        self.inner, self.k = inner, 0
-
-    def __getattr__(self, name):
-        return getattr(self.inner, name)
-
-    def update(self, *a):
-        self.k += 1
-        if self.k == 100:
-            os.kill(os.getpid(), signal.SIGINT)
-        return self.inner.update(*a)
+    return AtCall(inner, "update", 100, before=lambda: os.kill(os.getpid(), signal.SIGINT))
 
 
 def test_sigint_stops_the_run_at_a_tick_boundary_and_restores_the_handler(tmp_path, base_scenario):

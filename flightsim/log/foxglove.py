@@ -233,7 +233,7 @@ class FoxgloveSink:
     ) -> None:
         self.inner = inner
         self._inner_write = inner.write  # bound once: write runs several times per UAV-step
-        self._inner_write_row = row_writer(inner)
+        self._inner_rows: dict[str, RowWriter] = {}  # the inner sink's writer per topic, made at first use
         self.t0_ns = t0_ns
         self.ids = list(uav_ids)
         self.origin = origin
@@ -321,7 +321,10 @@ class FoxgloveSink:
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         if t != self._t:
             self._tick(t)
-        self._inner_write_row(topic, t, fields, values)
+        w = self._inner_rows.get(topic)
+        if w is None:
+            w = self._inner_rows[topic] = row_writer(self.inner, topic)
+        w(topic, t, fields, values)
         derived = self._state_topics.get(topic)
         if derived is not None and (self._k % derived[2] == 0 or self._k % derived[4] == 0):  # tf or fix due
             if fields is STATE_FIELDS:

@@ -329,6 +329,7 @@ class McapSink:
         self._marks = array("q")  # (index in the batch, log time ns) where the sim time changes
         self._vals: list[float] = []  # the floats of the batch's row messages (packed when shipped)
         self._rows: dict[str, tuple[int, tuple[str, ...]]] = {}  # topic -> (id | ROW_FLAG, fields)
+        self._row_writers: dict[str, Callable[[str, float, tuple[str, ...], Sequence[float]], None]] = {}
         self._t = float("nan")  # the sim time of the last mark
         self._closed = False
 
@@ -377,18 +378,12 @@ class McapSink:
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         """The record ``dict(zip(fields, values))`` (floats; flightsim.log.sink.LogSink): the floats
-        are packed into the batch and the writer encodes the JSON, the same bytes as :meth:`write`."""
-        row = self._rows.get(topic)
-        if row is None or row[1] is not fields or len(values) != len(fields):
-            row = self._row_channel(topic, fields, values)
-        cids = self._cids
-        if t != self._t:
-            self._t = t
-            self._marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
-        self._vals.extend(values)
-        cids.append(row[0])
-        if len(cids) >= BATCH_MESSAGES:
-            self._ship()
+        are packed into the batch and the writer encodes the JSON, the same bytes as :meth:`write`.
+        Goes through the topic's :meth:`row_writer_for` writer (made at its first row)."""
+        w = self._row_writers.get(topic)
+        if w is None:
+            w = self._row_writers[topic] = self.row_writer_for(topic)
+        w(topic, t, fields, values)
 
     def row_writer_for(self, topic: str) -> Callable[[str, float, tuple[str, ...], Sequence[float]], None]:
         """:meth:`write_row` for ``topic``'s rows only (flightsim.log.sink.row_writer), with the
