@@ -132,26 +132,39 @@ class LinkNetwork:
         self._in: dict[int, list[tuple[int, deque]]] = {
             i: [(j, self._links[(j, i)].queue) for j in js] for i, js in self.neighbours.items()
         }
+        # per receiver, what inbox needs in one look-up: held, msgs and the incoming queues
+        self._rx = {i: (self._held[i], self._msgs[i], tuple(self._in[i])) for i in self.neighbours}
+        # per sender: the appends of its ideal links' queues (no loss draw, no down window: lose()
+        # would say False) and its other links. Each link has its own queue and generator, so
+        # handling the ideal ones first changes nothing.
+        self._tx: dict[int, tuple[tuple, tuple]] = {
+            j: (tuple(lk.queue.append for _, lk in out if lk.ideal), tuple(lk for _, lk in out if not lk.ideal))
+            for j, out in self._out.items()
+        }
 
     def send(self, tick: int, msg: Message) -> None:
-        t = tick * self.dt
-        for _, lk in self._out.get(msg.sender, ()):
-            if lk.ideal:  # no loss draw, no down window: lose() would say False
-                lk.queue.append((tick + 1, tick, msg))
-            elif not lk.lose(t):
-                lk.queue.append((tick + lk.spec.delay_ticks, tick, msg))
+        tx = self._tx.get(msg.sender)
+        if tx is None:
+            return
+        ideal, other = tx
+        if ideal:
+            item = (tick + 1, tick, msg)
+            for append in ideal:
+                append(item)
+        if other:
+            t = tick * self.dt
+            for lk in other:
+                if not lk.lose(t):
+                    lk.queue.append((tick + lk.spec.delay_ticks, tick, msg))
 
-    def _deliver(self, tick: int, receiver: int) -> None:
-        held, msgs = self._held[receiver], self._msgs[receiver]
-        for j, q in self._in[receiver]:
+    def inbox(self, tick: int, receiver: int) -> Mapping[int, Message]:
+        held, msgs, incoming = self._rx[receiver]
+        for j, q in incoming:  # deliver what is due by tick (a queue is in deliver-tick order)
             while q and q[0][0] <= tick:
                 _, sent, m = q.popleft()
                 held[j] = (sent, m)
                 msgs[j] = m
-
-    def inbox(self, tick: int, receiver: int) -> Mapping[int, Message]:
-        self._deliver(tick, receiver)
-        return self._msgs[receiver].copy()  # a copy: the caller's mapping does not change later
+        return msgs.copy()  # a copy: the caller's mapping does not change later
 
     def ages(self, tick: int, receiver: int) -> dict[int, int]:
         return {j: tick - k for j, (k, _) in self._held[receiver].items()}

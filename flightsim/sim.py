@@ -171,6 +171,56 @@ def min_margin_of(s: State, b: Bounds) -> float:
     )
 
 
+def margin_check(b: Bounds) -> Callable[[State], float | None]:
+    """The loop's per-UAV-step check for bounds ``b``: ``check(s)`` is ``min_margin_of(s, b)`` when
+    :func:`_check_state` finds nothing wrong with ``s``, and None when it does (or when V or h, which
+    its finiteness sum leaves out, is not finite): then the loop asks those two. The bounds are read
+    once, and the minimum is taken by comparisons in min()'s order (an item replaces the minimum only
+    when it is smaller), so the float is min_margin_of's bit for bit."""
+    V_min, V_max, phi_max, theta_max = b.V_min, b.V_max, b.phi_max, b.theta_max
+    psi_max, p_max, q_max, r_max = b.psi_max, b.p_max, b.q_max, b.r_max
+    half_v = 0.5 * (V_max - V_min)
+    isfinite = math.isfinite
+    vmax_div, rmax_div = DIVERGED_SPEED_MPS, DIVERGED_RATE_RADPS
+
+    def check(s: State) -> float | None:
+        V, phi, theta, psi, p, q, r = s.V, s.phi, s.theta, s.psi, s.p, s.q, s.r
+        if not (
+            isfinite(s.north + s.east + s.down + s.u + s.v + s.w + phi + theta + psi + p + q + r)
+            and V <= vmax_div
+            and abs(p) <= rmax_div
+            and abs(q) <= rmax_div
+            and abs(r) <= rmax_div
+            and s.h > 0.0
+        ):
+            return None
+        m = (V - V_min) / half_v
+        x = (V_max - V) / half_v
+        if x < m:
+            m = x
+        x = (phi_max - abs(phi)) / phi_max
+        if x < m:
+            m = x
+        x = (theta_max - abs(theta)) / theta_max
+        if x < m:
+            m = x
+        x = (psi_max - abs(psi)) / psi_max
+        if x < m:
+            m = x
+        x = (p_max - abs(p)) / p_max
+        if x < m:
+            m = x
+        x = (q_max - abs(q)) / q_max
+        if x < m:
+            m = x
+        x = (r_max - abs(r)) / r_max
+        if x < m:
+            m = x
+        return m
+
+    return check
+
+
 def initial_condition(sc: Scenario, i: int, af: Airframe) -> tuple[InitialCondition, TrimPoint]:
     """Initial condition of UAV i (0-based) from the scenario, trimmed when asked."""
     ini = sc.uavs[i].initial
@@ -438,6 +488,7 @@ class Simulation:
         refs: list = []
         ref_start = ref_end = 0
         b = sched.at(0.0)[0]
+        check = margin_check(b)
         # Ctrl-C (SIGINT) sets a flag that the loop checks at the start of each tick, so that no
         # KeyboardInterrupt can cut a log record in half; a second Ctrl-C interrupts at once.
         interrupted = [False]
@@ -463,6 +514,7 @@ class Simulation:
                 ref = refs[k - ref_start]
                 if not const_bounds:
                     b = sched.at(t)[0]
+                    check = margin_check(b)
                 ref_rec = None
                 while ev_next < n_ev and events[ev_next].tick <= k:  # scheduled changes in effect from t
                     e = events[ev_next]
@@ -471,8 +523,11 @@ class Simulation:
                 # -- checks on the state at t -------------------------------------------------
                 for idx, i in enumerate(ids):
                     s = states[idx]
-                    why = _check_state(s)
-                    mg_min = min_margin_of(s, b)
+                    mg_min = check(s)
+                    if mg_min is None:  # something is wrong with s: the plain functions say what
+                        why, mg_min = _check_state(s), min_margin_of(s, b)
+                    else:
+                        why = None
                     if mg_min < min_margin[i]:
                         min_margin[i] = mg_min
                     topic, every, wr = st_tp[idx]

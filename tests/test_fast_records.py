@@ -10,7 +10,15 @@ from flightsim.control import Bounds, Message
 from flightsim.network import LinkNetwork, LinkSpec
 from flightsim.plants.base import STATE_FIELDS, State
 from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, Reference
-from flightsim.sim import EndReason, _check_state, margins, min_margin_of
+from flightsim.sim import (
+    DIVERGED_RATE_RADPS,
+    DIVERGED_SPEED_MPS,
+    EndReason,
+    _check_state,
+    margin_check,
+    margins,
+    min_margin_of,
+)
 
 
 def _state(rng: random.Random, **over: float) -> State:
@@ -41,6 +49,39 @@ def test_min_margin_is_the_margins_min_bit_for_bit(seed):
         s = _state(rng, **over)
         a, m = min_margin_of(s, b), margins(s, b)["min"]
         assert a == m or (math.isnan(a) and math.isnan(m))
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_margin_check_is_min_margin_of_or_none_when_the_state_check_fails(seed):
+    rng = random.Random(seed)
+    b = Bounds(25.0, 55.0, 0.8, 0.6, 3.0, 2.0, 2.0, 1.5)
+    check = margin_check(b)
+    bad = [math.nan, math.inf, -math.inf, 1e300, -1e300, 0.0, -5.0]
+    n_none = 0
+    for k in range(600):
+        over = {}
+        if k % 3 == 0:  # a bad, extreme or boundary value in one field
+            f = rng.choice(["V", "phi", "theta", "psi", "p", "q", "r", "north", "w", "h"])
+            over = {f: rng.choice(bad)}
+        if k % 7 == 0:  # at and just beyond the divergence limits
+            over["V"] = rng.choice([DIVERGED_SPEED_MPS, math.nextafter(DIVERGED_SPEED_MPS, math.inf)])
+            over["q"] = rng.choice([DIVERGED_RATE_RADPS, -math.nextafter(DIVERGED_RATE_RADPS, math.inf)])
+        if k % 11 == 0:  # margins tied in value and of either sign of zero
+            over.update(phi=rng.choice([0.0, -0.0, 0.8, -0.8]), theta=rng.choice([0.0, 0.6, -0.6]))
+        s = _state(rng, **over)
+        got = check(s)
+        why = _check_state(s)
+        if got is None:  # the loop then asks _check_state and min_margin_of
+            n_none += 1
+            all_finite = all(math.isfinite(getattr(s, f)) for f in STATE_FIELDS)
+            # None for every state _check_state stops on, and among the others only for a NaN or an
+            # infinite V or h (not in its finiteness sum)
+            assert why is not None or not all_finite
+        else:
+            want = min_margin_of(s, b)
+            assert why is None
+            assert got == want and math.copysign(1.0, got) == math.copysign(1.0, want)
+    assert 100 < n_none < 500
 
 
 def test_state_check_catches_what_the_term_wise_check_catches():

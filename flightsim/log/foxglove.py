@@ -314,9 +314,29 @@ class FoxgloveSink:
         topics, whose rows give the tf and the fix and check the scene, the inner sink's for the
         others. So the scene is due at the first state row or dict record of a tick (the first record
         of every tick, unless a scenario decimates the state and not the other rows)."""
-        if topic in self._state_topics:
-            return self.write_row
-        return row_writer(self.inner, topic)
+        derived = self._state_topics.get(topic)
+        if derived is None:
+            return row_writer(self.inner, topic)
+        # write_row for this one state topic, with its inner writer and tf/fix factors bound (the loop
+        # writes a state row per UAV-step: no per-call look-ups)
+        inner = self._inner_rows.get(topic)
+        if inner is None:
+            inner = self._inner_rows[topic] = row_writer(self.inner, topic)
+        tf_every, fix_every = derived[2], derived[4]
+
+        def write_state_row(_topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+            if t != self._t:
+                self._tick(t)
+            inner(topic, t, fields, values)
+            k = self._k
+            if k % tf_every == 0 or k % fix_every == 0:  # tf or fix due
+                if fields is STATE_FIELDS:
+                    pose = _pose_of_state_row(values)
+                else:
+                    pose = tuple(values[fields.index(f)] for f in _POSE)
+                self._derive(derived, t, pose, lambda: dict(zip(fields, values)))
+
+        return write_state_row
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         if t != self._t:
