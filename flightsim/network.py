@@ -133,6 +133,7 @@ class LinkNetwork:
             i: [(j, self._links[(j, i)].queue) for j in js] for i, js in self.neighbours.items()
         }
         # per receiver, what inbox needs in one look-up: held, msgs and the incoming queues
+        self._record_keys: dict[int, list[tuple]] = {}  # record's per-neighbour names and links, made at first use
         self._rx = {i: (self._held[i], self._msgs[i], tuple(self._in[i])) for i in self.neighbours}
         # per sender: the appends of its ideal links' queues (no loss draw, no down window: lose()
         # would say False) and its other links. Each link has its own queue and generator, so
@@ -184,13 +185,20 @@ class LinkNetwork:
         held = self._held[receiver]
         out: dict[str, float | None] = {}
         t = tick * self.dt
-        for j in self.neighbours[receiver]:
+        keys = self._record_keys.get(receiver)
+        if keys is None:  # the field names and links per neighbour, made once
+            keys = self._record_keys[receiver] = [
+                (j, f"age_from_{j}_ticks", f"age_from_{j}_s", f"link_from_{j}_up", f"lost_from_{j}", lk)
+                for j in self.neighbours[receiver]
+                for lk in (self._links[(j, receiver)],)
+            ]
+        for j, k_ticks, k_s, k_up, k_lost, lk in keys:
             h = held.get(j)
             age = None if h is None else tick - h[0]
-            out[f"age_from_{j}_ticks"] = age
-            out[f"age_from_{j}_s"] = None if age is None else age * self.dt
-            out[f"link_from_{j}_up"] = 1.0 if self.is_up(j, receiver, t) else 0.0
-            out[f"lost_from_{j}"] = self._links[(j, receiver)].lost
+            out[k_ticks] = age
+            out[k_s] = None if age is None else age * self.dt
+            out[k_up] = 0.0 if lk.spec.down and lk.spec.is_down(t) else 1.0  # is_up
+            out[k_lost] = lk.lost
         return out
 
 
