@@ -335,13 +335,32 @@ def bench_closed_loop(
     }
 
 
+def libpython_shared() -> bool | None:
+    """Whether this interpreter runs with libpython as a shared library (True) or linked into the
+    executable (False); None where it cannot be told (no /proc/self/maps). The build matters for
+    this loop: on the project's machine the Debian python3.11 (libpython linked in, PGO) runs it
+    about 13 % faster than a default pyenv build (shared libpython, no PGO) (docs/performance.md)."""
+    try:
+        maps = Path("/proc/self/maps").read_text()
+    except OSError:
+        return None
+    return "libpython" in maps
+
+
 def _machine() -> dict[str, str]:
     import os
+    import sysconfig
 
     import jsbsim
 
+    args = sysconfig.get_config_var("CONFIG_ARGS") or ""
+    shared = libpython_shared()
     return {
         "python": platform.python_version(),
+        "python_executable": sys.executable,
+        # the interpreter's build: libpython shared or linked in, and the configure flags for PGO/LTO
+        "libpython": "unknown" if shared is None else ("shared" if shared else "linked in"),
+        "configure_pgo_lto": " ".join(f for f in ("--enable-optimizations", "--with-lto") if f in args) or "none",
         "jsbsim": jsbsim.__version__,
         "machine": platform.machine(),
         "cpus": str(os.cpu_count()),
