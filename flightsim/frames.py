@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 
+from flightsim.geometry import euler_to_quaternion  # noqa: F401 (here as before; no numpy in it)
+
 
 def R1(phi: float, theta: float, psi: float) -> np.ndarray:
     """Body-to-NED rotation of (6) (erratum E2: the standard Z-Y-X matrix)."""
@@ -54,19 +56,6 @@ def skew(a: np.ndarray) -> np.ndarray:
 def wrap_pi(angle: float) -> float:
     """Wrap an angle (rad) to [-pi, pi)."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def euler_to_quaternion(phi: float, theta: float, psi: float) -> tuple[float, float, float, float]:
-    """Z-Y-X Euler angles (rad) to the body-to-NED unit quaternion (w, x, y, z)."""
-    cf, sf = math.cos(phi / 2), math.sin(phi / 2)
-    ct, st = math.cos(theta / 2), math.sin(theta / 2)
-    cp, sp = math.cos(psi / 2), math.sin(psi / 2)
-    return (
-        cf * ct * cp + sf * st * sp,
-        sf * ct * cp - cf * st * sp,
-        cf * st * cp + sf * ct * sp,
-        cf * ct * sp - sf * st * cp,
-    )
 
 
 def ned_to_enu(north: float, east: float, down: float) -> tuple[float, float, float]:

@@ -43,9 +43,9 @@ from xml.sax.saxutils import escape
 
 from flightsim.aero import drag_coefficient_alpha, lift_coefficient_alpha, stall_sigma
 from flightsim.airframe import SURFACES, Airframe, aircraft_dir, load_airframe
+from flightsim.geometry import FT_M  # 1 ft in m (exact), re-exported: the unit conversions below
 
 # -- exact unit conversions (the only place feet, pounds and slugs appear, with the plant) ----------
-FT_M = 0.3048  #: 1 ft in m (exact)
 LBF_N = 4.4482216152605  #: 1 lbf in N (exact)
 SLUGFT2_KGM2 = 1.3558179483314  #: 1 slug ft^2 in kg m^2 (also 1 lbf ft in N m)
 LBFFT_NM = LBF_N * FT_M  #: 1 lbf ft in N m (= SLUGFT2_KGM2 to rounding)

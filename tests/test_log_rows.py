@@ -7,7 +7,9 @@ import math
 import random
 
 import numpy as np
+import orjson
 import pytest
+from mcap.reader import make_reader
 
 from conftest import SCENARIOS, AtCall, write_scenario
 from flightsim.control import Bounds
@@ -93,12 +95,19 @@ def test_mcap_rows_are_checked(tmp_path):
     assert list(read_log(tmp_path / "x.mcap")["/a"]["x"]) == [1.0, 2.0]
 
 
-def test_foxglove_rows_derive_the_same_topics(tmp_path):
+@pytest.mark.parametrize(("writer", "batch"), [("inline", 1024), ("process", 1024), ("inline", 7), ("process", 5)])
+def test_foxglove_rows_derive_the_same_topics(tmp_path, monkeypatch, writer, batch):
+    """Rows, per-topic writers (whose tf and fix the MCAP writer derives from the state rows:
+    McapSink.derived_writer) and dicts give the same bytes, also with batches so small that derived
+    messages start batches and their row is in the batch before."""
+    import flightsim.log.mcap_sink as ms
+
+    monkeypatch.setattr(ms, "BATCH_MESSAGES", batch)
     stream = _rows(600, seed=3)
     paths = []
     for as_rows in (True, False, "per_topic"):
         p = tmp_path / f"fox{as_rows}.mcap"
-        fox = FoxgloveSink(McapSink(p, 10**18, writer="inline"), 10**18, uav_ids=[1],
+        fox = FoxgloveSink(McapSink(p, 10**18, writer=writer), 10**18, uav_ids=[1],
                            origin=GeodeticOrigin(47.0, 8.0, 400.0), dt_s=0.002)  # fmt: skip
         _feed(fox, stream, as_rows)
         paths.append(p)
@@ -278,3 +287,59 @@ def test_run_log_sink_rows_are_its_dict_records():
             for f in a:
                 assert np.array_equal(a[f], b[f], equal_nan=True), (topic, f)
     assert logs[0]["/uav1/state"].n == 5000
+
+
+def test_a_derived_message_needs_a_row_before_it():
+    from array import array
+
+    from flightsim.log.mcap_sink import DERIVED_FLAG, _BatchDecoder
+
+    dec = _BatchDecoder()
+    dec.add_derived(0, "flightsim.log.foxglove_messages:tf_encoder", (1,))
+    with pytest.raises(ValueError, match="derived message on channel 0 before any row"):
+        dec.payloads(array("H", [DERIVED_FLAG]), array("q", [0, 10**18]), array("d"), b"")
+
+
+def test_derived_messages_are_the_tf_and_fix_of_the_row_before(tmp_path):
+    """McapSink.derived_writer: each queued message is the encoder's JSON of the last row, at the log
+    time of its sim time; before the topic has a channel there is no derived writer."""
+    from flightsim.log.foxglove_messages import location_fix, pose_transform
+
+    origin = GeodeticOrigin(47.0, 8.0, 400.0)
+    sink = McapSink(tmp_path / "d.mcap", 10**18, writer="process")
+    assert sink.derived_writer("/uav2/tf", "flightsim.log.foxglove_messages:tf_encoder", (2,)) is None
+    rng = random.Random(5)
+    states = [[k * 0.002] + [rng.uniform(-3.0, 3.0) for _ in STATE_FIELDS[1:]] for k in range(40)]
+    sink.write_row("/uav2/state", 0.0, STATE_FIELDS, states[0])
+    pose = [states[0][STATE_FIELDS.index(f)] for f in ("north", "east", "down", "phi", "theta", "psi")]
+    sink.write("/uav2/tf", 0.0, pose_transform(2, *pose, 10**18))
+    sink.write("/uav2/fix", 0.0, location_fix(2, dict(zip(STATE_FIELDS, states[0])), origin, 10**18))
+    tf = sink.derived_writer("/uav2/tf", "flightsim.log.foxglove_messages:tf_encoder", (2,))
+    fix = sink.derived_writer("/uav2/fix", "flightsim.log.foxglove_messages:fix_encoder", (2, *origin.degrees_m))
+    for row in states[1:]:
+        sink.write_row("/uav2/state", row[0], STATE_FIELDS, row)
+        tf(row[0])
+        fix(row[0])
+    sink.close()
+    with (tmp_path / "d.mcap").open("rb") as f:
+        got = {}
+        for _, ch, m in make_reader(f).iter_messages(log_time_order=False):
+            got.setdefault(ch.topic, []).append((m.log_time, orjson.loads(m.data)))
+    assert len(got["/uav2/tf"]) == len(got["/uav2/fix"]) == 40
+    for k, row in enumerate(states):
+        ns = 10**18 + int(round(row[0] * 1e9))
+        p = [row[STATE_FIELDS.index(f)] for f in ("north", "east", "down", "phi", "theta", "psi")]
+        assert got["/uav2/tf"][k] == (ns, orjson.loads(orjson.dumps(pose_transform(2, *p, ns))))
+        want_fix = location_fix(2, dict(zip(STATE_FIELDS, row)), origin, ns)
+        assert got["/uav2/fix"][k] == (ns, orjson.loads(orjson.dumps(want_fix)))
+
+
+def test_channel_ids_stay_below_the_batch_flags(tmp_path, monkeypatch):
+    import flightsim.log.mcap_sink as ms
+
+    monkeypatch.setattr(ms, "DERIVED_FLAG", 3)
+    sink = McapSink(tmp_path / "c.mcap", 0, writer="inline")
+    for k in range(3):
+        sink.write(f"/t{k}", 0.0, {"x": 1.0})
+    with pytest.raises(ValueError, match=r"c\.mcap: topic /t3: more than 3 channels"):
+        sink.write("/t3", 0.0, {"x": 1.0})

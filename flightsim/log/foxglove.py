@@ -18,6 +18,10 @@ JSON schemas, vendored in ``flightsim/log/schemas/``):
   arrow and its id as text, in its ``uav{i}/base_link`` (``frame_locked``, no expiry), written at the
   first record and then at a low rate so that a seek anywhere shows it.
 
+Over an McapSink the tf and fix after the first of each are derived by the MCAP writer from the
+state rows (flightsim.log.foxglove_messages' encoders, McapSink.derived_writer): the same bytes, none
+of the encoding on the loop's thread.
+
 All timestamps (``timestamp`` fields and log times) are ``t0_ns`` + sim time, the log's epoch.
 Decimation: the scenario's ``log.decimation`` keys ``/uav{i}/tf``, ``/uav{i}/fix`` and ``/scene``
 (ticks, like every topic); tf and fix are derived from a state record, so they are written on the
@@ -33,8 +37,22 @@ from operator import itemgetter
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from flightsim.frames import euler_to_quaternion
 from flightsim.log.contract import uav_topic
+from flightsim.log.foxglove_messages import (  # noqa: F401 (importable from here as before)
+    _POSE,
+    COLOURS,
+    Q_ENU_NED,
+    Q_FRD_FLU,
+    GeodeticOrigin,
+    enu_flu_quaternion,
+    fix_encoder,
+    frame_transform,
+    location_fix,
+    pose_transform,
+    qmul,
+    stamp,
+    tf_encoder,
+)
 from flightsim.log.mcap_sink import McapSink, epoch_ns, log_time_ns
 from flightsim.log.sink import LogSink, RowWriter, row_writer
 from flightsim.plants.base import STATE_FIELDS
@@ -45,104 +63,7 @@ if TYPE_CHECKING:
 #: Default rates of the derived topics (Hz): the 3D panel is smooth at 100 Hz, the map needs little.
 DEFAULT_RATES_HZ = {"tf": 100.0, "fix": 10.0, "scene": 1.0}
 
-_S = math.sqrt(0.5)
-#: The pose fields of a state record and their places in STATE_FIELDS.
-_POSE = ("north", "east", "down", "phi", "theta", "psi")
 _pose_of_state_row = itemgetter(*(STATE_FIELDS.index(f) for f in _POSE))
-#: q(ENU <- NED) as (w, x, y, z): 180 deg about (1, 1, 0)/sqrt(2) (swaps x/y, flips z).
-Q_ENU_NED = (0.0, _S, _S, 0.0)
-#: q(FRD <- FLU) as (w, x, y, z): 180 deg about x.
-Q_FRD_FLU = (0.0, 1.0, 0.0, 0.0)
-
-#: Colours of UAV 1, 2, ... (RGB 0..1), cycled; the same as the figures' (matplotlib tab10).
-COLOURS = [
-    (0.122, 0.467, 0.706),
-    (1.0, 0.498, 0.055),
-    (0.173, 0.627, 0.173),
-    (0.839, 0.153, 0.157),
-    (0.580, 0.404, 0.741),
-    (0.549, 0.337, 0.294),
-]
-
-
-def qmul(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float, float]:
-    """Hamilton product of quaternions (w, x, y, z)."""
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    )
-
-
-def enu_flu_quaternion(phi: float, theta: float, psi: float) -> dict[str, float]:
-    """Orientation of body FLU in world ENU from the Z-Y-X Euler angles (rad) of body FRD in NED,
-    as a Foxglove quaternion ``{"x", "y", "z", "w"}``: q(ENU <- NED) q(NED <- FRD) q(FRD <- FLU)."""
-    qw, qx, qy, qz = euler_to_quaternion(phi, theta, psi)
-    # qmul(qmul(Q_ENU_NED, q), Q_FRD_FLU) with the zero products left out (the same floats, up to the
-    # sign of a zero; tests/test_foxglove.py): the constant quaternions only permute and scale by sqrt(1/2)
-    a, b, c, d = _S * qw, _S * qz, _S * qx, _S * qy
-    w, x, y, z = -(a + b), -c - d, d - c, -(a - b)
-    if w < 0.0:  # q and -q are the same rotation: report the one with w >= 0
-        w, x, y, z = -w, -x, -y, -z
-    return {"x": x, "y": y, "z": z, "w": w}
-
-
-def stamp(ns: int) -> dict[str, int]:
-    """A Foxglove time ``{"sec", "nsec"}`` from ns since the Unix epoch."""
-    return {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000}
-
-
-def frame_transform(i: int, state: Mapping[str, float], ns: int) -> dict:
-    """``foxglove.FrameTransform`` world -> ``uav{i}/base_link`` of a state record (NED, rad)."""
-    return pose_transform(
-        i, state["north"], state["east"], state["down"], state["phi"], state["theta"], state["psi"], ns
-    )
-
-
-def pose_transform(
-    i: int, north: float, east: float, down: float, phi: float, theta: float, psi: float, ns: int
-) -> dict:
-    """``foxglove.FrameTransform`` world -> ``uav{i}/base_link`` of a pose (NED m, Euler rad)."""
-    return {
-        "timestamp": {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000},  # stamp(ns)
-        "parent_frame_id": "world",
-        "child_frame_id": f"uav{i}/base_link",
-        "translation": {"x": east, "y": north, "z": -down},
-        "rotation": enu_flu_quaternion(phi, theta, psi),
-    }
-
-
-class GeodeticOrigin:
-    """The scenario origin: NED about it (m) to WGS84 latitude, longitude (deg), height (m)."""
-
-    def __init__(self, latitude_deg: float, longitude_deg: float, altitude_m: float) -> None:
-        from flightsim.plants.jsbsim_plant import LocalFrame  # the JSBSim plant's own mapping
-
-        self._frame = LocalFrame(math.radians(latitude_deg), math.radians(longitude_deg), altitude_m)
-
-    def geodetic(self, north: float, east: float, down: float) -> tuple[float, float, float]:
-        lat, lon, h = self._frame.to_geodetic(north, east, down)
-        return math.degrees(lat), math.degrees(lon), h
-
-
-def location_fix(i: int, state: Mapping[str, float], origin: GeodeticOrigin, ns: int) -> dict:
-    """``foxglove.LocationFix`` of a state record (covariance unknown: zeros, type 0)."""
-    lat, lon, alt = origin.geodetic(state["north"], state["east"], state["down"])
-    r, g, b = COLOURS[(i - 1) % len(COLOURS)]
-    return {
-        "timestamp": stamp(ns),
-        "frame_id": f"uav{i}/base_link",
-        "latitude": lat,
-        "longitude": lon,
-        "altitude": alt,
-        "position_covariance": [0.0] * 9,
-        "position_covariance_type": 0,
-        "heading": state["psi"] % (2.0 * math.pi),
-        "color": {"r": r, "g": g, "b": b, "a": 1.0},
-    }
 
 
 def _pose(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> dict:
@@ -322,19 +243,44 @@ class FoxgloveSink:
         inner = self._inner_rows.get(topic)
         if inner is None:
             inner = self._inner_rows[topic] = row_writer(self.inner, topic)
-        tf_every, fix_every = derived[2], derived[4]
+        i, tf, tf_every, fix, fix_every = derived
+        # where the inner sink can, it derives the tf and the fix from the state row itself (the MCAP
+        # writer process: McapSink.derived_writer), from their second message on (the first goes
+        # through write, which registers the channel); the loop's thread then only queues them
+        derive = getattr(self.inner, "derived_writer", None)
+        if getattr(self.inner, "t0_ns", None) != self.t0_ns:  # its log times would not be this sink's
+            derive = None
+        o = self.origin
+        emit: list[Callable[[float], None] | None] = [None, None]  # tf, fix
 
         def write_state_row(_topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
             if t != self._t:
                 self._tick(t)
             inner(topic, t, fields, values)
             k = self._k
-            if k % tf_every == 0 or k % fix_every == 0:  # tf or fix due
-                if fields is STATE_FIELDS:
-                    pose = _pose_of_state_row(values)
+            tf_due, fix_due = k % tf_every == 0, k % fix_every == 0
+            if not (tf_due or fix_due):
+                return
+            pose = (
+                _pose_of_state_row(values) if fields is STATE_FIELDS else tuple(values[fields.index(f)] for f in _POSE)
+            )
+            if not math.isfinite(sum(pose)):  # cos(inf) raises; the loop writes that state and stops
+                return
+            if tf_due:
+                if emit[0] is not None:
+                    emit[0](t)
                 else:
-                    pose = tuple(values[fields.index(f)] for f in _POSE)
-                self._derive(derived, t, pose, lambda: dict(zip(fields, values)))
+                    self._inner_write(tf, t, pose_transform(i, *pose, log_time_ns(self.t0_ns, t)))
+                    if derive is not None:
+                        emit[0] = derive(tf, "flightsim.log.foxglove_messages:tf_encoder", (i,))
+            if fix_due:
+                if emit[1] is not None:
+                    emit[1](t)
+                else:
+                    rec = dict(zip(fields, values))
+                    self._inner_write(fix, t, location_fix(i, rec, o, log_time_ns(self.t0_ns, t)))
+                    if derive is not None:
+                        emit[1] = derive(fix, "flightsim.log.foxglove_messages:fix_encoder", (i, *o.degrees_m))
 
         return write_state_row
 

@@ -13,6 +13,11 @@ the batch goes to the writer, :class:`flightsim.log.mcap_writer.McapWriter`, whi
 MESSAGE records (``add_json_messages``: sequence numbers per channel, log times) and does the rest:
 chunks, message indexes, zstd, CRCs, statistics, the summary and the file I/O.
 
+Rows (:meth:`McapSink.write_row`) travel as floats and the writer encodes their JSON; a derived
+topic (:meth:`McapSink.derived_writer`: the Foxglove tf and fix) travels as nothing but its channel
+id, and the writer makes its payload from the row just before it. Either way the bytes are those of
+:meth:`McapSink.write` of the same records.
+
 ``writer="process"`` (the default) runs the writer in a child process (``python -c``, its own
 session so that a Ctrl-C meant for the run does not stop it) and sends it the batches as raw bytes
 through a pipe: no pickling per message. ``writer="inline"`` runs the same writer on the loop's
@@ -49,7 +54,7 @@ WRITERS = ("process", "inline")
 
 # frames on the pipe to the writer process: tag (1 byte), payload length (8 bytes), payload
 _FRAME = struct.Struct("<BQ")
-_F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH, _F_ROWS = 1, 2, 3, 4, 5
+_F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH, _F_ROWS, _F_DERIVED = 1, 2, 3, 4, 5, 6
 # a batch (_F_BATCH): message count n, mark count m, float count v, then the channel ids (n x uint16;
 # ROW_FLAG set for a row message), the marks (m x (message index, log time ns), int64), the v floats
 # of the row messages (float64, one row after the other) and the JSON payloads of the other messages,
@@ -58,6 +63,9 @@ _F_MESSAGES, _F_CALL, _F_FINISH, _F_BATCH, _F_ROWS = 1, 2, 3, 4, 5
 _BATCH_HEAD = struct.Struct("<III")
 #: Set in a batch's channel id for a message sent as a row of floats (``McapSink.write_row``).
 ROW_FLAG = 0x8000
+#: Set in a batch's channel id for a message the writer derives from the row just before it
+#: (``McapSink.derived_writer``). Channel ids stay below it.
+DERIVED_FLAG = 0x4000
 _NEWLINE = orjson.OPT_APPEND_NEWLINE
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
 
@@ -87,31 +95,66 @@ def _split(data: bytes, n: int) -> list[bytes]:
     return parts
 
 
-def _payloads(cids: array, vals: array, joined: bytes, rows: dict[int, tuple[str, ...]]) -> tuple[array, list[bytes]]:
-    """The channel ids and JSON payloads of a batch's messages in order: a row message (ROW_FLAG in
-    its id) is encoded here as ``orjson.dumps(dict(zip(fields, its floats)))``, the same bytes as
-    :meth:`McapSink.write` of that dict; the others are taken from ``joined``."""
-    if not vals:
-        return cids, _split(joined, len(cids))
-    plain = _split(joined, sum(1 for c in cids if not c & ROW_FLAG))
-    out_c, out = array("H"), []
-    flt = vals.tolist()
-    dumps = orjson.dumps
-    vi = pi = 0
-    for c in cids:
-        if c & ROW_FLAG:
-            c ^= ROW_FLAG
-            f = rows[c]
-            n = len(f)
-            out.append(dumps(dict(zip(f, flt[vi : vi + n]))))
-            vi += n
-        else:
-            out.append(plain[pi])
-            pi += 1
-        out_c.append(c)
-    if vi != len(flt):
-        raise ValueError(f"batch: {len(flt)} floats for rows of {vi}")
-    return out_c, out
+class _BatchDecoder:
+    """The writer's side of the rows and derived messages: the field names of each row channel, the
+    encoder of each derived channel, and the last row (its channel's fields, its floats) and log time,
+    kept from batch to batch."""
+
+    def __init__(self) -> None:
+        self.rows: dict[int, tuple[str, ...]] = {}
+        self.derived: dict[int, Callable[[tuple[str, ...], Sequence[float], int], bytes]] = {}
+        self._last: tuple[tuple[str, ...], list[float]] | None = None
+        self._ts = 0  # the log time (ns) of the last message of the last batch
+
+    def add_derived(self, cid: int, factory: str, args: tuple) -> None:
+        """Channel ``cid``'s payloads are made by ``module:function(*args)``, an encoder called as
+        ``encoder(fields, floats, log_time_ns)`` with the row just before each of its messages."""
+        import importlib
+
+        module, _, name = factory.partition(":")
+        self.derived[cid] = getattr(importlib.import_module(module), name)(*args)
+
+    def payloads(self, cids: array, marks: array, vals: array, joined: bytes) -> tuple[array, list[bytes]]:
+        """The channel ids and JSON payloads of a batch's messages in order: a row message (ROW_FLAG in
+        its id) is encoded here as ``orjson.dumps(dict(zip(fields, its floats)))``, the same bytes as
+        :meth:`McapSink.write` of that dict; a derived one (DERIVED_FLAG) by its channel's encoder from
+        the last row and the message's log time; the others are taken from ``joined``."""
+        rows = self.rows
+        if not vals and not self.derived:
+            return cids, _split(joined, len(cids))
+        plain = _split(joined, sum(1 for c in cids if not c & (ROW_FLAG | DERIVED_FLAG)))
+        out_c, out = array("H"), []
+        flt = vals.tolist()
+        dumps = orjson.dumps
+        vi = pi = 0
+        ts, mi, nm = self._ts, 0, len(marks)
+        at = marks[0] if nm else -1
+        for k, c in enumerate(cids):
+            if k == at:  # the log time, as McapWriter.add_json_messages follows it
+                ts = marks[mi + 1]
+                mi += 2
+                at = marks[mi] if mi < nm else -1
+            if c & ROW_FLAG:
+                c ^= ROW_FLAG
+                f = rows[c]
+                n = len(f)
+                row = flt[vi : vi + n]
+                out.append(dumps(dict(zip(f, row))))
+                self._last = (f, row)
+                vi += n
+            elif c & DERIVED_FLAG:
+                c ^= DERIVED_FLAG
+                if self._last is None:
+                    raise ValueError(f"batch: a derived message on channel {c} before any row")
+                out.append(self.derived[c](self._last[0], self._last[1], ts))
+            else:
+                out.append(plain[pi])
+                pi += 1
+            out_c.append(c)
+        if vi != len(flt):
+            raise ValueError(f"batch: {len(flt)} floats for rows of {vi}")
+        self._ts = ts
+        return out_c, out
 
 
 def epoch_ns(start_time_utc: str) -> int:
@@ -137,7 +180,7 @@ class _InlineWriter:
     def __init__(self, f: BinaryIO, chunk_size: int) -> None:
         self._f = f
         self._w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
-        self._rows: dict[int, tuple[str, ...]] = {}
+        self._dec = _BatchDecoder()
 
     def messages(self, batch: bytes) -> None:
         self._w.add_messages(batch)
@@ -145,11 +188,14 @@ class _InlineWriter:
     def batch(self, cids: array, marks: array, vals: bytes, payloads: bytearray) -> None:
         floats = array("d")
         floats.frombytes(vals)
-        c, p = _payloads(cids, floats, bytes(payloads), self._rows)
+        c, p = self._dec.payloads(cids, marks, floats, bytes(payloads))
         self._w.add_json_messages(c, marks, p)
 
     def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
-        self._rows[cid] = fields
+        self._dec.rows[cid] = fields
+
+    def derived(self, cid: int, factory: str, args: tuple) -> None:
+        self._dec.add_derived(cid, factory, args)
 
     def call(self, name: str, *args: object) -> None:
         getattr(self._w, name)(*args)
@@ -217,6 +263,9 @@ class _ProcessWriter:
     def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
         self._send(_F_ROWS, pickle.dumps((cid, fields), protocol=pickle.HIGHEST_PROTOCOL))
 
+    def derived(self, cid: int, factory: str, args: tuple) -> None:
+        self._send(_F_DERIVED, pickle.dumps((cid, factory, args), protocol=pickle.HIGHEST_PROTOCOL))
+
     def call(self, name: str, *args: object) -> None:
         self._send(_F_CALL, pickle.dumps((name, args), protocol=pickle.HIGHEST_PROTOCOL))
 
@@ -267,7 +316,7 @@ def _writer_main() -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
-            rows: dict[int, tuple[str, ...]] = {}  # the field names of each row channel
+            dec = _BatchDecoder()  # the row channels' fields, the derived channels' encoders
             while True:
                 head = inp.read(_FRAME.size)
                 if len(head) < _FRAME.size:
@@ -278,11 +327,13 @@ def _writer_main() -> None:
                     break  # a frame cut short (the loop was killed inside a write): drop it
                 if tag == _F_BATCH:
                     cids, marks, vals, joined = _decode_batch(payload)
-                    c, p = _payloads(cids, vals, joined, rows)
+                    c, p = dec.payloads(cids, marks, vals, joined)
                     w.add_json_messages(c, marks, p)
                 elif tag == _F_ROWS:
                     cid, fields = pickle.loads(payload)
-                    rows[cid] = fields
+                    dec.rows[cid] = fields
+                elif tag == _F_DERIVED:
+                    dec.add_derived(*pickle.loads(payload))
                 elif tag == _F_MESSAGES:
                     w.add_messages(payload)
                 elif tag == _F_CALL:
@@ -358,6 +409,8 @@ class McapSink:
             self._back.call("register_schema", name, "jsonschema", data)
             self._schemas[(name, data)] = sid
         cid = len(self._channels)
+        if cid >= DERIVED_FLAG:  # the batch's flag bits
+            raise ValueError(f"{self.path}: topic {topic}: more than {DERIVED_FLAG} channels")
         self._back.call("register_channel", topic, "json", sid)
         self._channels[topic] = cid
         self._t = float("nan")  # a new batch: mark the log time again
@@ -426,11 +479,34 @@ class McapSink:
         cid = self._channels.get(topic)
         if cid is None:
             cid = self._channel(topic, dict(zip(fields, values)))
-        if cid >= ROW_FLAG:
-            raise ValueError(f"{self.path}: topic {topic}: more than {ROW_FLAG} channels")
         self._back.row_fields(cid, fields)
         row = self._rows[topic] = (cid | ROW_FLAG, fields)
         return row
+
+    def derived_writer(self, topic: str, factory: str, args: tuple) -> Callable[[float], None] | None:
+        """A writer of ``topic``'s messages that the writer derives from the row written just before
+        each (this sink's last :meth:`write_row` or row writer call): ``emit(t)`` queues one at sim
+        time t, and the writer makes its payload with ``module:function(*args)`` (``factory``), an
+        encoder called as ``encoder(fields, floats, log_time_ns)`` that returns the JSON payload,
+        the bytes :meth:`write` would store for the record it stands for (``orjson.dumps`` of it). The loop's
+        thread then does no encoding for such a topic (the Foxglove tf and fix). None until ``topic``
+        has a channel (its first message goes through :meth:`write`, which registers it)."""
+        cid = self._channels.get(topic)
+        if cid is None:
+            return None
+        self._back.derived(cid, factory, tuple(args))
+        cids, marks = self._cids, self._marks
+        flagged = cid | DERIVED_FLAG
+
+        def emit(t: float) -> None:
+            if t != self._t:
+                self._t = t
+                marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
+            cids.append(flagged)
+            if len(cids) >= BATCH_MESSAGES:
+                self._ship()
+
+        return emit
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self._ship()

@@ -46,15 +46,18 @@ import jsbsim
 from flightsim.airframe import CHANNELS, Airframe, aircraft_root
 from flightsim.errors import AircraftError
 from flightsim.frames import R1
+from flightsim.geometry import (  # noqa: F401 (the plant's geodesy, importable from here as before)
+    WGS84_A_M,
+    WGS84_B_M,
+    LocalFrame,
+    ecef_to_geodetic,
+    ecef_to_ned_matrix,
+    geodetic_to_ecef,
+)
 from flightsim.jsbsim_model import ACT, CMD, DIST_FORCE, DIST_MOMENT, FAULT_BIAS, FAULT_RHO, FT_M, LBF_N, LBFFT_NM, SURF
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
 
 log = logging.getLogger(__name__)
-
-# -- WGS84 as JSBSim uses it (FGInertial: semi-axes in ft) -----------------------------------------
-WGS84_A_M = 20925646.32546 * FT_M  #: semi-major axis (m), JSBSim's value
-WGS84_B_M = 20855486.5951 * FT_M  #: semi-minor axis (m), JSBSim's value
-_E2 = 1.0 - (WGS84_B_M / WGS84_A_M) ** 2  # first eccentricity squared
 
 #: JSBSim integrator codes (FGPropagate::eIntegrateType).
 RECT_EULER, TRAPEZOIDAL, AB2, AB3, AB4 = 1, 2, 3, 4, 5
@@ -153,72 +156,6 @@ _STATE_PROPS = (
     "velocities/q-rad_sec",
     "velocities/r-rad_sec",
 )
-
-
-# -- geodesy ---------------------------------------------------------------------------------------
-def geodetic_to_ecef(lat: float, lon: float, h: float) -> tuple[float, float, float]:
-    """Geodetic latitude, longitude (rad) and height above the ellipsoid (m) to ECEF (m)."""
-    sl, cl = math.sin(lat), math.cos(lat)
-    N = WGS84_A_M / math.sqrt(1.0 - _E2 * sl * sl)
-    return ((N + h) * cl * math.cos(lon), (N + h) * cl * math.sin(lon), (N * (1.0 - _E2) + h) * sl)
-
-
-def ecef_to_geodetic(x: float, y: float, z: float) -> tuple[float, float, float]:
-    """ECEF (m) to geodetic latitude, longitude (rad) and height (m); iterated to 1e-14 rad."""
-    lon = math.atan2(y, x)
-    p = math.hypot(x, y)
-    lat = math.atan2(z, p * (1.0 - _E2))
-    h = 0.0
-    for _ in range(10):
-        sl = math.sin(lat)
-        N = WGS84_A_M / math.sqrt(1.0 - _E2 * sl * sl)
-        h = p / math.cos(lat) - N if abs(lat) < 1.0 else z / sl - N * (1.0 - _E2)
-        new = math.atan2(z, p * (1.0 - _E2 * N / (N + h)))
-        if abs(new - lat) < 1e-14:
-            lat = new
-            break
-        lat = new
-    return lat, lon, h
-
-
-def ecef_to_ned_matrix(lat: float, lon: float) -> tuple[tuple[float, float, float], ...]:
-    """Rotation from ECEF to the NED frame at geodetic latitude/longitude (rad)."""
-    sl, cl = math.sin(lat), math.cos(lat)
-    so, co = math.sin(lon), math.cos(lon)
-    return ((-sl * co, -sl * so, cl), (-so, co, 0.0), (-cl * co, -cl * so, -sl))
-
-
-class LocalFrame:
-    """The local tangent-plane NED frame at a geodetic origin (lat, lon in rad, altitude in m)."""
-
-    def __init__(self, lat: float, lon: float, alt: float) -> None:
-        self.lat, self.lon, self.alt = lat, lon, alt
-        self.origin = geodetic_to_ecef(lat, lon, alt)
-        self.R = ecef_to_ned_matrix(lat, lon)
-
-    def to_ned(self, x: float, y: float, z: float) -> tuple[float, float, float]:
-        """ECEF (m) to NED about the origin (m)."""
-        dx, dy, dz = x - self.origin[0], y - self.origin[1], z - self.origin[2]
-        r0, r1, r2 = self.R
-        return (
-            r0[0] * dx + r0[1] * dy + r0[2] * dz,
-            r1[0] * dx + r1[1] * dy + r1[2] * dz,
-            r2[0] * dx + r2[1] * dy + r2[2] * dz,
-        )
-
-    def to_ecef(self, n: float, e: float, d: float) -> tuple[float, float, float]:
-        """NED about the origin (m) to ECEF (m)."""
-        r0, r1, r2 = self.R
-        o = self.origin
-        return (
-            o[0] + r0[0] * n + r1[0] * e + r2[0] * d,
-            o[1] + r0[1] * n + r1[1] * e + r2[1] * d,
-            o[2] + r0[2] * n + r1[2] * e + r2[2] * d,
-        )
-
-    def to_geodetic(self, n: float, e: float, d: float) -> tuple[float, float, float]:
-        """NED about the origin (m) to geodetic latitude, longitude (rad) and height (m)."""
-        return ecef_to_geodetic(*self.to_ecef(n, e, d))
 
 
 # -- JSBSim console output -------------------------------------------------------------------------
