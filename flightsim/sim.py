@@ -548,21 +548,35 @@ class Simulation:
                 if reason is not EndReason.FINISHED or k == self.ticks:
                     break
                 # -- control, network, faults ------------------------------------------------------
+                # First every UAV's law on its inbox (a message sent during tick k arrives at k + 1 at
+                # the earliest, so reading every inbox before any UAV sends is what the network
+                # gives), back to back: the compiled laws stay in the caches. Then per UAV, in order,
+                # its broadcast, faults and records: the log is the one of doing it all UAV by UAV,
+                # also when a law raises (the UAVs before it are done, its network record written).
+                cmds: list[Command] = []
+                failed: BaseException | None = None
+                for idx, i in enumerate(ids):
+                    try:
+                        cmds.append(ctrls[idx].update(t, states[idx], ref, net.inbox(k, i)))
+                    except BaseException as e:  # noqa: BLE001 (re-raised below, after the UAVs before it)
+                        failed = e
+                        break
                 applied: list[Command] = []
                 surfaces: list[ChannelEffects] = []
                 for idx, i in enumerate(ids):
-                    s = states[idx]
-                    ctrl = ctrls[idx]
-                    inbox = net.inbox(k, i)
                     if has_nbrs[idx]:
                         topic, every, wr = nw_tp[idx]
                         if k % every == 0:
                             sink.write(topic, t, {"t": t, **net.record(k, i)})
-                    try:
-                        cmd = ctrl.update(t, s, ref, inbox)
-                    except ConstraintViolation as e:
-                        reason, msg = EndReason.CONSTRAINT_BREACHED, f"uav{i}: {e} at t = {t:.3f} s"
-                        break
+                    if idx == len(cmds):  # this UAV's law raised
+                        if isinstance(failed, ConstraintViolation):
+                            reason, msg = EndReason.CONSTRAINT_BREACHED, f"uav{i}: {failed} at t = {t:.3f} s"
+                            break
+                        assert failed is not None
+                        raise failed
+                    s = states[idx]
+                    ctrl = ctrls[idx]
+                    cmd = cmds[idx]
                     net.send(k, ctrl.broadcast(t, s, ref))
                     if no_fault[idx]:
                         fx = NO_FAULT_EFFECTS

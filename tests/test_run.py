@@ -14,6 +14,7 @@ import pytest
 
 from conftest import SCENARIOS, AtCall, raising, write_scenario
 from flightsim.cli import main
+from flightsim.errors import ConstraintViolation
 from flightsim.log.mcap_sink import McapSink, epoch_ns
 from flightsim.log.reader import read_log
 from flightsim.log.sink import MemorySink
@@ -326,3 +327,29 @@ def test_sigint_to_the_cli_leaves_a_log_that_opens(tmp_path, base_scenario):
     assert 0 < n < 600 / 0.002 and abs(L.uav(1).tf.n - (n - 1) / 5) <= 2  # the Foxglove topics went with it
     m = M.metrics_of(L)
     assert m["result"]["reason"] == "interrupted" and m["uavs"]["1"]["channels"]["V"]["rmse"] is not None
+
+
+@pytest.mark.parametrize("exc", [ConstraintViolation("phi beyond its bound"), RuntimeError("boom")])
+def test_a_law_failing_mid_tick_leaves_the_uavs_before_it_logged(tmp_path, base_scenario, exc):
+    """The loop runs every UAV's law first, then each UAV's broadcast, faults and records in order:
+    when UAV 2's law raises at tick 99, the log holds UAV 1's records of that tick and UAV 2's network
+    record (written before its law ran, in the UAV-by-UAV order), and none of UAV 2's commands."""
+    base_scenario["log"] = {"decimation": {"/uav{i}/network": 1}}
+    sink = MemorySink()
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink, plant="analytic")
+    sim.controllers[1] = AtCall(sim.controllers[1], "update", 100, before=raising(exc))
+    if isinstance(exc, ConstraintViolation):
+        res = sim.run()
+        assert res.reason is EndReason.CONSTRAINT_BREACHED and res.ticks == 99
+        assert res.message.startswith("uav2: phi beyond its bound at t = 0.198 s")
+    else:
+        with pytest.raises(RuntimeError, match="boom"):
+            sim.run()
+        assert sink.meta["result"]["reason"] == "error"
+    t_fail = 99 * sim.dt
+    last = {topic: recs[-1][0] for topic, recs in sink.records.items()}
+    for name in ("reference", "command", "applied", "controller"):
+        assert last[f"/uav1/{name}"] == t_fail  # UAV 1 went through the whole tick
+        assert last[f"/uav2/{name}"] == 98 * sim.dt  # UAV 2 did not get past its law
+    assert last["/uav1/network"] == last["/uav2/network"] == t_fail
+    assert last["/uav1/state"] == last["/uav2/state"] == t_fail
