@@ -317,6 +317,26 @@ def _load_kernel():
     return _ftc_kernel
 
 
+_ENTRY: list = []  # the kernel's entry point, found once per process
+
+
+def _kernel_entry(K):
+    """The compiled ``K._ftc_step`` for its one signature (W and C float64 C-contiguous arrays, 18
+    floats), as numba's ``Dispatcher.compile`` hands it out (loaded from numba's cache like a first
+    call would): calling it skips the dispatcher's matching of 20 argument types, ~0.4 us per call,
+    and runs the same machine code. The dispatcher itself if numba gives no callable."""
+    if not _ENTRY:
+        import numba
+
+        f64 = numba.types.float64
+        try:
+            entry = K._ftc_step.compile((f64[::1], f64[::1]) + (f64,) * 18)
+        except Exception:  # noqa: BLE001 (another numba: the dispatcher does the same work)
+            entry = None
+        _ENTRY.append(entry if callable(entry) else K._ftc_step)
+    return _ENTRY[0]
+
+
 @register("fixed-time-ftc")
 class FixedTimeFTC(Controller):
     """Distributed adaptive fixed-time FTC of Zhang et al. (2022) (see module docstring)."""
@@ -394,7 +414,7 @@ class FixedTimeFTC(Controller):
         """The kernel's constant inputs, packed once from the gains, the airframe and the graph."""
         K = _load_kernel()
         g, ctx = self.gains, self.ctx
-        self._kernel = K._ftc_step
+        self._kernel = _kernel_entry(K)
         self._err_names, self._err_singular = K.ERR_NAMES, K.ERR_SINGULAR
         consts = {
             "m": self.m, "rho": ctx.rho_nominal, "dt": ctx.dt, "lam": self.lam, "l1": g.lambda1,

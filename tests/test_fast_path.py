@@ -286,3 +286,29 @@ def test_the_kernels_scratch_slots_fit_and_do_not_overlap():
     slots.sort()
     assert all(a + n <= b for (a, n), (b, _) in zip(slots, slots[1:])), "overlapping scratch slots"
     assert slots[-1][0] + slots[-1][1] <= K.SCRATCH_SIZE
+
+
+def test_the_kernels_entry_point_is_its_compiled_code():
+    """fixed-time-ftc calls numba's compiled entry point of the kernel (no dispatcher): the same
+    results as the dispatcher on the same work arrays, bit for bit, over a stretch of a run."""
+    import random
+
+    import numpy as np
+
+    import controllers._ftc_kernel as K
+    from controllers.fixed_time_ftc import _kernel_entry
+
+    entry = _kernel_entry(K)
+    assert entry is not K._ftc_step and callable(entry)
+    sc = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
+    sim = Simulation(LoadedScenario(sc.model.model_copy(update={"duration_s": 0.02}), sc.path, sc.text), MemorySink())
+    sim.run()  # the controllers past their first tick, on the compiled path
+    c = sim.controllers[2]
+    W0, rng = c._W.copy(), random.Random(4)
+    for _ in range(50):
+        args = [40.0 + rng.uniform(-5, 5), *(rng.uniform(-0.2, 0.2) for _ in range(2)), 40.0]
+        args += [rng.uniform(-0.3, 0.3) for _ in range(6)] + [40.0, 0.5] + [rng.uniform(-0.2, 0.2) for _ in range(6)]
+        Wa, Wb = W0.copy(), W0.copy()
+        ra, rb = entry(Wa, c._C, *args), K._ftc_step(Wb, c._C, *args)
+        assert ra == rb and np.array_equal(Wa, Wb, equal_nan=True)
+        W0 = Wa
