@@ -365,7 +365,10 @@ class FixedTimeFTC(Controller):
         self._tel_pending = False
         self.reset_estimates()
         self.implementation = self._resolve_implementation(gains.implementation)
-        if self.implementation == "numba":
+        self._numba = self.implementation == "numba"
+        self._msg_of: tuple[object, object] | None = None  # (state, reference) the kernel's MSG is of
+        self._index = ctx.index
+        if self._numba:
             self._pack()
 
     def reset_estimates(self) -> None:
@@ -457,7 +460,6 @@ class FixedTimeFTC(Controller):
         self._NB_offset = K.W_NB * W.itemsize
         self._IN = W[K.W_IN : K.W_IN + K.IN_SIZE]
         self._MSG = W[K.W_MSG : K.W_MSG + 6]
-        self._msg_of: tuple[object, object] | None = None  # (state, reference) MSG was computed from
         self._varying_bounds = ctx.schedule is not None
         if not self._varying_bounds:
             self._IN[K.IN_B : K.IN_B + 16] = self._bounds_values(0.0)
@@ -482,7 +484,7 @@ class FixedTimeFTC(Controller):
 
     # -- the control law ---------------------------------------------------------------------
     def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
-        if self.implementation == "numba" and self.started:
+        if self._numba and self.started:
             return self._update_kernel(t, state, reference, neighbours)
         return self._update_python(t, state, reference, neighbours)
 
@@ -523,10 +525,10 @@ class FixedTimeFTC(Controller):
         """The message at time t (s): attitude error (rad) and its rate (rad/s). After a kernel update
         from this same state and reference, the kernel's own err and err_rate (the same operations as
         flightsim.control.attitude_error, so the same floats); otherwise computed here."""
-        mo = getattr(self, "_msg_of", None)
+        mo = self._msg_of
         if mo is not None and mo[0] is state and mo[1] is reference:
             e0, e1, e2, r0, r1, r2 = self._MSG.tolist()
-            return message(self.ctx.index, t, (e0, e1, e2), (r0, r1, r2))
+            return message(self._index, t, (e0, e1, e2), (r0, r1, r2))
         return super().broadcast(t, state, reference)
 
     def _update_python(

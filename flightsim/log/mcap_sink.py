@@ -444,17 +444,21 @@ class McapSink:
         argument it is called with is ignored (it is the bound one)."""
         cids, marks, vals = self._cids, self._marks, self._vals
         append, extend = cids.append, vals.extend
-        row: tuple[int, tuple[str, ...]] | None = self._rows.get(topic)
+        # the fields tuple, its length and the flagged id of the channel's rows, from the first row on
+        # (_row_channel checks a row whose fields object or length is not these)
+        known: tuple[str, ...] | None = None
+        n = cid = -1
 
         def write_row(_topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
-            nonlocal row
-            if row is None or row[1] is not fields or len(values) != len(fields):
-                row = self._row_channel(topic, fields, values)
+            nonlocal known, n, cid
+            if fields is not known or len(values) != n:
+                cid, known = self._row_channel(topic, fields, values)
+                n = len(known)
             if t != self._t:
                 self._t = t
                 marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
             extend(values)
-            append(row[0])
+            append(cid)
             if len(cids) >= BATCH_MESSAGES:
                 self._ship()
 
