@@ -16,6 +16,10 @@
      reference, disturbances, building the log records). The proxies add a little per call;
      ``instrumentation_overhead_us`` estimates it from an empty timed call.
 
+Then the same JSBSim aircraft are stepped bare (``FGFDMExec.run()`` alone, in the loop's lockstep
+order) for the same number of ticks, :data:`BARE_REPEATS` times; the fastest is the overhead ratio's
+denominator (the closed-loop wall time over it), so a slow bare run cannot make the ratio look better.
+
 Times are per UAV-step (one plant step of one UAV, i.e. wall time / (ticks x UAVs)) in microseconds.
 ``flightsim bench`` prints them (``add_parser`` registers the subcommand).
 """
@@ -129,6 +133,8 @@ class _Proxy:
         return getattr(object.__getattribute__(self, "_target"), name)
 
 
+#: The bare plant is stepped this many times and the fastest run is the ratio's denominator.
+BARE_REPEATS = 3
 LOG_MODES = ("all", "core", "50hz", "none")
 #: ``--log core``: the topics the issue's overhead target names, at full rate; the rest at 50 Hz.
 CORE_TOPICS = ("state", "reference", "command", "applied")
@@ -286,7 +292,10 @@ def bench_closed_loop(
         sim.faults = [_Proxy(f, ("effects",), buckets["faults_network"]) for f in sim.faults]
         sim.network = _Proxy(sim.network, ("send", "inbox", "record"), buckets["faults_network"])
         wall_timed, _ = run(sim)
-    bare = bare_plant_seconds(n_uav, ticks)
+    # the bare plant three times, the fastest kept: its noise (10.5-12.5 us per step from run to run
+    # here) would otherwise flatter the ratio whenever bare JSBSim happens to run slow
+    bare_runs = [bare_plant_seconds(n_uav, ticks) for _ in range(BARE_REPEATS)]
+    bare = min(bare_runs)
     # cost of one timed call of an empty function (the instrumentation's own overhead; reported)
     probe = _Timer()
     empty = _timed(lambda: None, probe)
@@ -317,6 +326,7 @@ def bench_closed_loop(
         "wall_no_log_s": wall_nolog,
         "wall_instrumented_s": wall_timed,
         "bare_plant_s": bare,
+        "bare_plant_runs_s": bare_runs,
         "overhead_ratio": wall / bare,
         "realtime_factor": ticks * sc.dt_s / wall,
         "log_bytes": log_bytes,

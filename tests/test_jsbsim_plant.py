@@ -442,6 +442,7 @@ def test_bench_reports_its_numbers_and_registers_the_subcommand(capsys):
     p = c["per_uav_step_us"]
     assert p["logging"] == pytest.approx(p["total"] - p["total_no_log"], rel=1e-9)
     assert c["overhead_ratio"] == pytest.approx(c["wall_s"] / c["bare_plant_s"], rel=1e-12)
+    assert len(c["bare_plant_runs_s"]) == 3 and c["bare_plant_s"] == min(c["bare_plant_runs_s"])  # the fastest
     assert {"plant", "controller", "faults_network", "logging"} <= set(p)
     ap = argparse.ArgumentParser()
     add_parser(ap.add_subparsers(dest="command"))
