@@ -41,6 +41,7 @@ lives in one float64 array, ``X``, read and written through the attributes below
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import math
 import struct
@@ -317,24 +318,20 @@ def _load_kernel():
     return _ftc_kernel
 
 
-_ENTRY: list = []  # the kernel's entry point, found once per process
-
-
+@functools.cache
 def _kernel_entry(K):
     """The compiled ``K._ftc_step`` for its one signature (W and C float64 C-contiguous arrays, 18
     floats), as numba's ``Dispatcher.compile`` hands it out (loaded from numba's cache like a first
-    call would): calling it skips the dispatcher's matching of 20 argument types, ~0.4 us per call,
-    and runs the same machine code. The dispatcher itself if numba gives no callable."""
-    if not _ENTRY:
-        import numba
+    call would), once per process: calling it skips the dispatcher's matching of 20 argument types,
+    ~0.4 us per call, and runs the same machine code. The dispatcher itself if numba gives no callable."""
+    import numba
 
-        f64 = numba.types.float64
-        try:
-            entry = K._ftc_step.compile((f64[::1], f64[::1]) + (f64,) * 18)
-        except Exception:  # noqa: BLE001 (another numba: the dispatcher does the same work)
-            entry = None
-        _ENTRY.append(entry if callable(entry) else K._ftc_step)
-    return _ENTRY[0]
+    f64 = numba.types.float64
+    try:
+        entry = K._ftc_step.compile((f64[::1], f64[::1]) + (f64,) * 18)
+    except Exception:  # another numba: the dispatcher does the same work
+        entry = None
+    return entry if callable(entry) else K._ftc_step
 
 
 @register("fixed-time-ftc")
@@ -365,10 +362,9 @@ class FixedTimeFTC(Controller):
         self._tel_pending = False
         self.reset_estimates()
         self.implementation = self._resolve_implementation(gains.implementation)
-        self._numba = self.implementation == "numba"
         self._msg_of: tuple[object, object] | None = None  # (state, reference) the kernel's MSG is of
         self._index = ctx.index
-        if self._numba:
+        if self.implementation == "numba":
             self._pack()
 
     def reset_estimates(self) -> None:
@@ -484,7 +480,7 @@ class FixedTimeFTC(Controller):
 
     # -- the control law ---------------------------------------------------------------------
     def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
-        if self._numba and self.started:
+        if self.implementation == "numba" and self.started:
             return self._update_kernel(t, state, reference, neighbours)
         return self._update_python(t, state, reference, neighbours)
 

@@ -126,15 +126,19 @@ class LinkNetwork:
                 self._links[(j, i)] = lk
                 self._out.setdefault(j, []).append((i, lk))
         self._held: dict[int, dict[int, tuple[int, Message]]] = {i: {} for i in self.neighbours}
-        # per receiver: the same messages without their send tick (what inbox copies), and its
-        # incoming links' queues in neighbour order (looked up once, not per tick)
+        # per receiver: the same messages without their send tick (what inbox copies)
         self._msgs: dict[int, dict[int, Message]] = {i: {} for i in self.neighbours}
-        self._in: dict[int, list[tuple[int, deque]]] = {
-            i: [(j, self._links[(j, i)].queue) for j in js] for i, js in self.neighbours.items()
+        # per receiver, what inbox needs in one look-up: held, msgs and its incoming links' queues in
+        # neighbour order; and what record needs: per neighbour its field names and its link
+        self._rx = {
+            i: (self._held[i], self._msgs[i], tuple((j, self._links[(j, i)].queue) for j in js))
+            for i, js in self.neighbours.items()
         }
-        # per receiver, what inbox needs in one look-up: held, msgs and the incoming queues
-        self._record_keys: dict[int, list[tuple]] = {}  # record's per-neighbour names and links, made at first use
-        self._rx = {i: (self._held[i], self._msgs[i], tuple(self._in[i])) for i in self.neighbours}
+        self._record_keys = {
+            i: [(j, f"age_from_{j}_ticks", f"age_from_{j}_s", f"link_from_{j}_up", f"lost_from_{j}", self._links[j, i])
+                for j in js]
+            for i, js in self.neighbours.items()
+        }  # fmt: skip
         # per sender: the appends of its ideal links' queues (no loss draw, no down window: lose()
         # would say False) and its other links. Each link has its own queue and generator, so
         # handling the ideal ones first changes nothing.
@@ -185,19 +189,12 @@ class LinkNetwork:
         held = self._held[receiver]
         out: dict[str, float | None] = {}
         t = tick * self.dt
-        keys = self._record_keys.get(receiver)
-        if keys is None:  # the field names and links per neighbour, made once
-            keys = self._record_keys[receiver] = [
-                (j, f"age_from_{j}_ticks", f"age_from_{j}_s", f"link_from_{j}_up", f"lost_from_{j}", lk)
-                for j in self.neighbours[receiver]
-                for lk in (self._links[(j, receiver)],)
-            ]
-        for j, k_ticks, k_s, k_up, k_lost, lk in keys:
+        for j, k_ticks, k_s, k_up, k_lost, lk in self._record_keys[receiver]:
             h = held.get(j)
             age = None if h is None else tick - h[0]
             out[k_ticks] = age
             out[k_s] = None if age is None else age * self.dt
-            out[k_up] = 0.0 if lk.spec.down and lk.spec.is_down(t) else 1.0  # is_up
+            out[k_up] = 0.0 if lk.spec.is_down(t) else 1.0  # is_up
             out[k_lost] = lk.lost
         return out
 

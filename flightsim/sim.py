@@ -108,40 +108,13 @@ def bounds_of(sc: Scenario) -> BoundsSchedule:
     return BoundsSchedule(pairs, constant=all(not isinstance(v, str) for v, _ in raw.values()))
 
 
-def margins(s: State, b: Bounds) -> dict[str, float]:
-    """Distance of each constrained state to its bound (SI) and the smallest normalised one."""
-    m = {
-        "V_min": s.V - b.V_min,
-        "V_max": b.V_max - s.V,
-        "phi": b.phi_max - abs(s.phi),
-        "theta": b.theta_max - abs(s.theta),
-        "psi": b.psi_max - abs(s.psi),
-        "p": b.p_max - abs(s.p),
-        "q": b.q_max - abs(s.q),
-        "r": b.r_max - abs(s.r),
-    }
-    half_v = 0.5 * (b.V_max - b.V_min)
-    norm = (
-        (m["V_min"]) / half_v,
-        (m["V_max"]) / half_v,
-        m["phi"] / b.phi_max,
-        m["theta"] / b.theta_max,
-        m["psi"] / b.psi_max,
-        m["p"] / b.p_max,
-        m["q"] / b.q_max,
-        m["r"] / b.r_max,
-    )
-    m["min"] = min(norm)
-    return m
-
-
 #: The fields of the margins record (``/uav{i}/margins``): t, then the keys of :func:`margins`.
 MARGIN_RECORD_FIELDS: tuple[str, ...] = ("t", "V_min", "V_max", "phi", "theta", "psi", "p", "q", "r", "min")
 
 
 def margins_row(t: float, s: State, b: Bounds) -> tuple[float, ...]:
-    """``t`` and the values of :func:`margins` in MARGIN_RECORD_FIELDS order (the same operations,
-    so the same floats), without the dict."""
+    """``t``, the distance of each constrained state to its bound (SI) and the smallest normalised
+    one, in MARGIN_RECORD_FIELDS order (the log's row of the margins record)."""
     m0, m1 = s.V - b.V_min, b.V_max - s.V
     m2, m3, m4 = b.phi_max - abs(s.phi), b.theta_max - abs(s.theta), b.psi_max - abs(s.psi)
     m5, m6, m7 = b.p_max - abs(s.p), b.q_max - abs(s.q), b.r_max - abs(s.r)
@@ -153,22 +126,15 @@ def margins_row(t: float, s: State, b: Bounds) -> tuple[float, ...]:
     return (t, m0, m1, m2, m3, m4, m5, m6, m7, low)
 
 
+def margins(s: State, b: Bounds) -> dict[str, float]:
+    """Distance of each constrained state to its bound (SI) and the smallest normalised one, by name."""
+    return dict(zip(MARGIN_RECORD_FIELDS[1:], margins_row(0.0, s, b)[1:], strict=True))
+
+
 def min_margin_of(s: State, b: Bounds) -> float:
-    """``margins(s, b)["min"]`` without the dict: the same operations in the same order, so the same
-    float (the loop needs it every tick, the dict only when it is logged or a bound is breached)."""
-    half_v = 0.5 * (b.V_max - b.V_min)
-    return min(
-        (
-            (s.V - b.V_min) / half_v,
-            (b.V_max - s.V) / half_v,
-            (b.phi_max - abs(s.phi)) / b.phi_max,
-            (b.theta_max - abs(s.theta)) / b.theta_max,
-            (b.psi_max - abs(s.psi)) / b.psi_max,
-            (b.p_max - abs(s.p)) / b.p_max,
-            (b.q_max - abs(s.q)) / b.q_max,
-            (b.r_max - abs(s.r)) / b.r_max,
-        )
-    )
+    """``margins(s, b)["min"]`` without the dict (the loop's slow path, for a state margin_check
+    does not take)."""
+    return margins_row(0.0, s, b)[-1]
 
 
 def margin_check(b: Bounds) -> Callable[[State], float | None]:
@@ -558,7 +524,7 @@ class Simulation:
                 for idx, i in enumerate(ids):
                     try:
                         cmds.append(ctrls[idx].update(t, states[idx], ref, net.inbox(k, i)))
-                    except BaseException as e:  # noqa: BLE001 (re-raised below, after the UAVs before it)
+                    except BaseException as e:  # re-raised below, after the UAVs before it
                         failed = e
                         break
                 applied: list[Command] = []

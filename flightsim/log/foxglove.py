@@ -66,6 +66,11 @@ DEFAULT_RATES_HZ = {"tf": 100.0, "fix": 10.0, "scene": 1.0}
 _pose_of_state_row = itemgetter(*(STATE_FIELDS.index(f) for f in _POSE))
 
 
+def _pose_of_row(fields: tuple[str, ...], values: Sequence[float]) -> tuple[float, ...]:
+    """north, east, down, phi, theta, psi of a state row."""
+    return _pose_of_state_row(values) if fields is STATE_FIELDS else tuple(values[fields.index(f)] for f in _POSE)
+
+
 def _pose(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> dict:
     return {"position": {"x": x, "y": y, "z": z}, "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}
 
@@ -154,7 +159,11 @@ class FoxgloveSink:
     ) -> None:
         self.inner = inner
         self._inner_write = inner.write  # bound once: write runs several times per UAV-step
-        self._inner_rows: dict[str, RowWriter] = {}  # the inner sink's writer per topic, made at first use
+        self._row_writers: dict[str, RowWriter] = {}  # write_row's per-topic writers, made at first use
+        self._state_writers: dict[str, RowWriter] = {}  # the state topics' writers (row_writer_for)
+        # the inner sink's derived topics (McapSink.derived_writer), when its log times are this sink's
+        derived_writer = getattr(inner, "derived_writer", None)
+        self._derived_writer = derived_writer if getattr(inner, "t0_ns", None) == t0_ns else None
         self.t0_ns = t0_ns
         self.ids = list(uav_ids)
         self.origin = origin
@@ -206,20 +215,38 @@ class FoxgloveSink:
             self._next_scene_tick = (k // self._scene_every + 1) * self._scene_every
 
     def _derive(
-        self, derived: tuple[int, str, int, str, int], t: float, pose: Sequence[float], record: Callable[[], Mapping]
+        self,
+        derived: tuple[int, str, int, str, int],
+        t: float,
+        pose: Sequence[float],
+        record: Callable[[], Mapping],
+        emit: list[Callable[[float], None] | None] | None = None,
     ) -> None:
         """The tf and fix of a state at t, one of them due: ``pose`` its north, east, down, phi,
         theta, psi (m, rad), ``record()`` the state mapping (for the fix); none for a non-finite pose
-        (cos(inf) raises; the loop writes that state and stops)."""
+        (cos(inf) raises; the loop writes that state and stops). ``emit``, for a state row just
+        written to the inner sink: the [tf, fix] writers the inner sink derives from that row
+        (McapSink.derived_writer), asked for after the first of each, which goes through write and
+        registers the channel."""
         if not math.isfinite(sum(pose)):
             return
         k = self._k
         i, tf, tf_every, fix, fix_every = derived
-        ns = log_time_ns(self.t0_ns, t)
         if k % tf_every == 0:
-            self._inner_write(tf, t, pose_transform(i, *pose, ns))
+            if emit is not None and emit[0] is not None:
+                emit[0](t)
+            else:
+                self._inner_write(tf, t, pose_transform(i, *pose, log_time_ns(self.t0_ns, t)))
+                if emit is not None and self._derived_writer is not None:
+                    emit[0] = self._derived_writer(tf, "flightsim.log.foxglove_messages:tf_encoder", (i,))
         if k % fix_every == 0:
-            self._inner_write(fix, t, location_fix(i, record(), self.origin, ns))
+            if emit is not None and emit[1] is not None:
+                emit[1](t)
+            else:
+                self._inner_write(fix, t, location_fix(i, record(), self.origin, log_time_ns(self.t0_ns, t)))
+                if emit is not None and self._derived_writer is not None:
+                    args = (i, *self.origin.degrees_m)
+                    emit[1] = self._derived_writer(fix, "flightsim.log.foxglove_messages:fix_encoder", args)
 
     def write(self, topic: str, t: float, record: dict) -> None:
         if t != self._t:  # the tick (and the scene check) once per new t: most records share it
@@ -232,72 +259,42 @@ class FoxgloveSink:
 
     def row_writer_for(self, topic: str) -> RowWriter:
         """The writer of ``topic``'s rows (flightsim.log.sink.row_writer): this sink's for the state
-        topics, whose rows give the tf and the fix and check the scene, the inner sink's for the
-        others. So the scene is due at the first state row or dict record of a tick (the first record
-        of every tick, unless a scenario decimates the state and not the other rows)."""
+        topics, whose rows give the tf and the fix and check the scene (one per topic, made at first
+        use), the inner sink's for the others. So the scene is due at the first state row or dict
+        record of a tick (the first record of every tick, unless a scenario decimates the state and
+        not the other rows)."""
         derived = self._state_topics.get(topic)
         if derived is None:
             return row_writer(self.inner, topic)
-        # write_row for this one state topic, with its inner writer and tf/fix factors bound (the loop
-        # writes a state row per UAV-step: no per-call look-ups)
-        inner = self._inner_rows.get(topic)
-        if inner is None:
-            inner = self._inner_rows[topic] = row_writer(self.inner, topic)
-        i, tf, tf_every, fix, fix_every = derived
-        # where the inner sink can, it derives the tf and the fix from the state row itself (the MCAP
-        # writer process: McapSink.derived_writer), from their second message on (the first goes
-        # through write, which registers the channel); the loop's thread then only queues them
-        derive = getattr(self.inner, "derived_writer", None)
-        if getattr(self.inner, "t0_ns", None) != self.t0_ns:  # its log times would not be this sink's
-            derive = None
-        o = self.origin
-        emit: list[Callable[[float], None] | None] = [None, None]  # tf, fix
+        w = self._state_writers.get(topic)
+        if w is None:
+            w = self._state_writers[topic] = self._state_row_writer(topic, derived)
+        return w
+
+    def _state_row_writer(self, topic: str, derived: tuple[int, str, int, str, int]) -> RowWriter:
+        """write_row for one state topic, with its inner writer and tf/fix factors bound (the loop
+        writes a state row per UAV-step: no per-call look-ups)."""
+        inner = row_writer(self.inner, topic)
+        tf_every, fix_every = derived[2], derived[4]
+        emit: list[Callable[[float], None] | None] = [None, None]  # tf, fix (see _derive)
 
         def write_state_row(_topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
             if t != self._t:
                 self._tick(t)
             inner(topic, t, fields, values)
             k = self._k
-            tf_due, fix_due = k % tf_every == 0, k % fix_every == 0
-            if not (tf_due or fix_due):
-                return
-            pose = (
-                _pose_of_state_row(values) if fields is STATE_FIELDS else tuple(values[fields.index(f)] for f in _POSE)
-            )
-            if not math.isfinite(sum(pose)):  # cos(inf) raises; the loop writes that state and stops
-                return
-            if tf_due:
-                if emit[0] is not None:
-                    emit[0](t)
-                else:
-                    self._inner_write(tf, t, pose_transform(i, *pose, log_time_ns(self.t0_ns, t)))
-                    if derive is not None:
-                        emit[0] = derive(tf, "flightsim.log.foxglove_messages:tf_encoder", (i,))
-            if fix_due:
-                if emit[1] is not None:
-                    emit[1](t)
-                else:
-                    rec = dict(zip(fields, values))
-                    self._inner_write(fix, t, location_fix(i, rec, o, log_time_ns(self.t0_ns, t)))
-                    if derive is not None:
-                        emit[1] = derive(fix, "flightsim.log.foxglove_messages:fix_encoder", (i, *o.degrees_m))
+            if k % tf_every == 0 or k % fix_every == 0:  # tf or fix due
+                self._derive(derived, t, _pose_of_row(fields, values), lambda: dict(zip(fields, values)), emit)
 
         return write_state_row
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         if t != self._t:
             self._tick(t)
-        w = self._inner_rows.get(topic)
+        w = self._row_writers.get(topic)
         if w is None:
-            w = self._inner_rows[topic] = row_writer(self.inner, topic)
+            w = self._row_writers[topic] = self.row_writer_for(topic)
         w(topic, t, fields, values)
-        derived = self._state_topics.get(topic)
-        if derived is not None and (self._k % derived[2] == 0 or self._k % derived[4] == 0):  # tf or fix due
-            if fields is STATE_FIELDS:
-                pose = _pose_of_state_row(values)
-            else:
-                pose = tuple(values[fields.index(f)] for f in _POSE)
-            self._derive(derived, t, pose, lambda: dict(zip(fields, values)))
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self.inner.metadata(name, data)
