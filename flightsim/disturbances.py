@@ -22,24 +22,26 @@ class NoDisturbance:
 
 
 class WindowedDisturbance:
-    """A sum of terms, each (start_s, end_s, dv functions, dw functions), active on (start, end]."""
+    """A sum of terms, each (start_s, end_s, f) with ``f(t) = (dv_x, dv_y, dv_z, dw_x, dw_y, dw_z)``
+    (one compiled function per term, flightsim.expressions.parse_expressions), active on (start, end].
+    Each component is 0.0 plus the active terms' values, added in term order."""
 
-    def __init__(
-        self,
-        terms: list[tuple[float, float, tuple[Callable[[float], float], ...], tuple[Callable[[float], float], ...]]],
-    ) -> None:
+    def __init__(self, terms: list[tuple[float, float, Callable[[float], tuple[float, ...]]]]) -> None:
         self.terms = terms
+        self._single = terms[0] if len(terms) == 1 else None
 
     def sample(self, t: float) -> Disturbance:
-        dv = [0.0, 0.0, 0.0]
-        dw = [0.0, 0.0, 0.0]
-        any_on = False
-        for t0, t1, fv, fw in self.terms:
+        single = self._single
+        if single is not None:  # the common case, written out
+            t0, t1, f = single
+            if not t0 < t <= t1:
+                return ZERO_DISTURBANCE
+            a0, a1, a2, a3, a4, a5 = f(t)
+            return Disturbance((0.0 + a0, 0.0 + a1, 0.0 + a2), (0.0 + a3, 0.0 + a4, 0.0 + a5))
+        acc = None
+        for t0, t1, f in self.terms:
             if t0 < t <= t1:
-                any_on = True
-                for k in range(3):
-                    dv[k] += fv[k](t)
-                    dw[k] += fw[k](t)
-        if not any_on:
+                acc = [0.0 + x for x in f(t)] if acc is None else [a + x for a, x in zip(acc, f(t))]
+        if acc is None:
             return ZERO_DISTURBANCE
-        return Disturbance((dv[0], dv[1], dv[2]), (dw[0], dw[1], dw[2]))
+        return Disturbance((acc[0], acc[1], acc[2]), (acc[3], acc[4], acc[5]))

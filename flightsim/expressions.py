@@ -1,4 +1,5 @@
-"""Safe time expressions: parsed with :mod:`ast`, never ``eval``.
+"""Safe time expressions: parsed with :mod:`ast` and checked node by node; the user's text is never
+``eval``-ed.
 
 Two sets. The disturbance set (``restricted=True``, the paper's d_v and d_w of (2) and (4)):
 constants (numbers, ``pi``), the variable ``t`` (s), sums and products (``+ - *``, unary minus,
@@ -6,13 +7,23 @@ constants (numbers, ``pi``), the variable ``t`` (s), sums and products (``+ - *`
 steps: ``step(t0)`` (1 for t >= t0, else 0) and ``window(t0, t1)`` (1 for t0 < t <= t1) with
 constant times. The bound set (``restricted=False``, time-varying constraint bounds) also allows
 ``/`` by any expression and ``**`` with any constant exponent.
+
+How an expression becomes a function. :func:`_build` walks the parsed tree and, for each allowed
+node, makes a new node of a fixed small vocabulary: float constants, the name ``t``, ``+ - * / **``,
+unary minus, calls of ``sin``/``cos`` and the conditional ``1.0 if ... else 0.0`` of the steps.
+Anything else raises :class:`ExpressionError`. Only that rebuilt tree is compiled, into one
+``lambda t: ...`` whose globals hold ``sin``, ``cos`` and no builtins. The function does the same
+floating-point operations in the same order as walking the tree would (numbers are floats, ``pi``
+is ``math.pi``, ``+x`` is x), one call per evaluation instead of one per node: the disturbance runs
+every UAV-step. :func:`parse_expressions` compiles several expressions into one function that
+returns their values as a tuple.
 """
 
 from __future__ import annotations
 
 import ast
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 Expr = Callable[[float], float]
 
@@ -21,7 +32,9 @@ class ExpressionError(ValueError):
     """An expression uses something outside the allowed set."""
 
 
-_FUNCS1 = {"sin": math.sin, "cos": math.cos}
+#: The compiled functions' globals: the two functions and nothing else (no builtins).
+_NAMESPACE = {"__builtins__": {}, "sin": math.sin, "cos": math.cos}
+_FUNCS1 = ("sin", "cos")
 
 
 #: The disturbance set, named in error messages.
@@ -33,56 +46,77 @@ def _is_constant(node: ast.AST) -> bool:
     return not any(isinstance(n, ast.Name) and n.id == "t" for n in ast.walk(node))
 
 
-def _compile(node: ast.AST, src: str, restricted: bool = False) -> Expr:
+def _num(x: float) -> ast.expr:
+    return ast.Constant(float(x))
+
+
+def _t() -> ast.expr:
+    return ast.Name("t", ast.Load())
+
+
+def _call(name: str, arg: ast.expr) -> ast.expr:
+    return ast.Call(ast.Name(name, ast.Load()), [arg], [])
+
+
+def _indicator(test: ast.expr) -> ast.expr:
+    """``1.0 if test else 0.0``."""
+    return ast.IfExp(test, _num(1.0), _num(0.0))
+
+
+_BINOPS = (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
+
+
+def _build(node: ast.AST, src: str, restricted: bool = False) -> ast.expr:
+    """The checked tree of ``node``: a new tree of the allowed vocabulary (module docstring), or
+    ExpressionError naming what is not allowed."""
     if isinstance(node, ast.Expression):
-        return _compile(node.body, src, restricted)
+        return _build(node.body, src, restricted)
     if restricted:
         _check_restricted(node, src)
     if isinstance(node, ast.Constant) and isinstance(node.value, int | float) and not isinstance(node.value, bool):
-        c = float(node.value)
-        return lambda t: c
+        try:
+            return _num(node.value)
+        except OverflowError:
+            raise ExpressionError(f"number too large for a float in {src!r}") from None
     if isinstance(node, ast.Name):
         if node.id == "t":
-            return lambda t: t
+            return _t()
         if node.id == "pi":
-            return lambda t: math.pi
+            return _num(math.pi)
         raise ExpressionError(f"unknown name {node.id!r} in {src!r} (allowed: t, pi)")
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.UAdd):
-        f = _compile(node.operand, src, restricted)
-        return (lambda t: -f(t)) if isinstance(node.op, ast.USub) else f
+        operand = _build(node.operand, src, restricted)
+        return ast.UnaryOp(ast.USub(), operand) if isinstance(node.op, ast.USub) else operand
     if isinstance(node, ast.BinOp):
-        a, b = _compile(node.left, src, restricted), _compile(node.right, src, restricted)
+        left, right = _build(node.left, src, restricted), _build(node.right, src, restricted)
         op = node.op
-        if isinstance(op, ast.Add):
-            return lambda t: a(t) + b(t)
-        if isinstance(op, ast.Sub):
-            return lambda t: a(t) - b(t)
-        if isinstance(op, ast.Mult):
-            return lambda t: a(t) * b(t)
-        if isinstance(op, ast.Div):
-            return lambda t: a(t) / b(t)
-        if isinstance(op, ast.Pow):
-            if not isinstance(node.right, ast.Constant):
-                raise ExpressionError(f"'**' needs a constant exponent in {src!r}")
-            return lambda t: a(t) ** b(t)
-        raise ExpressionError(f"operator {type(op).__name__} not allowed in {src!r}")
+        if not isinstance(op, _BINOPS):
+            raise ExpressionError(f"operator {type(op).__name__} not allowed in {src!r}")
+        if isinstance(op, ast.Pow) and not isinstance(node.right, ast.Constant):
+            raise ExpressionError(f"'**' needs a constant exponent in {src!r}")
+        return ast.BinOp(left, type(op)(), right)
     if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and not node.keywords:
         name, args = node.func.id, node.args
         if name in _FUNCS1 and len(args) == 1:
-            fn, f = _FUNCS1[name], _compile(args[0], src, restricted)
-            return lambda t: fn(f(t))
-        if name == "step" and len(args) == 1:
-            t0 = _compile(args[0], src, restricted)
-            return lambda t: 1.0 if t >= t0(t) else 0.0
-        if name == "window" and len(args) == 2:
-            t0, t1 = _compile(args[0], src, restricted), _compile(args[1], src, restricted)
-            return lambda t: 1.0 if t0(t) < t <= t1(t) else 0.0
+            return _call(name, _build(args[0], src, restricted))
+        if name == "step" and len(args) == 1:  # 1 for t >= t0
+            return _indicator(ast.Compare(_t(), [ast.GtE()], [_build(args[0], src, restricted)]))
+        if name == "window" and len(args) == 2:  # 1 for t0 < t <= t1
+            t0, t1 = _build(args[0], src, restricted), _build(args[1], src, restricted)
+            return _indicator(ast.Compare(t0, [ast.Lt(), ast.LtE()], [_t(), t1]))
         raise ExpressionError(f"function {name!r} with {len(args)} argument(s) not allowed in {src!r}")
     raise ExpressionError(f"{type(node).__name__} not allowed in {src!r}")
 
 
+def _function(body: ast.expr, label: str) -> Callable[[float], object]:
+    """``lambda t: body`` compiled (body a tree made by _build or _d), in the namespace of sin and cos."""
+    args = ast.arguments(posonlyargs=[], args=[ast.arg("t")], kwonlyargs=[], kw_defaults=[], defaults=[])
+    tree = ast.fix_missing_locations(ast.Expression(ast.Lambda(args, body)))
+    return eval(compile(tree, f"<expression {label}>", "eval"), dict(_NAMESPACE))  # a tree _build or _d made, not text
+
+
 def _check_restricted(node: ast.AST, src: str) -> None:
-    """Reject what the disturbance set excludes (the general checks of _compile still apply)."""
+    """Reject what the disturbance set excludes (the general checks of _build still apply)."""
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div) and not _is_constant(node.right):
         raise ExpressionError(f"'/' only by a constant in {src!r} (allowed: {RESTRICTED_SET})")
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
@@ -95,69 +129,82 @@ def _check_restricted(node: ast.AST, src: str) -> None:
             raise ExpressionError(f"{node.func.id}() needs constant times in {src!r} (allowed: {RESTRICTED_SET})")
 
 
-def parse_expression(src: str | float | int, restricted: bool = False) -> Expr:
-    """Compile ``src`` (a number or an expression string in t) to a function of t; ``restricted``
-    selects the disturbance set (module docstring)."""
+def _parse(src: str | float | int, restricted: bool) -> tuple[ast.AST, ast.expr]:
+    """(the parsed tree, the checked tree) of ``src``: a number or an expression string in t."""
     if isinstance(src, bool):
         raise ExpressionError(f"expected a number or an expression, got {src!r}")
     if isinstance(src, int | float):
         c = float(src)
         if not math.isfinite(c):
             raise ExpressionError(f"expected a finite number, got {src!r}")
-        return lambda t: c
+        node = ast.Constant(c)
+        return node, _num(c)
     if not isinstance(src, str):
         raise ExpressionError(f"expected a number or an expression string, got {type(src).__name__}")
     try:
         tree = ast.parse(src.strip(), mode="eval")
     except SyntaxError as e:
         raise ExpressionError(f"cannot parse {src!r}: {e.msg}") from None
-    return _compile(tree, src, restricted)
+    return tree, _build(tree, src, restricted)
+
+
+def parse_expression(src: str | float | int, restricted: bool = False) -> Expr:
+    """Compile ``src`` (a number or an expression string in t) to a function of t; ``restricted``
+    selects the disturbance set (module docstring)."""
+    return _function(_parse(src, restricted)[1], repr(src))
+
+
+def parse_expressions(srcs: Sequence[str | float | int], restricted: bool = False) -> Callable[[float], tuple]:
+    """Compile several expressions into one function of t that returns their values as a tuple, in
+    order (each value the float :func:`parse_expression` of it gives)."""
+    body = ast.Tuple([_parse(s, restricted)[1] for s in srcs], ast.Load())
+    return _function(body, repr(list(srcs)))
 
 
 Pair = tuple[Expr, Expr]
 
 
-def _d(node: ast.AST, src: str) -> Pair:
-    """(f, f') of a validated expression tree: exact symbolic derivative in t. step and window
-    are piecewise constant: their derivative is taken as 0 (the jump itself is not differentiable)."""
-    if isinstance(node, ast.Expression):
-        return _d(node.body, src)
-    if isinstance(node, ast.Constant) or (isinstance(node, ast.Name) and node.id == "pi"):
-        f = _compile(node, src)
-        return f, lambda t: 0.0
+def _bin(a: ast.expr, op: type[ast.operator], b: ast.expr) -> ast.expr:
+    return ast.BinOp(a, op(), b)
+
+
+def _d(node: ast.expr) -> tuple[ast.expr, ast.expr]:
+    """(f, f') of a checked tree (made by _build): the exact symbolic derivative in t, as a tree.
+    step and window are piecewise constant: their derivative is taken as 0 (the jump itself is not
+    differentiable)."""
+    zero = _num(0.0)
+    if isinstance(node, ast.Constant):
+        return node, zero
     if isinstance(node, ast.Name):  # t
-        return (lambda t: t), (lambda t: 1.0)
-    if isinstance(node, ast.UnaryOp):
-        f, df = _d(node.operand, src)
-        if isinstance(node.op, ast.USub):
-            return (lambda t: -f(t)), (lambda t: -df(t))
-        return f, df
+        return node, _num(1.0)
+    if isinstance(node, ast.UnaryOp):  # minus (_build drops unary plus)
+        f, df = _d(node.operand)
+        return ast.UnaryOp(ast.USub(), f), ast.UnaryOp(ast.USub(), df)
     if isinstance(node, ast.BinOp):
-        (a, da), (b, db) = _d(node.left, src), _d(node.right, src)
+        (a, da), (b, db) = _d(node.left), _d(node.right)
         op = node.op
-        if isinstance(op, ast.Add):
-            return (lambda t: a(t) + b(t)), (lambda t: da(t) + db(t))
-        if isinstance(op, ast.Sub):
-            return (lambda t: a(t) - b(t)), (lambda t: da(t) - db(t))
+        if isinstance(op, ast.Add | ast.Sub):
+            return _bin(a, type(op), b), _bin(da, type(op), db)
         if isinstance(op, ast.Mult):
-            return (lambda t: a(t) * b(t)), (lambda t: da(t) * b(t) + a(t) * db(t))
-        if isinstance(op, ast.Div):
-            return (lambda t: a(t) / b(t)), (lambda t: (da(t) * b(t) - a(t) * db(t)) / b(t) ** 2)
-        c = b(0.0)  # Pow: constant exponent (checked by _compile)
-        return (lambda t: a(t) ** c), (lambda t: c * a(t) ** (c - 1.0) * da(t))
-    assert isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-    name = node.func.id
-    if name in ("sin", "cos"):
-        g, dg = _d(node.args[0], src)
-        if name == "sin":
-            return (lambda t: math.sin(g(t))), (lambda t: math.cos(g(t)) * dg(t))
-        return (lambda t: math.cos(g(t))), (lambda t: -math.sin(g(t)) * dg(t))
-    return _compile(node, src), (lambda t: 0.0)  # step, window
+            return _bin(a, ast.Mult, b), _bin(_bin(da, ast.Mult, b), ast.Add, _bin(a, ast.Mult, db))
+        if isinstance(op, ast.Div):  # (a' b - a b') / b**2
+            num = _bin(_bin(da, ast.Mult, b), ast.Sub, _bin(a, ast.Mult, db))
+            return _bin(a, ast.Div, b), _bin(num, ast.Div, _bin(b, ast.Pow, _num(2.0)))
+        # Pow: a constant exponent c (checked by _build): c a**(c - 1) a'
+        assert isinstance(op, ast.Pow) and isinstance(b, ast.Constant)
+        c = b.value
+        return _bin(a, ast.Pow, b), _bin(_bin(b, ast.Mult, _bin(a, ast.Pow, _num(c - 1.0))), ast.Mult, da)
+    if isinstance(node, ast.Call):  # sin, cos
+        assert isinstance(node.func, ast.Name)
+        g, dg = _d(node.args[0])
+        if node.func.id == "sin":
+            return _call("sin", g), _bin(_call("cos", g), ast.Mult, dg)
+        return _call("cos", g), _bin(ast.UnaryOp(ast.USub(), _call("sin", g)), ast.Mult, dg)
+    assert isinstance(node, ast.IfExp)  # step, window
+    return node, zero
 
 
 def parse_expression_with_derivative(src: str | float | int) -> Pair:
     """Compile ``src`` to (f, f') with the exact derivative f' = df/dt (see :func:`_d`)."""
-    f = parse_expression(src)  # validates, with the same messages
-    if not isinstance(src, str):
-        return f, lambda t: 0.0
-    return _d(ast.parse(src.strip(), mode="eval"), src)
+    f, df = _d(_parse(src, False)[1])
+    return _function(f, repr(src)), _function(df, f"d/dt {src!r}")

@@ -28,7 +28,7 @@ from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDist
 from flightsim.errors import ConstraintViolation
 from flightsim.events import ERROR, INFO, entry_lines, log_entry, scheduled_events
 from flightsim.events import TOPIC as EVENTS_TOPIC
-from flightsim.expressions import parse_expression, parse_expression_with_derivative
+from flightsim.expressions import parse_expression_with_derivative, parse_expressions
 from flightsim.faults import NO_FAULT_EFFECTS, ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.contract import uav_topic
 from flightsim.log.mcap_sink import epoch_ns
@@ -284,9 +284,8 @@ def build_disturbance(sc: Scenario, uav: int) -> DisturbanceModel:
     for d in sc.disturbances:
         if d.uav != uav:
             continue
-        fv = tuple(parse_expression(x, restricted=True) for x in d.dv_mps2)
-        fw = tuple(parse_expression(x, restricted=True) for x in d.dw_radps2)
-        terms.append((d.start_s, math.inf if d.end_s is None else d.end_s, fv, fw))
+        f = parse_expressions([*d.dv_mps2, *d.dw_radps2], restricted=True)  # (dv, dw) in one call
+        terms.append((d.start_s, math.inf if d.end_s is None else d.end_s, f))
     return WindowedDisturbance(terms) if terms else NoDisturbance()
 
 

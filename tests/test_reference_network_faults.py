@@ -9,10 +9,10 @@ from hypothesis import strategies as st
 
 from flightsim.control import Message
 from flightsim.disturbances import WindowedDisturbance
-from flightsim.expressions import ExpressionError, parse_expression
+from flightsim.expressions import ExpressionError, parse_expression, parse_expressions
 from flightsim.faults import ActuatorFaults, ChannelFault
 from flightsim.network import NextTickNetwork
-from flightsim.plants.base import Command
+from flightsim.plants.base import ZERO_DISTURBANCE, Command
 from flightsim.reference import PiecewiseReference
 
 
@@ -128,19 +128,35 @@ def test_fault_kinds_combine_in_order():
 
 
 def test_paper_disturbance_expression():
-    fv = tuple(parse_expression(s) for s in ("0.5*sin(3*t)", "0.3*cos(2*t)", "0.6*sin(2*t)"))
-    zero = tuple(parse_expression(0) for _ in range(3))
-    d = WindowedDisturbance([(6.0, 15.0, fv, zero)])
-    assert d.sample(6.0).dv == (0.0, 0.0, 0.0)
+    f = parse_expressions(["0.5*sin(3*t)", "0.3*cos(2*t)", "0.6*sin(2*t)", 0, 0, 0], restricted=True)
+    d = WindowedDisturbance([(6.0, 15.0, f)])
+    assert d.sample(6.0) is ZERO_DISTURBANCE and d.sample(15.01) is ZERO_DISTURBANCE
     t = 7.3
-    assert d.sample(t).dv == pytest.approx((0.5 * math.sin(3 * t), 0.3 * math.cos(2 * t), 0.6 * math.sin(2 * t)))
+    # the same floats as Python evaluating the printed expressions (one compiled function)
+    assert d.sample(t).dv == (0.5 * math.sin(3 * t), 0.3 * math.cos(2 * t), 0.6 * math.sin(2 * t))
+    assert d.sample(15.0).dw == (0.0, 0.0, 0.0)
+
+
+def test_overlapping_disturbance_terms_add_in_order():
+    a = parse_expressions(["t", "-0.0", 1, "sin(t)", 0, "step(2)"], restricted=True)
+    b = parse_expressions(["0.25*t", 2, "-1", 0, "cos(t)", "window(1, 3)"], restricted=True)
+    d = WindowedDisturbance([(0.0, 4.0, a), (1.0, 10.0, b)])
+    t = 2.5
+    s = d.sample(t)
+    assert s.dv == (0.0 + t + 0.25 * t, 0.0 + -0.0 + 2.0, 0.0 + 1.0 - 1.0)
+    assert s.dw == (0.0 + math.sin(t) + 0.0, 0.0 + 0.0 + math.cos(t), 2.0)
+    assert d.sample(0.5).dv == (0.5, 0.0, 1.0) and math.copysign(1.0, d.sample(0.5).dv[1]) == 1.0  # 0.0 + -0.0
+    assert d.sample(7.0).dv == (0.25 * 7.0, 2.0, -1.0)
+    assert d.sample(10.5) is ZERO_DISTURBANCE
 
 
 @given(st.floats(-100, 100))
 def test_expressions_evaluate_like_python_math(t):
     f = parse_expression("2*sin(t) - cos(0.5*t)/4 + step(1.5) * window(0, 3) + pi**2")
     expect = 2 * math.sin(t) - math.cos(0.5 * t) / 4 + (1.0 if t >= 1.5 else 0.0) * (1.0 if 0 < t <= 3 else 0.0)
-    assert f(t) == pytest.approx(expect + math.pi**2)
+    assert f(t) == expect + math.pi**2  # the same operations in the same order: the same float
+    g = parse_expressions(["-t**3 + +t", 7, "t/2.5/(1 + cos(t))"])
+    assert g(t) == (-(t**3) + t, 7.0, t / 2.5 / (1 + math.cos(t)))
 
 
 @pytest.mark.parametrize("src", ["t.__class__", "open('x')", "[1, 2]", "x + 1", "t if t else 1", "lambda: 1", "t ** t"])
