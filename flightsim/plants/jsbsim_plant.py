@@ -262,6 +262,8 @@ class JSBSimPlant:
         self._force_scale = m / LBF_N  # (m/s^2) -> lbf
         self._J = airframe.inertia
         self._limits = {ch: (airframe.actuators[ch].lo, airframe.actuators[ch].hi) for ch in CHANNELS}
+        self._limit_pairs = tuple(self._limits[ch] for ch in CHANNELS)
+        self._applied: Command | None = None
         self._fdm: jsbsim.FGFDMExec | None = None
         self._fresh = False
         self._dv: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -506,15 +508,22 @@ class JSBSimPlant:
         """Per channel: the applied command lies outside the actuator's range (the command limiter
         clips it) or the actuator output (before surface faults) sits at its limit; the definition of
         flightsim.actuators."""
-        g = self._get_act
-        a = Command(g[0](), g[1](), g[2](), g[3]())
-        c = getattr(self, "_applied", None)
-        out = {}
-        for k, (ch, val) in enumerate(zip(CHANNELS, (a.thrust, a.aileron, a.elevator, a.rudder))):
-            lo, hi = self._limits[ch]
-            cmd = None if c is None else (c.thrust, c.aileron, c.elevator, c.rudder)[k]
-            out[ch] = val >= hi or val <= lo or (cmd is not None and (cmd > hi or cmd < lo))
-        return out
+        # written out per channel (the actuator record asks at 50 Hz per UAV): (output, command) each
+        (l0, h0), (l1, h1), (l2, h2), (l3, h3) = self._limit_pairs
+        g0, g1, g2, g3 = self._get_act
+        a0, a1, a2, a3 = g0(), g1(), g2(), g3()
+        c = self._applied
+        if c is None:  # before the first step: the outputs only
+            c0, c1, c2, c3 = a0, a1, a2, a3
+        else:
+            c0, c1, c2, c3 = c.thrust, c.aileron, c.elevator, c.rudder
+        k0, k1, k2, k3 = CHANNELS
+        return {
+            k0: a0 >= h0 or a0 <= l0 or c0 > h0 or c0 < l0,
+            k1: a1 >= h1 or a1 <= l1 or c1 > h1 or c1 < l1,
+            k2: a2 >= h2 or a2 <= l2 or c2 > h2 or c2 < l2,
+            k3: a3 >= h3 or a3 <= l3 or c3 > h3 or c3 < l3,
+        }
 
     def close(self) -> None:
         """Release the FGFDMExec and every cached property node (idempotent)."""
