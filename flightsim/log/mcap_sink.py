@@ -347,9 +347,12 @@ def _writer_main() -> None:
     except BaseException:
         out.write(traceback.format_exc().encode())
         out.flush()
-        sys.exit(1)
+        os._exit(1)
     out.write(b"ok\n")
     out.flush()
+    # the file is finished and closed, the answer flushed: exit without the interpreter's shutdown
+    # (freeing every module took ~16 ms, which the loop's close waited for)
+    os._exit(0)
 
 
 class McapSink:
