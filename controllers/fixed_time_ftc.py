@@ -480,13 +480,13 @@ class FixedTimeFTC(Controller):
 
     # -- the control law ---------------------------------------------------------------------
     def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
-        if self.implementation == "numba" and self.started:
-            return self._update_kernel(t, state, reference, neighbours)
-        return self._update_python(t, state, reference, neighbours)
-
-    def _update_kernel(self, t: float, s: State, ref: Reference, neighbours: Mapping[int, Message]) -> Command:
-        """The law by the compiled kernel: this UAV's state, the reference, its bounds and its
-        neighbours' messages in, the command and the telemetry out; X updated in place."""
+        """The law at time t (s). After the first tick (which sets the filter state in Python), by
+        the compiled kernel when the implementation is numba: this UAV's state, the reference, its
+        bounds and its neighbours' messages in, the command and the telemetry out; X updated in
+        place. (The kernel's path is written here, not in a method of its own: one call less per
+        UAV-step.)"""
+        if not self.started or self.implementation != "numba":
+            return self._update_python(t, state, reference, neighbours)
         self._msg_of = None
         if self._varying_bounds:
             self._IN[18:34] = self._bounds_values(t)
@@ -503,6 +503,7 @@ class FixedTimeFTC(Controller):
                     flat += m.err_rate
                     flat.append(1.0)
             self._NB_pack(self._W, self._NB_offset, *flat)
+        s, ref = state, reference
         code, T0, da, de, dr = self._kernel(
             self._W, self._C, s.u, s.v, s.w, s.V, s.phi, s.theta, s.psi, s.p, s.q, s.r,
             ref.V, ref.V_dot, ref.phi, ref.theta, ref.psi, ref.phi_dot, ref.theta_dot, ref.psi_dot,

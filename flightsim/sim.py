@@ -562,11 +562,15 @@ class Simulation:
                             ref_rec = ref.as_row(t)
                         wr(topic, t, REFERENCE_RECORD_FIELDS, ref_rec)
                     topic, every, wr = cm_tp[idx]
+                    cmd_row = None
                     if k % every == 0:
-                        wr(topic, t, COMMAND_RECORD_FIELDS, (t, cmd.thrust, cmd.aileron, cmd.elevator, cmd.rudder))
+                        cmd_row = (t, cmd.thrust, cmd.aileron, cmd.elevator, cmd.rudder)
+                        wr(topic, t, COMMAND_RECORD_FIELDS, cmd_row)
                     topic, every, wr = ap_tp[idx]
                     if k % every == 0:
-                        wr(topic, t, COMMAND_RECORD_FIELDS, (t, ap.thrust, ap.aileron, ap.elevator, ap.rudder))
+                        if ap is not cmd or cmd_row is None:  # (no command fault: the command's row)
+                            cmd_row = (t, ap.thrust, ap.aileron, ap.elevator, ap.rudder)
+                        wr(topic, t, COMMAND_RECORD_FIELDS, cmd_row)
                     topic, every, wr = ct_tp[idx]
                     if k % every == 0:
                         row = tel_rows[idx](t) if tel_rows[idx] is not None else None

@@ -278,13 +278,24 @@ class FoxgloveSink:
         tf_every, fix_every = derived[2], derived[4]
         emit: list[Callable[[float], None] | None] = [None, None]  # tf, fix (see _derive)
 
+        isfinite = math.isfinite
+
         def write_state_row(_topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
             if t != self._t:
                 self._tick(t)
             inner(topic, t, fields, values)
             k = self._k
             if k % tf_every == 0 or k % fix_every == 0:  # tf or fix due
-                self._derive(derived, t, _pose_of_row(fields, values), lambda: dict(zip(fields, values)), emit)
+                pose = _pose_of_row(fields, values)
+                tf_emit, fix_emit = emit
+                if tf_emit is not None and fix_emit is not None:  # both derived by the inner sink: _derive's
+                    if isfinite(sum(pose)):  # steps for that case, without its call
+                        if k % tf_every == 0:
+                            tf_emit(t)
+                        if k % fix_every == 0:
+                            fix_emit(t)
+                else:
+                    self._derive(derived, t, pose, lambda: dict(zip(fields, values)), emit)
 
         return write_state_row
 
