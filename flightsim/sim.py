@@ -439,6 +439,10 @@ class Simulation:
             )  # fmt: skip
         )
         n_uav = len(ids)
+        # plants whose class has advance (see "plants" in the tick; a wrapper that forwards attributes
+        # to a plant is stepped with its own step)
+        phased = all(callable(getattr(type(p), "advance", None)) for p in plants)
+        advances = [p.advance for p in plants] if phased else []
         no_fault = [type(f) is NoFault for f in faults]  # NoFault ignores the actuator position: not read
         has_nbrs = [bool(nbrs[i]) for i in ids]
         # a controller may give its internals as a row of floats: telemetry_row(t) -> (fields, values)
@@ -583,8 +587,23 @@ class Simulation:
                 if reason is not EndReason.FINISHED:
                     break
                 # -- plants ----------------------------------------------------------------------
-                for idx in range(n_uav):
-                    states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t), surfaces[idx])
+                # Plants with ``advance`` (flightsim.plants.base.Plant) are all advanced first, then
+                # read: JSBSim's frames run back to back (the same states as stepping each in turn).
+                # A plant that raises stops the advancing; the UAVs before it are then read and logged
+                # as if each had been stepped in turn.
+                stepped = n_uav
+                if phased:
+                    for idx in range(n_uav):
+                        try:
+                            advances[idx](applied[idx], dists[idx].sample(t), surfaces[idx])
+                        except BaseException as e:  # re-raised below, after the UAVs before it
+                            failed, stepped = e, idx
+                            break
+                for idx in range(stepped):
+                    if phased:
+                        states[idx] = plants[idx].state
+                    else:
+                        states[idx] = plants[idx].step(applied[idx], dists[idx].sample(t), surfaces[idx])
                     topic, every, wr = ac_tp[idx]
                     if k % every == 0:
                         a = plants[idx].actuator
@@ -594,6 +613,9 @@ class Simulation:
                             fields = act_fields[idx] = COMMAND_RECORD_FIELDS + tuple(f"{ch}_saturated" for ch in sat)
                         wr(topic, t, fields, (t, a.thrust, a.aileron, a.elevator, a.rudder,
                                                      *[1.0 if on else 0.0 for on in sat.values()]))  # fmt: skip
+                if stepped < n_uav:
+                    assert failed is not None
+                    raise failed
                 if progress is not None and k % 250 == 0:
                     progress(k)
         except KeyboardInterrupt:

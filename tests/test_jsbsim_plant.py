@@ -473,3 +473,99 @@ def test_scaled_bench_scenarios_are_valid_connected_graphs(n, graph):
     if graph == "ring":
         assert np.all(A.sum(1) == (1 if n == 2 else 2))
     assert scaled_scenario(data, n, graph) == out  # seeded: the same graph every time
+
+
+# -- the loop's phased stepping (advance every plant, then read the states) ----------------------
+class _Stepped:
+    """A plant seen through a wrapper whose class has no ``advance``: the loop steps it with ``step``
+    (the plain path), UAV by UAV."""
+
+    def __init__(self, inner) -> None:
+        self.inner = inner
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+    def step(self, applied, disturbance, surface=jp.IDENTITY_EFFECTS):
+        return self.inner.step(applied, disturbance, surface)
+
+
+def _task1_sim(sink, seconds: float):
+    """Task 1 on JSBSim, cut to ``seconds``, with UAV 3's disturbance moved to (0.1, 0.3] s."""
+    from flightsim.scenario import LoadedScenario, load_scenario
+    from flightsim.sim import Simulation
+
+    loaded = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
+    sc = loaded.model
+    dist = [d.model_copy(update={"start_s": 0.1, "end_s": 0.3}) for d in sc.disturbances]
+    sc = sc.model_copy(update={"duration_s": seconds, "disturbances": dist})
+    return Simulation(LoadedScenario(sc, loaded.path, loaded.text), sink)
+
+
+def _fail_at(plant, n: int) -> None:
+    """The plant's n-th advance (1-based) raises, on the instance: its step goes through it too."""
+    inner, calls = plant.advance, [0]
+
+    def advance(*a):
+        calls[0] += 1
+        if calls[0] == n:
+            raise RuntimeError("JSBSim run() reported failure")
+        inner(*a)
+
+    plant.advance = advance
+
+
+def test_phased_stepping_gives_the_log_of_stepping_each_plant_in_turn(tmp_path):
+    """Advancing the three JSBSim plants, then reading their states gives the MCAP bytes of stepping
+    each in turn (each FGFDMExec is its own aircraft), with UAV 3's disturbance on."""
+    from flightsim.log.foxglove import open_log
+
+    paths = []
+    for phased in (True, False):
+        path = tmp_path / f"{phased}.mcap"
+        sim = _task1_sim(None, 0.4)
+        sim.sink = open_log(path, sim.sc, writer="inline")
+        if not phased:
+            sim.plants = [_Stepped(p) for p in sim.plants]
+        assert sim.run().ok
+        paths.append(path)
+    assert paths[0].read_bytes() == paths[1].read_bytes()
+
+
+def test_a_plant_failing_mid_tick_leaves_the_log_of_stepping_in_turn():
+    """UAV 2's plant raises at its 50th step: phased or not, the UAVs before it are stepped and logged
+    (UAV 1's actuator record of that tick), and the error ends the run."""
+    from flightsim.log.sink import MemorySink
+
+    logs = []
+    for phased in (True, False):
+        sink = MemorySink()
+        sim = _task1_sim(sink, 0.2)
+        _fail_at(sim.plants[1], 50)
+        if not phased:
+            sim.plants = [_Stepped(p) for p in sim.plants]
+        with pytest.raises(RuntimeError, match="run\\(\\) reported failure"):
+            sim.run()
+        assert sink.meta["result"]["reason"] == "error"
+        logs.append(sink.records)
+    assert logs[0] == logs[1]
+    t_fail = 49 * DT
+    assert logs[0]["/uav1/actuator"][-1][0] == pytest.approx(t_fail)
+    assert logs[0]["/uav2/actuator"][-1][0] == pytest.approx(t_fail - DT)
+
+
+def test_advance_then_state_is_step():
+    """advance writes the inputs and runs the frame; state reads it (once); step is the two."""
+    a, b = plant(), plant()
+    ic = trim_ic()
+    a.reset(ic), b.reset(ic)
+    cmd = Command(ic.actuator.thrust, 0.01, ic.actuator.elevator, -0.01)
+    for _ in range(20):
+        want = a.step(cmd, ZERO_DISTURBANCE)
+        assert b.advance(cmd, ZERO_DISTURBANCE) is None
+        got = b.state
+        assert got == want and b.state is got
+    b.close()
+    assert b.state == got  # still readable after close
+    with pytest.raises(AssertionError, match="reset"):
+        _ = plant().state

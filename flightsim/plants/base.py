@@ -130,8 +130,15 @@ class Plant(Protocol):
 
     def step(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> State: ...
 
+    # Optional: ``advance(applied, disturbance, surface) -> None``, ``step`` without reading the state
+    # back, which ``state`` then reads. When every plant's class has it, the loop advances them all
+    # and then reads their states (flightsim.sim; the JSBSim plant, whose frames then run back to
+    # back while JSBSim's code and data are in the caches).
+
     @property
-    def state(self) -> State: ...
+    def state(self) -> State:
+        """The state after the last reset or step."""
+        ...
 
     @property
     def actuator(self) -> Command:

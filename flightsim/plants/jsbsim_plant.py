@@ -268,9 +268,10 @@ class JSBSimPlant:
         self._fresh = False
         self._dv: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self._dw: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self._started = False  # reset() done (the state is readable)
+        self._state: State | None = None
         self._load()  # fail now (missing file, bad XML, unknown property), not at the first reset
         self._k = 0
-        self._state: State | None = None
         self._act_cache: Command | None = None
 
     # -- loading -------------------------------------------------------------------------------
@@ -334,6 +335,7 @@ class JSBSimPlant:
     def reset(self, ic: InitialCondition) -> State:
         """Start at ``ic`` (NED position about the origin, air-relative body velocity, Euler angles,
         body rates), trimmed: the actuators start exactly at the IC's actuator values."""
+        self._started = False
         if not self._fresh:
             self._load()  # a clean JSBSim (actuators, turbulence filters, random stream, IC object)
         self._fresh = False
@@ -396,6 +398,7 @@ class JSBSimPlant:
         self._act_cache = None
         self._applied = None
         self._state = self._read_state()
+        self._started = True
         return self._state
 
     def _check_start(self, ic: InitialCondition) -> None:
@@ -428,7 +431,15 @@ class JSBSimPlant:
     def step(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> State:
         """Write the applied command (N, rad), the surface faults (rho, bias per channel, into the
         model's fault properties) and the disturbance (d_v m/s^2, d_w rad/s^2, body), run one
-        JSBSim frame, return the state at t + dt."""
+        JSBSim frame, return the state at t + dt: :meth:`advance`, then :attr:`state`."""
+        self.advance(applied, disturbance, surface)
+        return self.state
+
+    def advance(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> None:
+        """:meth:`step` without reading the state back: the inputs written, one JSBSim frame run;
+        :attr:`state` reads the new state when first asked. The loop advances every UAV's plant,
+        then reads the states (flightsim.sim): JSBSim's frames run back to back, with its code and
+        data still in the caches (docs/performance.md, sixth pass)."""
         if self._run is None:
             raise RuntimeError("JSBSimPlant.step: the plant is closed")
         if surface is not self._surface and surface != self._surface:
@@ -459,8 +470,7 @@ class JSBSimPlant:
             raise RuntimeError("JSBSim run() reported failure")
         self._k += 1
         self._act_cache = None
-        self._state = self._read_state()
-        return self._state
+        self._state = None  # read by `state` when asked
 
     def _read_state(self) -> State:
         # LocalFrame.to_ned and wrap_pi written out (the same operations in the same order): this runs
@@ -491,8 +501,12 @@ class JSBSimPlant:
 
     @property
     def state(self) -> State:
-        assert self._state is not None, "reset() first"
-        return self._state
+        """The state at the last reset or step (read from JSBSim at the first ask after advance)."""
+        s = self._state
+        if s is None:
+            assert self._started, "reset() first"
+            s = self._state = self._read_state()
+        return s
 
     @property
     def actuator(self) -> Command:
@@ -526,7 +540,11 @@ class JSBSimPlant:
         }
 
     def close(self) -> None:
-        """Release the FGFDMExec and every cached property node (idempotent)."""
+        """Release the FGFDMExec and every cached property node (idempotent); the last state stays
+        readable."""
+        if self._started and self._state is None and self._fdm is not None:
+            self._state = self._read_state()
+        self._started = self._state is not None
         self._run: Callable[[], bool] | None = None
         self._node: dict[str, jsbsim.FGPropertyNode] = {}
         self._set_cmd = self._get_act = self._get_surf = self._set_f = self._set_m = self._get_state = ()
