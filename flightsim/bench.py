@@ -14,7 +14,8 @@
      ``time.perf_counter``. This splits the cost per UAV-step into plant, controller (with faults
      and network), sink (JSON encoding, compression, file) and the rest (state checks, margins,
      reference, disturbances, building the log records). The proxies add a little per call;
-     ``instrumentation_overhead_us`` estimates it from an empty timed call.
+     ``instrumentation_overhead_us`` estimates it from an empty timed call. (A proxy's class has no
+     ``advance``: this run steps the plants in turn, where the others advance them all, then read.)
 
 Then the same JSBSim aircraft are stepped bare (``FGFDMExec.run()`` alone, in the loop's lockstep
 order) for the same number of ticks, :data:`BARE_REPEATS` times; the fastest is the overhead ratio's
