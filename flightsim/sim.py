@@ -4,9 +4,11 @@ One tick k (t = k dt), for every UAV i:
     state_i -> network inbox (neighbours' last messages) -> controller_i.update -> command_i
     -> broadcast (delivered after the link's delay) -> faults_i.effects -> applied_i (command faults)
     -> plant_i.step(applied_i, d_i(t), surface faults)
-and the log sink receives state, reference, command, applied, actuator, margins, controller
-internals, fault maps, message ages and events. The run ends with an :class:`EndReason`, printed by
-the CLI and logged as metadata and as the last ``/events`` entry.
+(grouped across UAVs where that changes nothing: every law, then each UAV's broadcast, faults and
+records, then every plant; docs/architecture.md shows the order), and the log sink receives state,
+reference, command, applied, actuator, margins, controller internals, fault maps, message ages and
+events. The run ends with an :class:`EndReason`, printed by the CLI and logged as metadata and as
+the last ``/events`` entry.
 """
 
 from __future__ import annotations
