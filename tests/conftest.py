@@ -94,3 +94,24 @@ def raising(exc: BaseException):
         raise exc
 
     return f
+
+
+@pytest.fixture
+def ctrl_c():
+    """Ctrl-C as in a terminal: Python's default SIGINT handler for the test. A job started in the
+    background by a shell (``cmd &``, nohup) inherits SIGINT ignored, and the loop then leaves
+    Ctrl-C alone (as it should); the Ctrl-C tests set the terminal's behaviour themselves."""
+    import signal
+
+    prev = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, prev)
+
+
+def sigint_as_in_a_terminal() -> None:
+    """``preexec_fn`` of a child that should get Ctrl-C as in a terminal (see :func:`ctrl_c`)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

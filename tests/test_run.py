@@ -12,7 +12,7 @@ import jsonschema
 import numpy as np
 import pytest
 
-from conftest import SCENARIOS, AtCall, raising, write_scenario
+from conftest import SCENARIOS, AtCall, raising, sigint_as_in_a_terminal, write_scenario
 from flightsim.cli import main
 from flightsim.errors import ConstraintViolation
 from flightsim.log.mcap_sink import McapSink, epoch_ns
@@ -199,7 +199,7 @@ def _SigintAt(inner):
     return AtCall(inner, "update", 100, before=lambda: os.kill(os.getpid(), signal.SIGINT))
 
 
-def test_sigint_stops_the_run_at_a_tick_boundary_and_restores_the_handler(tmp_path, base_scenario):
+def test_sigint_stops_the_run_at_a_tick_boundary_and_restores_the_handler(tmp_path, base_scenario, ctrl_c):
     """Ctrl-C mid-tick does not cut a record: the tick completes, the run stops before the next one
     (every per-UAV topic then has the same number of records) and the caller's handler is back."""
     out = tmp_path / "s.mcap"
@@ -312,7 +312,8 @@ def test_sigint_to_the_cli_leaves_a_log_that_opens(tmp_path, base_scenario):
     p = write_scenario(tmp_path, base_scenario)
     out = tmp_path / "cut.mcap"
     proc = subprocess.Popen([sys.executable, "-m", "flightsim", "run", str(p), "-o", str(out), "-q"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_as_in_a_terminal)  # fmt: skip
     deadline = time.monotonic() + 60
     while (not out.exists() or out.stat().st_size < 200_000) and time.monotonic() < deadline:
         time.sleep(0.1)
