@@ -397,9 +397,9 @@ class JSBSimPlant:
         self._k = 0
         self._act_cache = None
         self._applied = None
-        self._state = self._read_state()
+        self._state = None
         self._started = True
-        return self._state
+        return self.state
 
     def _check_start(self, ic: InitialCondition) -> None:
         """The started state must be the IC (guards against JSBSim IC semantics changing)."""
@@ -472,14 +472,21 @@ class JSBSimPlant:
         self._act_cache = None
         self._state = None  # read by `state` when asked
 
-    def _read_state(self) -> State:
-        # LocalFrame.to_ned and wrap_pi written out (the same operations in the same order): this runs
-        # once per UAV-step, and the calls cost more than the arithmetic
+    @property
+    def state(self) -> State:
+        """The state at the last reset or step, read from JSBSim at the first ask after each."""
+        s = self._state
+        if s is not None:
+            return s
+        assert self._started, "reset() first"
+        # the read, written here (it runs once per UAV-step, and a call costs more than the
+        # arithmetic), with LocalFrame.to_ned and wrap_pi written out: the same operations in the
+        # same order
         g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, g15 = self._get_state
         fr = self.frame
         (o0, o1, o2), (r0, r1, r2) = fr.origin, fr.R
         dx, dy, dz = g0() * FT_M - o0, g1() * FT_M - o1, g2() * FT_M - o2
-        return State(
+        s = self._state = State(
             self._k * self.dt,
             r0[0] * dx + r0[1] * dy + r0[2] * dz,
             r1[0] * dx + r1[1] * dy + r1[2] * dz,
@@ -498,14 +505,6 @@ class JSBSimPlant:
             g14(),
             g15(),
         )
-
-    @property
-    def state(self) -> State:
-        """The state at the last reset or step (read from JSBSim at the first ask after advance)."""
-        s = self._state
-        if s is None:
-            assert self._started, "reset() first"
-            s = self._state = self._read_state()
         return s
 
     @property
@@ -543,7 +542,7 @@ class JSBSimPlant:
         """Release the FGFDMExec and every cached property node (idempotent); the last state stays
         readable."""
         if self._started and self._state is None and self._fdm is not None:
-            self._state = self._read_state()
+            _ = self.state  # read while the property nodes are there
         self._started = self._state is not None
         self._run: Callable[[], bool] | None = None
         self._node: dict[str, jsbsim.FGPropertyNode] = {}
