@@ -129,35 +129,34 @@ def _check_restricted(node: ast.AST, src: str) -> None:
             raise ExpressionError(f"{node.func.id}() needs constant times in {src!r} (allowed: {RESTRICTED_SET})")
 
 
-def _parse(src: str | float | int, restricted: bool) -> tuple[ast.AST, ast.expr]:
-    """(the parsed tree, the checked tree) of ``src``: a number or an expression string in t."""
+def _parse(src: str | float | int, restricted: bool) -> ast.expr:
+    """The checked tree (made by _build) of ``src``: a number or an expression string in t."""
     if isinstance(src, bool):
         raise ExpressionError(f"expected a number or an expression, got {src!r}")
     if isinstance(src, int | float):
         c = float(src)
         if not math.isfinite(c):
             raise ExpressionError(f"expected a finite number, got {src!r}")
-        node = ast.Constant(c)
-        return node, _num(c)
+        return _num(c)
     if not isinstance(src, str):
         raise ExpressionError(f"expected a number or an expression string, got {type(src).__name__}")
     try:
         tree = ast.parse(src.strip(), mode="eval")
     except SyntaxError as e:
         raise ExpressionError(f"cannot parse {src!r}: {e.msg}") from None
-    return tree, _build(tree, src, restricted)
+    return _build(tree, src, restricted)
 
 
 def parse_expression(src: str | float | int, restricted: bool = False) -> Expr:
     """Compile ``src`` (a number or an expression string in t) to a function of t; ``restricted``
     selects the disturbance set (module docstring)."""
-    return _function(_parse(src, restricted)[1], repr(src))
+    return _function(_parse(src, restricted), repr(src))
 
 
 def parse_expressions(srcs: Sequence[str | float | int], restricted: bool = False) -> Callable[[float], tuple]:
     """Compile several expressions into one function of t that returns their values as a tuple, in
     order (each value the float :func:`parse_expression` of it gives)."""
-    body = ast.Tuple([_parse(s, restricted)[1] for s in srcs], ast.Load())
+    body = ast.Tuple([_parse(s, restricted) for s in srcs], ast.Load())
     return _function(body, repr(list(srcs)))
 
 
@@ -206,5 +205,5 @@ def _d(node: ast.expr) -> tuple[ast.expr, ast.expr]:
 
 def parse_expression_with_derivative(src: str | float | int) -> Pair:
     """Compile ``src`` to (f, f') with the exact derivative f' = df/dt (see :func:`_d`)."""
-    f, df = _d(_parse(src, False)[1])
+    f, df = _d(_parse(src, False))
     return _function(f, repr(src)), _function(df, f"d/dt {src!r}")

@@ -261,8 +261,7 @@ class JSBSimPlant:
         m = airframe.mass_kg
         self._force_scale = m / LBF_N  # (m/s^2) -> lbf
         self._J = airframe.inertia
-        self._limits = {ch: (airframe.actuators[ch].lo, airframe.actuators[ch].hi) for ch in CHANNELS}
-        self._limit_pairs = tuple(self._limits[ch] for ch in CHANNELS)
+        self._limit_pairs = tuple((airframe.actuators[ch].lo, airframe.actuators[ch].hi) for ch in CHANNELS)
         self._applied: Command | None = None
         self._fdm: jsbsim.FGFDMExec | None = None
         self._fresh = False
@@ -417,8 +416,9 @@ class JSBSimPlant:
             if abs(get(name) - value) > 1e-6 * max(1.0, abs(value)):
                 raise RuntimeError(f"JSBSim start: {name} = {get(name)!r}, expected {value!r}")
         a = ic.actuator
-        for ch, g, val in zip(CHANNELS, self._get_act, (a.thrust, a.aileron, a.elevator, a.rudder)):
-            lo, hi = self._limits[ch]
+        for ch, g, (lo, hi), val in zip(
+            CHANNELS, self._get_act, self._limit_pairs, (a.thrust, a.aileron, a.elevator, a.rudder)
+        ):
             if g() != min(max(val, lo), hi):
                 raise RuntimeError(f"JSBSim start: {ch} actuator at {g()!r}, expected {val!r}")
 
