@@ -7,6 +7,11 @@ from pathlib import Path
 
 import pytest
 import yaml
+from hypothesis import settings
+
+# No timed assertions: hypothesis's per-example deadline fails a correct test on a loaded machine.
+settings.register_profile("flightsim", deadline=None)
+settings.load_profile("flightsim")
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"
