@@ -1,5 +1,5 @@
 """Command line: ``flightsim run``, ``validate``, ``bench``, ``report``, ``plot``, ``compare``, ``compare-plants``,
-``sweep``, ``sweep-plot``.
+``sweep``, ``sweep-plot``, ``layout``.
 
 Every error ends with a non-zero exit and a one-line reason (several lines only when a scenario
 has several problems, one per problem).
@@ -55,7 +55,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     if ctrl not in controllers.available():
         raise FlightsimError(f"--controller: unknown controller {ctrl!r}; known: {', '.join(controllers.available())}")
     out = Path(args.output) if args.output else _default_log_path(Path(args.scenario), loaded.name, plant, ctrl)
-    sink = open_log(out, sc)
+    live, realtime = _live_server(args)
+    sink = open_log(out, sc, live=live, realtime=realtime)
+    if live is not None and not args.quiet:
+        print(
+            f"{loaded.name}: live at {live.url} (Foxglove: Open connection -> Foxglove WebSocket; layout: "
+            f"flightsim layout --uavs {len(sc.uavs)}), {realtime:g}x real time",
+            file=sys.stderr,
+            flush=True,
+        )
     try:
         sim = Simulation(loaded, sink, plant=plant, controller=ctrl)
     except BaseException:
@@ -77,6 +85,47 @@ def cmd_run(args: argparse.Namespace) -> int:
     if res.reason is EndReason.INTERRUPTED:
         return 130
     return 0 if res.ok else 2
+
+
+def _live_server(args: argparse.Namespace):
+    """``flightsim run --live``: the started server (flightsim.log.live.LiveServer) and the pacing
+    factor (1 unless --realtime says otherwise), or (None, 0) without --live."""
+    if not args.live:
+        given = [o for o, v in (("--host", args.host), ("--port", args.port), ("--realtime", args.realtime)) if v is not None]
+        if given:
+            raise FlightsimError(f"{', '.join(given)}: only with --live")
+        return None, 0.0
+    from flightsim.log.live import DEFAULT_HOST, DEFAULT_PORT, LiveServer
+
+    realtime = 1.0 if args.realtime is None else args.realtime
+    if not (realtime >= 0.0 and realtime != float("inf")):
+        raise FlightsimError(f"--realtime: expected a factor >= 0 (0: as fast as possible), got {realtime:g}")
+    port = DEFAULT_PORT if args.port is None else args.port
+    return LiveServer(args.host or DEFAULT_HOST, port), realtime
+
+
+def cmd_layout(args: argparse.Namespace) -> int:
+    from flightsim.log.foxglove import layout_json
+
+    n = 3 if args.uavs is None else args.uavs
+    if args.scenario:
+        from flightsim.scenario import load_scenario
+
+        if args.uavs is not None:
+            raise FlightsimError("--uavs: give a number of UAVs or a scenario file, not both")
+        n = len(load_scenario(args.scenario).model.uavs)
+    if n < 1:
+        raise FlightsimError(f"--uavs: expected a number of UAVs >= 1 (or a scenario file), got {n}")
+    if not 1 <= args.follow <= n:
+        raise FlightsimError(f"--follow: expected a UAV from 1 to {n}, got {args.follow}")
+    text = layout_json(n, args.follow, args.app)
+    if args.output in (None, "-"):
+        sys.stdout.write(text)
+    else:
+        Path(args.output).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.output).write_text(text)
+        print(args.output)
+    return 0
 
 
 #: Short topic names ``flightsim report`` needs (per UAV).
@@ -259,7 +308,24 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--controller", help="override the scenario's controller (a registered name)")
     r.add_argument("-o", "--output", help="log file (default logs/<scenario>-<plant>-<controller>.mcap)")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--live", action="store_true", help="also serve the run to Foxglove (WebSocket, foxglove-sdk)")
+    r.add_argument("--host", help="with --live: address to bind (default 127.0.0.1, this machine only)")
+    r.add_argument("--port", type=int, help="with --live: port (default 8765; 0: any free port)")
+    r.add_argument(
+        "--realtime", type=float, metavar="FACTOR", help="with --live: fly at FACTOR x real time (default 1; 0: "
+        "as fast as possible)"
+    )  # fmt: skip
     r.set_defaults(func=cmd_run)
+    ly = sub.add_parser("layout", help="write the Foxglove layout for N UAVs (Import layout in Foxglove)")
+    ly.add_argument("scenario", nargs="?", help="take the number of UAVs from this scenario file")
+    ly.add_argument("--uavs", type=int, help="number of UAVs (default 3, or the scenario's)")
+    ly.add_argument("--follow", type=int, default=1, help="UAV the 3D panel follows (default 1)")
+    ly.add_argument(
+        "--app", choices=("foxglove", "lichtblick"), default="foxglove", help="angles in degrees through .@degrees "
+        "(current Foxglove, the default) or .@rad2deg (Lichtblick and Foxglove Studio 1.x)"
+    )  # fmt: skip
+    ly.add_argument("-o", "--output", help="layout file (default: standard output)")
+    ly.set_defaults(func=cmd_layout)
     v = sub.add_parser("validate", help="check scenario files without flying them")
     v.add_argument("scenarios", nargs="+")
     v.set_defaults(func=cmd_validate)

@@ -77,15 +77,16 @@ class FaultEffects:
             r0 * command.thrust + b0, r1 * command.aileron + b1, r2 * command.elevator + b2, r3 * command.rudder + b3
         )
 
-    def record(self) -> dict[str, float | None]:
+    def record(self) -> dict[str, float]:
         """The ``/uav{i}/fault`` fields (without t): per channel and placement rho, bias and the
-        stuck value (= bias when rho = 0, else None)."""
-        out: dict[str, float | None] = {}
+        stuck value (= bias when rho = 0; the key is left out otherwise, flightsim.log.contract)."""
+        out: dict[str, float] = {}
         for prefix, eff in (("", self.command), ("surface_", self.surface)):
             for ch, (r, b) in zip(CHANNELS, eff):
                 out[f"{ch}_{prefix}rho"] = r
                 out[f"{ch}_{prefix}bias"] = b
-                out[f"{ch}_{prefix}stuck"] = b if r == 0.0 else None
+                if r == 0.0:
+                    out[f"{ch}_{prefix}stuck"] = b
         return out
 
 

@@ -182,18 +182,19 @@ class LinkNetwork:
         """Whether the link from ``sender`` to ``receiver`` carries messages sent at t (s)."""
         return not self._links[(sender, receiver)].spec.is_down(t)
 
-    def record(self, tick: int, receiver: int) -> dict[str, float | None]:
+    def record(self, tick: int, receiver: int) -> dict[str, float]:
         """The ``/uav{i}/network`` fields (without t) of ``receiver`` at ``tick``: per neighbour j
-        ``age_from_{j}_ticks``, ``age_from_{j}_s`` (None before the first message), ``link_from_{j}_up``
-        (1/0) and ``lost_from_{j}`` (messages lost so far)."""
+        ``age_from_{j}_ticks``, ``age_from_{j}_s`` (both left out before the first message,
+        flightsim.log.contract), ``link_from_{j}_up`` (1/0) and ``lost_from_{j}`` (messages lost so far)."""
         held = self._held[receiver]
-        out: dict[str, float | None] = {}
+        out: dict[str, float] = {}
         t = tick * self.dt
         for j, k_ticks, k_s, k_up, k_lost, lk in self._record_keys[receiver]:
             h = held.get(j)
-            age = None if h is None else tick - h[0]
-            out[k_ticks] = age
-            out[k_s] = None if age is None else age * self.dt
+            if h is not None:
+                age = tick - h[0]
+                out[k_ticks] = age
+                out[k_s] = age * self.dt
             out[k_up] = 0.0 if lk.spec.is_down(t) else 1.0  # is_up
             out[k_lost] = lk.lost
         return out

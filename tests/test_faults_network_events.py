@@ -84,7 +84,7 @@ def test_lock_in_place_holds_the_position_at_onset_and_releases_after():
     e1 = f.effects(1.002, Command(0, 0, 0.07, 0), STATE)
     e2 = f.effects(1.5, Command(0, 0, -0.3, 0), STATE)  # the position moves on: the lock holds
     assert e1.command[2] == e2.command[2] == (0.0, 0.07)
-    assert e2.record()["elevator_stuck"] == 0.07 and e2.record()["aileron_stuck"] is None
+    assert e2.record()["elevator_stuck"] == 0.07 and "aileron_stuck" not in e2.record()  # no value: left out
     f.effects(2.1, Command(0, 0, 0.2, 0), STATE)
     assert f.effects(1.5, Command(0, 0, 0.2, 0), STATE).command[2] == (0.0, 0.2)  # a new onset, a new value
 
@@ -167,8 +167,8 @@ def test_stuck_and_lock_at_the_surface_show_in_actuator_not_applied(tmp_path, ba
     ap2, ac2e = at(sink, "/uav2/applied", "elevator"), at(sink, "/uav2/actuator", "elevator")
     onset = max(t for t in ac2e if t <= 0.3)  # the last position before the first faulted tick
     assert all(ap2[t] == ac2e[onset] for t in ap2 if 0.3 < t <= 0.7)
-    fault = at(sink, "/uav2/fault", "aileron_surface_stuck")
-    assert fault[0.5] == act2[0.5] and fault[0.1] is None
+    fault = {t: r.get("aileron_surface_stuck") for t, r in sink.records["/uav2/fault"]}
+    assert fault[0.5] == act2[0.5] and fault[0.1] is None  # nothing held before onset: the key is left out
 
 
 def test_task2_elevator_fault_only_on_uav2_elevator_in_its_window(tmp_path):
@@ -254,7 +254,7 @@ def test_link_faults_in_the_loop_and_the_network_topic(tmp_path, base_scenario):
     res, sink = fly(tmp_path, base_scenario)
     assert res.ok, res.message
     net2 = dict(sink.records["/uav2/network"])
-    assert net2[0.0]["age_from_1_ticks"] is None and net2[0.0]["age_from_1_s"] is None
+    assert "age_from_1_ticks" not in net2[0.0] and "age_from_1_s" not in net2[0.0]  # none held yet: left out
     assert net2[0.02]["age_from_1_ticks"] == 10 and net2[0.3]["age_from_1_s"] == pytest.approx(0.02)
     assert net2[0.1]["link_from_3_up"] == 1.0 and net2[0.25]["link_from_3_up"] == 0.0
     assert dict(sink.records["/uav1/network"])[0.1]["age_from_2_ticks"] == 1  # one way: 2 -> 1 is ideal

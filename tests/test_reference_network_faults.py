@@ -110,9 +110,9 @@ def test_faults_inside_and_outside_window():
     assert f.apply(18.0, c).elevator == 0.9 * 0.05
     assert f.apply(18.002, c) == c
     rec = f.effects(16.0, c, None).record()
-    assert rec["elevator_rho"] == 0.9 and rec["elevator_bias"] == 0.0 and rec["elevator_stuck"] is None
+    assert rec["elevator_rho"] == 0.9 and rec["elevator_bias"] == 0.0 and "elevator_stuck" not in rec
     assert all(rec[f"{ch}_rho"] == 1.0 for ch in ("thrust", "aileron", "rudder"))
-    assert all(v in (1.0, 0.0, None) for v in f.effects(19.0, c, None).record().values())
+    assert all(v in (1.0, 0.0) for v in f.effects(19.0, c, None).record().values())
 
 
 def test_fault_kinds_combine_in_order():

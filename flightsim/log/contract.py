@@ -107,13 +107,13 @@ for _pre, _where in (("", "at the command, before the actuator"), ("surface_", "
         _u = "N" if _c == "thrust" else "rad"
         FAULT_DOC[f"{_c}_{_pre}rho"] = f"{_c} effectiveness rho {_where} (1 healthy; (12)/(16))"
         FAULT_DOC[f"{_c}_{_pre}bias"] = f"{_c} additive term {_where}, T_f / delta_f of (12)/(16) ({_u})"
-        FAULT_DOC[f"{_c}_{_pre}stuck"] = f"{_c} held value {_where} when rho = 0, else null ({_u})"
+        FAULT_DOC[f"{_c}_{_pre}stuck"] = f"{_c} held value {_where} when rho = 0, else left out ({_u})"
 
 #: ``/uav{i}/network`` fields, per neighbour j (pattern -> doc).
 NETWORK_DOC = {
     "t": "simulation time (s)",
-    "age_from_{j}_ticks": "age of the message held from neighbour j (ticks; null before the first)",
-    "age_from_{j}_s": "age of the message held from neighbour j (s; null before the first)",
+    "age_from_{j}_ticks": "age of the message held from neighbour j (ticks; left out before the first)",
+    "age_from_{j}_s": "age of the message held from neighbour j (s; left out before the first)",
     "link_from_{j}_up": "1 when messages sent now by j reach this UAV (link not down), else 0",
     "lost_from_{j}": "messages from j lost so far (random loss and down windows)",
 }
@@ -141,7 +141,38 @@ def _doc(doc: dict[str, str], key: str) -> str:
 
 
 def _nullable(key: str) -> bool:
+    """Fields that have no value at some times (a stuck value while rho != 0, a neighbour's age before
+    its first message): the record leaves the key out then, and the schema does not require it."""
     return key.endswith("_stuck") or key.startswith("age_from_")
+
+
+def _uav_fields(key: str, record: dict) -> list[str]:
+    """Every field a ``/uav{i}/<key>`` topic can carry, given its first record (which may leave out
+    the nullable ones): the fault topic's fixed set; per neighbour j named in the network record (by
+    ``link_from_{j}_up``, always present) its four fields; else the record's keys."""
+    if key == "fault":
+        return list(FAULT_DOC)
+    if key == "network":
+        js = [m.group(2) for m in map(_NETWORK_RE.match, record) if m and m.group(1) == "link_from"]
+        out = ["t"] + [f.replace("{j}", j) for j in js for f in NETWORK_DOC if f != "t"]
+        return out + [k for k in record if k not in out]
+    return list(record)
+
+
+#: JSON schema ``type`` of a value of a generic record (one type per field, as Foxglove's parser takes).
+_JSON_TYPES = ((bool, "boolean"), (int, "number"), (float, "number"), (str, "string"))
+
+
+def json_type(topic: str, key: str, value: object) -> str:
+    """The one JSON schema type of a generic topic's field, from its value in the topic's first record:
+    ``boolean``, ``number`` or ``string``; None counts as a number (a non-finite number is written as
+    null). Raises ValueError naming the topic and field for any other value (a list, a mapping)."""
+    if value is None:
+        return "number"
+    for cls, name in _JSON_TYPES:
+        if isinstance(value, cls):
+            return name
+    raise ValueError(f"topic {topic}: field {key}: expected a number, boolean or string, got {type(value).__name__}")
 
 
 _UAV_RE = re.compile(r"^/uav(\d+)/(\w+)$")
@@ -180,16 +211,17 @@ def schema_for(topic: str, record: dict) -> tuple[str, dict]:
     m = _UAV_RE.match(topic)
     if m and m.group(2) in _UAV_TOPICS:
         name, title, doc = _UAV_TOPICS[m.group(2)]
-        props = {
-            k: {"type": ["number", "null"] if _nullable(k) else "number", "description": _doc(doc, k)} for k in record
-        }
+        keys = _uav_fields(m.group(2), record)
+        props = {k: {"type": "number", "description": _doc(doc, k)} for k in keys}
+        required = [k for k in keys if not _nullable(k)]
     else:
         name, title = "flightsim." + topic.strip("/").replace("/", "."), f"Signals of {topic}"
-        props = {k: {"type": ["number", "boolean", "string", "null"]} for k in record}
+        props = {k: {"type": json_type(topic, k, v)} for k, v in record.items()}
+        required = list(record)
     return name, {
         "$schema": "http://json-schema.org/draft-07/schema#",
         "title": title,
         "type": "object",
         "properties": props,
-        "required": list(record),
+        "required": required,
     }

@@ -35,7 +35,7 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 from operator import itemgetter
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from flightsim.log.contract import uav_topic
 from flightsim.log.foxglove_messages import (  # noqa: F401 (importable from here as before)
@@ -317,24 +317,61 @@ class FoxgloveSink:
         self.inner.close()
 
 
-def open_log(path: str | Path, sc: Scenario, writer: str = "process") -> FoxgloveSink:
+def open_log(
+    path: str | Path, sc: Scenario, writer: str = "process", live: Any = None, realtime: float = 0.0
+) -> FoxgloveSink:
     """The run log of a scenario: an MCAP file at ``path`` (epoch ``log.start_time_utc``) with the
     Foxglove topics. Used by ``flightsim run`` and ``flightsim bench``. ``writer``: where the MCAP
-    writer runs, ``process`` or ``inline`` (flightsim.log.mcap_sink; the same bytes)."""
+    writer runs, ``process`` or ``inline`` (flightsim.log.mcap_sink; the same bytes), or ``sdk`` (the
+    foxglove-sdk package's writer, flightsim.log.live; measured in docs/performance.md). ``live``: a
+    :class:`flightsim.log.live.LiveServer` that also serves every record, paced at ``realtime`` x real
+    time (0: not paced); the server is stopped when the sink closes."""
     t0 = epoch_ns(sc.log.start_time_utc)
+    if writer == "sdk" or live is not None:
+        from flightsim.log.live import SdkSink, sdk_mcap_sink
+
+        if writer == "sdk":
+            if live is not None:
+                raise ValueError("open_log: a live server writes its file with the project's writer")
+            return FoxgloveSink.for_scenario(sdk_mcap_sink(path, t0), sc, t0)
+        mc: McapSink | None = None
+        try:
+            mc = McapSink(path, t0, writer=writer)
+            inner = SdkSink(live.context, t0, inner=mc, server=live, realtime=realtime)
+        except BaseException:
+            try:
+                if mc is not None:
+                    mc.close()
+            finally:
+                live.stop()
+            raise
+        return FoxgloveSink.for_scenario(inner, sc, t0)
     return FoxgloveSink.for_scenario(McapSink(path, t0, writer=writer), sc, t0)
 
 
-def layout(n_uavs: int, follow: int = 1) -> dict:
+#: The path modifier that shows radians in degrees, per Foxglove app: current Foxglove (``.@degrees``)
+#: and its open-source lineage, Foxglove Studio 1.x and Lichtblick (``.@rad2deg``). Each app ignores
+#: the other's modifier without a word and plots radians, so a layout is written for one of them.
+DEGREE_MODIFIERS = {"foxglove": ".@degrees", "lichtblick": ".@rad2deg"}
+
+
+def layout(n_uavs: int, follow: int = 1, app: str = "foxglove") -> dict:
     """A Foxglove layout (the JSON of "Import layout"): a 3D panel following ``uav{follow}/base_link``
-    with ``/scene``, a Map of every ``/uav{i}/fix``, Plots of V, phi, theta, psi (degrees, through
-    Foxglove's ``.@degrees``) of every UAV against the reference, and a Log panel on ``/events``.
-    ``foxglove/flightsim-layout.json`` is ``layout(3)``."""
+    with ``/scene``, a Map of every ``/uav{i}/fix``, Plots of V, phi, theta, psi of every UAV against
+    the reference (angles in degrees through the ``app``'s path modifier, :data:`DEGREE_MODIFIERS`),
+    each titled through ``foxglovePanelTitle``, and a Log panel on ``/events``. The same topics serve
+    a log file and a live run (``flightsim run --live``). ``foxglove/flightsim-layout.json`` and the
+    package's ``flightsim/data/flightsim-layout.json`` are ``layout(3)`` (``flightsim layout``)."""
+    if app not in DEGREE_MODIFIERS:
+        raise ValueError(f"app: expected one of {', '.join(DEGREE_MODIFIERS)}, got {app!r}")
+    if n_uavs < 1 or not 1 <= follow <= n_uavs:
+        raise ValueError(f"layout: expected 1 <= follow <= n_uavs, got n_uavs {n_uavs}, follow {follow}")
     ids = range(1, n_uavs + 1)
     hexes = ["#" + "".join(f"{round(255 * c):02x}" for c in COLOURS[(i - 1) % len(COLOURS)]) for i in ids]
+    to_deg = DEGREE_MODIFIERS[app]
 
     def plot(ch: str, unit: str) -> dict:
-        suffix = "" if ch == "V" else ".@degrees"
+        suffix = "" if ch == "V" else to_deg
         paths = [
             {"value": f"/uav{i}/state.{ch}{suffix}", "enabled": True, "timestampMethod": "receiveTime",
              "label": f"UAV{i}", "color": hexes[i - 1]}
@@ -342,12 +379,13 @@ def layout(n_uavs: int, follow: int = 1) -> dict:
         ]  # fmt: skip
         paths.append({"value": f"/uav1/reference.{ch}{suffix}", "enabled": True, "timestampMethod": "receiveTime",
                       "label": "reference", "color": "#000000"})  # fmt: skip
-        return {"title": f"{ch} ({unit})", "paths": paths, "showLegend": True, "legendDisplay": "floating",
-                "showXAxisLabels": True, "showYAxisLabels": True, "isSynced": True,
+        return {"foxglovePanelTitle": f"{ch} ({unit})", "paths": paths, "showLegend": True,
+                "legendDisplay": "floating", "showXAxisLabels": True, "showYAxisLabels": True, "isSynced": True,
                 "xAxisVal": "timestamp"}  # fmt: skip
 
     config = {
         "3D!flightsim": {
+            "foxglovePanelTitle": f"3D (following uav{follow})",
             "followTf": f"uav{follow}/base_link",
             "followMode": "follow-position",
             "scene": {"transforms": {"showLabel": False}},
@@ -367,6 +405,7 @@ def layout(n_uavs: int, follow: int = 1) -> dict:
             },  # fmt: skip
         },
         "map!flightsim": {
+            "foxglovePanelTitle": "Map",
             "layer": "map",
             "followTopic": f"/uav{follow}/fix",
             "zoomLevel": 17,
@@ -377,7 +416,7 @@ def layout(n_uavs: int, follow: int = 1) -> dict:
         "Plot!phi": plot("phi", "deg"),
         "Plot!theta": plot("theta", "deg"),
         "Plot!psi": plot("psi", "deg"),
-        "RosOut!events": {"topicToRender": "/events", "searchTerms": [], "minLogLevel": 1},
+        "RosOut!events": {"foxglovePanelTitle": "Events", "topicToRender": "/events", "searchTerms": [], "minLogLevel": 1},
     }
     plots = {
         "direction": "column",
@@ -397,3 +436,10 @@ def layout(n_uavs: int, follow: int = 1) -> dict:
             "splitPercentage": 42,
         },
     }
+
+
+def layout_json(n_uavs: int, follow: int = 1, app: str = "foxglove") -> str:
+    """:func:`layout` as the text of a layout file (indented, a final newline)."""
+    import json
+
+    return json.dumps(layout(n_uavs, follow, app), indent=2) + "\n"

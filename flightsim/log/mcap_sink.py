@@ -432,6 +432,22 @@ class McapSink:
         if len(cids) >= BATCH_MESSAGES:
             self._ship()
 
+    def write_encoded(self, topic: str, t: float, record: dict, data: bytes) -> None:
+        """:meth:`write` of ``record`` whose JSON the caller has made: ``data`` is ``orjson.dumps(record)``
+        (flightsim.log.live.SdkSink encodes a record once for this file and the live server)."""
+        cid = self._channels.get(topic)
+        if cid is None:
+            cid = self._channel(topic, record)
+        cids = self._cids
+        if t != self._t:
+            self._t = t
+            self._marks.extend((len(cids), self.t0_ns + int(round(t * 1e9))))  # log_time_ns
+        self._payloads += data
+        self._payloads += b"\n"
+        cids.append(cid)
+        if len(cids) >= BATCH_MESSAGES:
+            self._ship()
+
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         """The record ``dict(zip(fields, values))`` (floats; flightsim.log.sink.LogSink): the floats
         are packed into the batch and the writer encodes the JSON, the same bytes as :meth:`write`.
