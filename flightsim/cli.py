@@ -91,7 +91,9 @@ def _live_server(args: argparse.Namespace):
     """``flightsim run --live``: the started server (flightsim.log.live.LiveServer) and the pacing
     factor (1 unless --realtime says otherwise), or (None, 0) without --live."""
     if not args.live:
-        given = [o for o, v in (("--host", args.host), ("--port", args.port), ("--realtime", args.realtime)) if v is not None]
+        given = [
+            o for o, v in (("--host", args.host), ("--port", args.port), ("--realtime", args.realtime)) if v is not None
+        ]
         if given:
             raise FlightsimError(f"{', '.join(given)}: only with --live")
         return None, 0.0

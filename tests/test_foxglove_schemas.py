@@ -53,7 +53,11 @@ def foxglove_rule_errors(schema: dict, path: str = "") -> list[str]:
             ity = items.get("type")
             if ity == "object":
                 errors += foxglove_rule_errors(items, where + "[].")
-            elif not isinstance(ity, str) or ity not in SCALARS or (ity == "string" and items.get("contentEncoding") is not None):
+            elif (
+                not isinstance(ity, str)
+                or ity not in SCALARS
+                or (ity == "string" and items.get("contentEncoding") is not None)
+            ):
                 errors.append(f"{where}: unsupported array item type {ity!r}")
         else:
             errors.append(f"{where}: unsupported type {ty!r}")
@@ -112,7 +116,9 @@ def _channels(path: Path) -> list[tuple[str, str, dict]]:
     """(topic, schema name, JSON schema) of every channel of a log."""
     with path.open("rb") as f:
         s = make_reader(f).get_summary()
-    return [(c.topic, s.schemas[c.schema_id].name, json.loads(s.schemas[c.schema_id].data)) for c in s.channels.values()]
+    return [
+        (c.topic, s.schemas[c.schema_id].name, json.loads(s.schemas[c.schema_id].data)) for c in s.channels.values()
+    ]
 
 
 def test_every_channel_follows_foxglove_rule_and_its_payloads_validate(contract_logs):

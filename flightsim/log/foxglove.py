@@ -416,7 +416,12 @@ def layout(n_uavs: int, follow: int = 1, app: str = "foxglove") -> dict:
         "Plot!phi": plot("phi", "deg"),
         "Plot!theta": plot("theta", "deg"),
         "Plot!psi": plot("psi", "deg"),
-        "RosOut!events": {"foxglovePanelTitle": "Events", "topicToRender": "/events", "searchTerms": [], "minLogLevel": 1},
+        "RosOut!events": {
+            "foxglovePanelTitle": "Events",
+            "topicToRender": "/events",
+            "searchTerms": [],
+            "minLogLevel": 1,
+        },
     }
     plots = {
         "direction": "column",
