@@ -254,13 +254,24 @@ def bench_closed_loop(
     graph: str = "ring",
     log: str = "all",
     writer: str = "process",
+    live: bool = False,
 ) -> dict[str, Any]:
     """Fly ``scenario_path`` (optionally shortened to ``duration_s``, or scaled to ``uavs`` UAVs on a
     ``graph``) three ways (module docstring) and step the same number of bare JSBSim aircraft; return
     wall times (s), the overhead ratio and the cost per UAV-step (us) split into plant, controller,
-    faults and network, logging and the rest."""
-    from flightsim.log.foxglove import open_log
+    faults and network, logging and the rest. ``writer``: the MCAP writer (``process``, ``inline``
+    or ``sdk``, flightsim.log.foxglove.open_log); ``live``: also serve the run (a
+    flightsim.log.live.LiveServer on a free loopback port, no client, not paced), as ``flightsim run
+    --live --realtime 0`` does."""
+    from flightsim.log.foxglove import open_log as _open_log
     from flightsim.log.sink import NullSink
+
+    def open_log(path: Path, sc: Any, writer: str) -> Any:
+        if not live:
+            return _open_log(path, sc, writer)
+        from flightsim.log.live import LiveServer
+
+        return _open_log(path, sc, writer, live=LiveServer("127.0.0.1", 0), realtime=0.0)
 
     if log not in LOG_MODES:
         raise ValueError(f"--log: expected one of {', '.join(LOG_MODES)}, got {log!r}")
@@ -318,6 +329,7 @@ def bench_closed_loop(
         "controller": controller,
         "log": log,
         "writer": writer,
+        "live": live,
         "graph": graph if uavs is not None else "scenario",
         "end": res.reason.value,
         "uavs": n_uav,
@@ -419,6 +431,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         graph=args.graph,
         log=args.log,
         writer=args.writer,
+        live=args.live,
     )
     out: dict[str, Any] = {
         "machine": _machine(),
@@ -439,7 +452,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     p, s = c["per_uav_step_us"], c["instrumented_per_uav_step_us"]
     print(
         f"closed loop {c['scenario']} ({c['plant']}, {c['controller']}, {c['uavs']} UAVs, graph {c['graph']}, "
-        f"{c['sim_time_s']:g} s, log {c['log']}, {c['end']}): wall {c['wall_s']:.2f} s "
+        f"{c['sim_time_s']:g} s, log {c['log']}, writer {c['writer']}{', live' if c['live'] else ''}, "
+        f"{c['end']}): wall {c['wall_s']:.2f} s "
         f"({c['realtime_factor']:.2f}x real time), without logging {c['wall_no_log_s']:.2f} s"
     )
     print(
@@ -486,9 +500,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         "command, applied at full rate and the rest at 50 Hz; 50hz: every topic at 50 Hz; none"
     )  # fmt: skip
     b.add_argument(
-        "--writer", choices=("process", "inline"), default="process",
-        help="MCAP writer in a child process (the default, as flightsim run) or on the loop's thread",
+        "--writer", choices=("process", "inline", "sdk"), default="process",
+        help="MCAP writer in a child process (the default, as flightsim run), on the loop's thread, or the "
+        "foxglove-sdk package's writer",
     )  # fmt: skip
+    b.add_argument("--live", action="store_true", help="also serve the run live (no client, not paced)")
     b.add_argument("--steps", type=int, default=0, help="also time N bare FGFDMExec.run() steps alone")
     b.add_argument("--memory", nargs=2, metavar=("S1", "S2"), help="peak RSS of runs of S1 and S2 seconds")
     b.set_defaults(func=cmd_bench)

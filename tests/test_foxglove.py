@@ -152,8 +152,10 @@ def test_foxglove_log_is_deterministic(fox_log):
 
 
 def test_shipped_layout_is_generated_and_names_topics_the_log_has(fox_log):
-    shipped = json.loads((ROOT / "foxglove" / "flightsim-layout.json").read_text())
-    assert shipped == layout(3)
+    from flightsim.log.foxglove import layout_json
+
+    for shipped in (ROOT / "foxglove" / "flightsim-layout.json", ROOT / "flightsim" / "data" / "flightsim-layout.json"):
+        assert shipped.read_text() == layout_json(3), f"{shipped}: regenerate with flightsim layout --uavs 3 -o ..."
     L = read_log(fox_log[0])
     cfg = layout(2)["configById"]
     for panel in cfg.values():
@@ -173,3 +175,40 @@ def test_vendored_schemas_are_package_data():
     for name in WELL_KNOWN:
         s = foxglove_schema(name)
         assert s["title"] == name and s["type"] == "object"
+
+
+def test_layout_titles_every_panel_and_writes_degrees_for_the_app():
+    from flightsim.log.foxglove import DEGREE_MODIFIERS
+
+    for app, modifier in DEGREE_MODIFIERS.items():
+        cfg = layout(4, follow=2, app=app)["configById"]
+        assert all(panel.get("foxglovePanelTitle") for panel in cfg.values())  # what Foxglove shows as title
+        assert not any("title" in panel for panel in cfg.values())
+        assert cfg["Plot!phi"]["foxglovePanelTitle"] == "phi (deg)" and cfg["Plot!V"]["foxglovePanelTitle"] == "V (m/s)"
+        angles = [p["value"] for k in ("Plot!phi", "Plot!theta", "Plot!psi") for p in cfg[k]["paths"]]
+        assert len(angles) == 3 * 5 and all(v.endswith(modifier) for v in angles)
+        assert not any("@" in p["value"] for p in cfg["Plot!V"]["paths"])
+        assert cfg["3D!flightsim"]["followTf"] == "uav2/base_link" and "frame:uav4/base_link" in cfg["3D!flightsim"][
+            "transforms"
+        ]
+    assert DEGREE_MODIFIERS == {"foxglove": ".@degrees", "lichtblick": ".@rad2deg"}
+    with pytest.raises(ValueError, match="follow"):
+        layout(2, follow=3)
+
+
+def test_layout_command_writes_the_layout_of_n_uavs_and_of_a_scenario(tmp_path, capsys):
+    import tomllib
+
+    from flightsim.cli import main
+
+    out = tmp_path / "six.json"
+    assert main(["layout", "--uavs", "6", "--app", "lichtblick", "-o", str(out)]) == 0
+    assert json.loads(out.read_text()) == layout(6, app="lichtblick")
+    capsys.readouterr()
+    assert main(["layout", str(ROOT / "scenarios" / "fixed_time_single.yaml")]) == 0
+    n = len(load_scenario(ROOT / "scenarios" / "fixed_time_single.yaml").model.uavs)
+    assert json.loads(capsys.readouterr().out) == layout(n)
+    assert main(["layout", "--uavs", "2", "--follow", "3"]) == 1
+    assert "--follow: expected a UAV from 1 to 2, got 3" in capsys.readouterr().err
+    pp = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert "data/*.json" in pp["tool"]["setuptools"]["package-data"]["flightsim"]

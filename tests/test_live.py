@@ -247,3 +247,30 @@ def test_live_options_need_live_and_a_taken_port_is_named(tmp_path, base_scenari
     assert main(["run", str(p), "--live", "--port", "0", "--realtime", "-1", "-o", str(tmp_path / "c.mcap")]) == 1
     assert "--realtime: expected a factor >= 0" in capsys.readouterr().err
     assert not (tmp_path / "b.mcap").exists() and not (tmp_path / "c.mcap").exists()
+
+
+def test_the_sdk_writer_writes_the_same_log_content(tmp_path, base_scenario):
+    """``flightsim bench --writer sdk`` (the SDK's MCAP writer, measured in docs/performance.md):
+    the same topics, schemas, log times, records, metadata and attachment as the project's writer."""
+    import numpy as np
+
+    p = write_scenario(tmp_path, base_scenario)
+    for w in ("process", "sdk"):
+        loaded = load_scenario(p)
+        Simulation(loaded, open_log(tmp_path / f"{w}.mcap", loaded.model, writer=w)).run()
+    a, b = read_log(tmp_path / "process.mcap"), read_log(tmp_path / "sdk.mcap")
+    assert (a.metadata, a.attachments, a.schemas, a.schema_names) == (
+        b.metadata,
+        b.attachments,
+        b.schemas,
+        b.schema_names,
+    )
+    assert set(a.topics) == set(b.topics) and len(a.topics) == 24
+    for topic in a.topics:
+        np.testing.assert_array_equal(a.log_time_ns[topic], b.log_time_ns[topic])
+        assert set(a[topic]) == set(b[topic])
+        for k in a[topic]:
+            x, y = a[topic][k], b[topic][k]
+            assert np.array_equal(x, y, equal_nan=True) if x.dtype == float else list(x) == list(y), (topic, k)
+    with (tmp_path / "sdk.mcap").open("rb") as f:
+        assert make_reader(f).get_header().library.startswith("foxglove-sdk-python/")

@@ -24,6 +24,16 @@ package ``@foxglove/schemas``, vendored in ``flightsim/log/schemas/``; written b
 - ``/scene``: ``foxglove.SceneUpdate`` drawing every aircraft in its ``uav{i}/base_link``
 - ``/events``: ``foxglove.Log`` (above)
 
+JSON schemas (:func:`schema_for`): every field has ONE ``type`` string, as Foxglove's JSON-schema
+parser requires (a list of types makes it drop the channel): ``number`` for the documented
+topics; for a controller's internals (``/uav{i}/controller``) and any other topic the type of the
+field's value in the topic's first record (``number``, ``boolean`` or ``string``). A value that has
+no meaning at some times is left out of the record then and its field is declared but not
+``required``: ``{ch}_stuck`` / ``{ch}_surface_stuck`` of ``/uav{i}/fault`` while rho != 0, and
+``age_from_{j}_ticks`` / ``age_from_{j}_s`` of ``/uav{i}/network`` before the first message from j
+(the reader gives NaN). A non-finite number (the record at which a run diverges) is written as
+JSON null, JSON having no NaN (flightsim.log.mcap_sink); Foxglove plots no point for it.
+
 MCAP metadata ``run``: scenario path and content hash, plant, controller, seed, versions;
 metadata ``result``: how the run ended. The scenario file is attached as ``scenario.yaml``.
 """
@@ -203,8 +213,10 @@ def uav_topic(i: int, name: str) -> str:
 
 
 def schema_for(topic: str, record: dict) -> tuple[str, dict]:
-    """Schema name and JSON schema of a topic (a Foxglove well-known schema, documented fields, or
-    numbers named by the record)."""
+    """Schema name and JSON schema of a topic, given its first record: a Foxglove well-known schema,
+    the documented fields (every field the topic can carry, the nullable ones not required), or the
+    record's fields typed from their values (:func:`json_type`). One ``type`` per field (module
+    docstring)."""
     fox = foxglove_schema_name(topic)
     if fox is not None:
         return fox, foxglove_schema(fox)
