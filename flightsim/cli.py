@@ -57,7 +57,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else _default_log_path(Path(args.scenario), loaded.name, plant, ctrl)
     live, realtime = _live_server(args)
     sink = open_log(out, sc, live=live, realtime=realtime)
-    if live is not None and not args.quiet:
+    if live is not None:  # also with -q: the address is what the user needs
         print(
             f"{loaded.name}: live at {live.url} (Foxglove: Open connection -> Foxglove WebSocket; layout: "
             f"flightsim layout --uavs {len(sc.uavs)}), {realtime:g}x real time",

@@ -188,9 +188,10 @@ def test_layout_titles_every_panel_and_writes_degrees_for_the_app():
         angles = [p["value"] for k in ("Plot!phi", "Plot!theta", "Plot!psi") for p in cfg[k]["paths"]]
         assert len(angles) == 3 * 5 and all(v.endswith(modifier) for v in angles)
         assert not any("@" in p["value"] for p in cfg["Plot!V"]["paths"])
-        assert cfg["3D!flightsim"]["followTf"] == "uav2/base_link" and "frame:uav4/base_link" in cfg["3D!flightsim"][
-            "transforms"
-        ]
+        assert (
+            cfg["3D!flightsim"]["followTf"] == "uav2/base_link"
+            and "frame:uav4/base_link" in cfg["3D!flightsim"]["transforms"]
+        )
     assert DEGREE_MODIFIERS == {"foxglove": ".@degrees", "lichtblick": ".@rad2deg"}
     with pytest.raises(ValueError, match="follow"):
         layout(2, follow=3)

@@ -1,9 +1,9 @@
 """Every channel schema the log contract emits opens in Foxglove: its JSON-schema parser takes ONE
 ``type`` per field, of the types it knows (``parseJsonSchema`` of Foxglove Studio's mcap-support).
 
-Two checks of the schemas of Task 2, the faults showcase and a 6-UAV run: the parser's rule written
-here in Python, and Foxglove's parser itself under node (fetched by ``.ci/foxglove-parser`` into the
-cache; the test skips when node or the parser is absent)."""
+Two checks of the schemas of every shipped scenario (Task 2, the faults showcase, ...) and a 6-UAV
+run: the parser's rule written here in Python, and Foxglove's parser itself under node (fetched by
+``.ci/foxglove-parser`` into the cache; the test skips when node or the parser is absent)."""
 
 import json
 import os
@@ -97,14 +97,13 @@ def _six_uav_scenario(tmp: Path) -> Path:
 
 @pytest.fixture(scope="module")
 def contract_logs(tmp_path_factory) -> dict[str, Path]:
-    """Short logs (0.1 s) of Task 2, the faults showcase and a 6-UAV run, as flightsim run writes them."""
+    """Short logs (0.1 s), as flightsim run writes them, of every shipped scenario (the paper's two
+    tasks, the faults showcase, ...) and of a 6-UAV run."""
     tmp = tmp_path_factory.mktemp("schemas")
+    scenarios = {p.stem: p for p in sorted(SCENARIOS.glob("*.yaml"))}
+    assert {"paper_task2_turn_climb", "faults_showcase"} <= set(scenarios)
     out = {}
-    for name, path in (
-        ("task2", SCENARIOS / "paper_task2_turn_climb.yaml"),
-        ("faults", SCENARIOS / "faults_showcase.yaml"),
-        ("six", _six_uav_scenario(tmp)),
-    ):
+    for name, path in {**scenarios, "six": _six_uav_scenario(tmp)}.items():
         loaded = with_duration(load_scenario(path), 0.1)
         log = tmp / f"{name}.mcap"
         Simulation(loaded, open_log(log, loaded.model)).run()
