@@ -56,7 +56,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise FlightsimError(f"--controller: unknown controller {ctrl!r}; known: {', '.join(controllers.available())}")
     out = Path(args.output) if args.output else _default_log_path(Path(args.scenario), loaded.name, plant, ctrl)
     live, realtime = _live_server(args)
-    sink = open_log(out, sc, live=live, realtime=realtime)
+    try:
+        sink = open_log(out, sc, live=live, realtime=realtime)
+    except BaseException:
+        if live is not None:  # (stop is idempotent: open_log may have stopped it)
+            live.stop()
+        raise
     if live is not None:  # also with -q: the address is what the user needs
         print(
             f"{loaded.name}: live at {live.url} (Foxglove: Open connection -> Foxglove WebSocket; layout: "
