@@ -181,7 +181,7 @@ def test_a_live_run_without_a_client_finishes_and_writes_the_same_log(tmp_path, 
         async with websockets.connect(f"ws://127.0.0.1:{server.port}", subprotocols=[SUBPROTOCOL], open_timeout=5):
             pass
 
-    with pytest.raises(OSError):
+    with pytest.raises((OSError, websockets.exceptions.WebSocketException)):  # refused, or cut in the handshake
         asyncio.run(connect())
 
 
