@@ -11,10 +11,14 @@ import math
 from dataclasses import dataclass, fields
 from functools import cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
 from flightsim.errors import AircraftError
+
+if TYPE_CHECKING:
+    from flightsim.plants.thrust import PropellerMotor
 
 SURFACES = ("aileron", "elevator", "rudder")
 CHANNELS = ("thrust", *SURFACES)
@@ -72,6 +76,21 @@ class Actuator:
 
 
 @dataclass(frozen=True, slots=True)
+class Propulsion:
+    """A DC motor and fixed-pitch propeller, computed inside JSBSim (``<brushless_dc_motor>`` and
+    ``<propeller>``; flightsim.jsbsim_model). ``motor``: the published steady-state model
+    (flightsim.plants.thrust.PropellerMotor); ``rotor_ixx_kgm2``: the rotating parts' inertia about
+    the shaft; ``sense``: 1 or -1 (JSBSim's propeller sense); ``throttle``: the throttle channel's
+    actuator (bandwidth rad/s, rate limit 1/s, limits 0..1). The thrust channel of ``actuators`` then
+    describes the controllers' view (N)."""
+
+    motor: PropellerMotor
+    rotor_ixx_kgm2: float
+    sense: float
+    throttle: Actuator
+
+
+@dataclass(frozen=True, slots=True)
 class Airframe:
     """Rigid-body, geometry, aerodynamic and actuator data of one aircraft (SI)."""
 
@@ -87,6 +106,8 @@ class Airframe:
     aero: Aero
     actuators: dict[str, Actuator]
     path: Path
+    #: A motor and propeller (JSBSim propulsion) instead of the ideal thrust force, or None.
+    propulsion: Propulsion | None = None
 
     @property
     def aspect_ratio(self) -> float:
@@ -158,6 +179,7 @@ def parse_airframe(data: dict, path: Path) -> Airframe:
         if not (bw > 0 and rate > 0 and hi > lo):
             raise AircraftError(f"{path}: {w}: expected bandwidth > 0, rate limit > 0, max > min")
         acts[ch] = Actuator(bw, rate, lo, hi)
+    prop = _propulsion(data["propulsion"], path) if data.get("propulsion") is not None else None
     af = Airframe(
         name=str(_need(data, "name", "", path)),
         mass_kg=_num(data, "mass_kg", "", path),
@@ -171,10 +193,54 @@ def parse_airframe(data: dict, path: Path) -> Airframe:
         aero=aero,
         actuators=acts,
         path=path,
+        propulsion=prop,
     )
     if af.mass_kg <= 0 or af.Jx * af.Jz - af.Jxz**2 <= 0 or min(af.Jy, af.S_m2, af.b_m, af.c_m) <= 0:
         raise AircraftError(f"{path}: mass, inertia (Jx Jz > Jxz^2) and geometry must be positive")
     return af
+
+
+def _propulsion(raw: dict, path: Path) -> Propulsion:
+    """The ``propulsion:`` section: motor, propeller, rotor and throttle actuator (SI)."""
+    from flightsim.plants.thrust import PropellerMotor  # (flightsim.plants imports this module)
+
+    w = "propulsion."
+    known = {"diameter_m", "kv_rpm_per_v", "resistance_ohm", "no_load_current_a", "battery_v", "c_t", "c_q",
+             "rotor_ixx_kgm2", "sense", "throttle"}  # fmt: skip
+    if not isinstance(raw, dict):
+        raise AircraftError(f"{path}: propulsion: expected a mapping")
+    extra = set(raw) - known
+    if extra:
+        raise AircraftError(f"{path}: propulsion: unknown keys {sorted(extra)}")
+    coef = {}
+    for key in ("c_t", "c_q"):
+        v = _need(raw, key, w, path)
+        if not (isinstance(v, list) and len(v) == 3 and all(isinstance(x, int | float) for x in v)):
+            raise AircraftError(f"{path}: {w}{key}: expected [c0, c1, c2] (polynomial in the advance ratio J)")
+        coef[key] = tuple(float(x) for x in v)
+    motor = PropellerMotor(
+        diameter_m=_num(raw, "diameter_m", w, path),
+        kv_rpm_per_v=_num(raw, "kv_rpm_per_v", w, path),
+        resistance_ohm=_num(raw, "resistance_ohm", w, path),
+        no_load_current_a=_num(raw, "no_load_current_a", w, path),
+        battery_v=_num(raw, "battery_v", w, path),
+        c_t=coef["c_t"],
+        c_q=coef["c_q"],
+    )
+    if min(motor.diameter_m, motor.kv_rpm_per_v, motor.resistance_ohm, motor.battery_v) <= 0:
+        raise AircraftError(f"{path}: {w}: diameter, kv, resistance and battery voltage must be > 0")
+    thr = _need(raw, "throttle", w, path)
+    tw = f"{w}throttle."
+    act = Actuator(_num(thr, "bandwidth_radps", tw, path), _num(thr, "rate_limit_per_s", tw, path), 0.0, 1.0)
+    if not (act.bandwidth_radps > 0 and act.rate_limit > 0):
+        raise AircraftError(f"{path}: {tw}: expected bandwidth > 0 and rate limit > 0")
+    sense = _num(raw, "sense", w, path)
+    if sense not in (1.0, -1.0):
+        raise AircraftError(f"{path}: {w}sense: expected 1 or -1, got {sense}")
+    ixx = _num(raw, "rotor_ixx_kgm2", w, path)
+    if not ixx > 0:
+        raise AircraftError(f"{path}: {w}rotor_ixx_kgm2: expected > 0")
+    return Propulsion(motor, ixx, sense, act)
 
 
 @cache
