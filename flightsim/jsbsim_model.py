@@ -62,6 +62,45 @@ LIM = {"thrust": "fcs/thrust-cmd-limited-n", **{s: f"fcs/{s}-cmd-limited-rad" fo
 FAULT_RHO = {"thrust": "fcs/thrust-fault-rho", **{s: f"fcs/{s}-fault-rho" for s in SURFACES}}
 FAULT_BIAS = {"thrust": "fcs/thrust-fault-bias-n", **{s: f"fcs/{s}-fault-bias-rad" for s in SURFACES}}
 SURF = {"thrust": "fcs/thrust-out-n", **{s: f"fcs/{s}-surface-rad" for s in SURFACES}}
+#: The thrust channel of a propeller aircraft (airframe ``propulsion:``): the same chain as the ideal
+#: thrust's (command, limiter, actuator, surface fault) on the throttle (0..1); its output is JSBSim's
+#: engine throttle ``fcs/throttle-pos-norm``, the motor voltage over the battery voltage.
+THROTTLE = {
+    "cmd": "fcs/throttle-cmd-norm",
+    "lim": "fcs/throttle-cmd-limited-norm",
+    "act": "fcs/throttle-act-norm",
+    "rho": "fcs/throttle-fault-rho",
+    "bias": "fcs/throttle-fault-bias-norm",
+    "out": "fcs/throttle-pos-norm",
+}
+#: JSBSim's propulsion outputs read by the plant (engine 0): thrust (lbf), propeller speed (rpm),
+#: the motor's shaft torque reacting on the airframe (lbf ft; FGPropeller's "propeller-torque" is
+#: -sense * engine power / Omega), the power the propeller absorbs (lbf ft/s), motor current (A).
+PROPULSION_OUT = {
+    "thrust": "propulsion/engine/thrust-lbs",
+    "rpm": "propulsion/engine/propeller-rpm",
+    "torque": "propulsion/engine/propeller-torque-ftlb",
+    "current": "propulsion/engine/current-amperes",
+    "power": "propulsion/engine/propeller-power-ftlbps",
+    "advance_ratio": "propulsion/engine/advance-ratio",
+}
+#: Advance-ratio grid of the propeller tables: 0 to 2.5 in steps of 0.02 (linear interpolation of
+#: the quadratic fits errs by h^2/8 |2 c2| <= 1.1e-5 in C_T, 1.7e-6 in C_Q).
+J_STEP, J_MAX = 0.02, 2.5
+
+
+def channel_properties(af: Airframe) -> dict[str, dict[str, str]]:
+    """Per role (cmd, lim, act, rho, bias, out) the property of each channel of ``af``'s model: the
+    module's CMD, LIM, ACT, FAULT_RHO, FAULT_BIAS, SURF, with the thrust channel on the throttle for
+    a propeller aircraft."""
+    out = {"cmd": dict(CMD), "lim": dict(LIM), "act": dict(ACT), "rho": dict(FAULT_RHO), "bias": dict(FAULT_BIAS),
+           "out": dict(SURF)}  # fmt: skip
+    if af.propulsion is not None:
+        for role, name in THROTTLE.items():
+            out[role]["thrust"] = name
+    return out
+
+
 CL_ALPHA = "aero/coefficient/CL_alpha"
 CD_ALPHA = "aero/coefficient/CD_alpha"
 THRUST_FORCE = "thrust"
@@ -178,11 +217,56 @@ def _table_function(x: _Xml, name: str, description: str, rows: list[tuple[float
     x.close("function")
 
 
+def _propulsion(x: _Xml, af: Airframe) -> None:
+    """``<propulsion>``: JSBSim's brushless DC motor (FGBrushLessDCMotor: current (V - rpm / KV) / R,
+    torque (current - i0) / KV with a dead band |current| < i0) driving a fixed-pitch ``<propeller>``
+    whose C_THRUST(J) and C_POWER(J) = 2 pi C_Q(J) tables sample the published fits; at the CG,
+    along body x; the rotor inertia integrates its speed and the motor torque reacts on the airframe."""
+    pr = af.propulsion
+    assert pr is not None
+    m = pr.motor
+    x.comment("motor and propeller: mavsim's published model, computed by JSBSim")
+    x.open("propulsion")
+    x.open("engine", name="motor")
+    x.open("brushless_dc_motor", name="motor")
+    x.leaf("maxvolts", _f(m.battery_v), unit="VOLTS")
+    x.leaf("velocityconstant", _f(m.kv_rpm_per_v))
+    x.leaf("coilresistance", _f(m.resistance_ohm), unit="OHMS")
+    x.leaf("noloadcurrent", _f(m.no_load_current_a), unit="AMPERES")
+    x.close("brushless_dc_motor")
+    x.open("thruster", name="propeller")
+    x.open("propeller", name="propeller")
+    x.leaf("ixx", _f(pr.rotor_ixx_kgm2 / SLUGFT2_KGM2), unit="SLUG*FT2")
+    x.leaf("diameter", _f(m.diameter_m / FT_M), unit="FT")
+    x.leaf("numblades", "2")
+    n = int(round(J_MAX / J_STEP))
+    for name, fn in (("C_THRUST", m.thrust_coefficient), ("C_POWER", lambda J: 2.0 * math.pi * m.torque_coefficient(J))):
+        x.open("table", name=name, type="internal")
+        x.open("tableData")
+        for i in range(n + 1):
+            J = i * J_STEP
+            x.line(f"{_f(J)} {_f(fn(J))}")
+        x.close("tableData")
+        x.close("table")
+    x.close("propeller")
+    _location(x)
+    x.open("orient", unit="DEG")
+    for c in ("roll", "pitch", "yaw"):
+        x.leaf(c, "0.0")
+    x.close("orient")
+    x.leaf("sense", _f(pr.sense))
+    x.close("thruster")
+    x.close("engine")
+    x.close("propulsion")
+
+
 def generate_xml(airframe: Airframe) -> str:
     """The JSBSim aircraft file (text) for ``airframe``; see the module docstring."""
     af = airframe
     a = af.aero
     x = _Xml()
+    names = channel_properties(af)
+    cmd_p, lim_p, act_p, rho_p, bias_p, out_p = (names[k] for k in ("cmd", "lim", "act", "rho", "bias", "out"))
     src = f"aircraft/{af.path.parent.name}/{af.path.name}"
     lines_head = [
         '<?xml version="1.0"?>',
@@ -230,22 +314,25 @@ def generate_xml(airframe: Airframe) -> str:
     x.line("<ground_reactions/>")
 
     # -- external forces -------------------------------------------------------------------------
+    if af.propulsion is not None:
+        _propulsion(x, af)
     x.open("external_reactions")
-    x.comment("thrust: body x at the CG; magnitude = thrust after the surface fault (N) converted to lbf")
-    x.open("force", name=THRUST_FORCE, frame="BODY")
-    _product(
-        x,
-        f"external_reactions/{THRUST_FORCE}/magnitude-lbs",
-        f"thrust (lbf) = {SURF['thrust']} (N) / 4.4482216152605",
-        [("property", SURF["thrust"]), ("value", _f(1.0 / LBF_N))],
-    )
-    _location(x)
-    x.open("direction")
-    x.leaf("x", "1.0")
-    x.leaf("y", "0.0")
-    x.leaf("z", "0.0")
-    x.close("direction")
-    x.close("force")
+    if af.propulsion is None:
+        x.comment("thrust: body x at the CG; magnitude = thrust after the surface fault (N) converted to lbf")
+        x.open("force", name=THRUST_FORCE, frame="BODY")
+        _product(
+            x,
+            f"external_reactions/{THRUST_FORCE}/magnitude-lbs",
+            f"thrust (lbf) = {SURF['thrust']} (N) / 4.4482216152605",
+            [("property", SURF["thrust"]), ("value", _f(1.0 / LBF_N))],
+        )
+        _location(x)
+        x.open("direction")
+        x.leaf("x", "1.0")
+        x.leaf("y", "0.0")
+        x.leaf("z", "0.0")
+        x.close("direction")
+        x.close("force")
     x.comment("disturbance force m d_v (body axes): the plant sets magnitude = 1 and x, y, z in lbf")
     x.open("force", name=DIST_FORCE, frame="BODY")
     _location(x)
@@ -267,55 +354,59 @@ def generate_xml(airframe: Airframe) -> str:
 
     # -- actuators -------------------------------------------------------------------------------
     x.open("flight_control", name=f"{af.name} actuators")
-    x.comment("commands written by the plant every step (thrust in N, surfaces in rad)")
+    thr = "the throttle 0..1" if af.propulsion is not None else "thrust in N"
+    x.comment(f"commands written by the plant every step ({thr}, surfaces in rad)")
     for ch in ("thrust", *SURFACES):
-        x.leaf("property", CMD[ch], value="0.0")
+        if ch == "thrust" and af.propulsion is not None:
+            continue  # fcs/throttle-cmd-norm is JSBSim's own (one per engine)
+        x.leaf("property", cmd_p[ch], value="0.0")
     x.comment("surface faults (flightsim.faults, at: surface): output = rho * actuator + bias, set by the plant")
     for ch in ("thrust", *SURFACES):
-        x.leaf("property", FAULT_RHO[ch], value="1.0")
-        x.leaf("property", FAULT_BIAS[ch], value="0.0")
+        x.leaf("property", rho_p[ch], value="1.0")
+        x.leaf("property", bias_p[ch], value="0.0")
     x.open("channel", name="actuators")
     for ch in ("thrust", *SURFACES):
-        spec = af.actuators[ch]
-        unit = "N, N/s" if ch == "thrust" else "rad, rad/s"
+        prop = ch == "thrust" and af.propulsion is not None
+        spec = af.propulsion.throttle if prop else af.actuators[ch]
+        unit = "throttle 0..1, 1/s" if prop else "N, N/s" if ch == "thrust" else "rad, rad/s"
         # the command is limited to the actuator's range before its dynamics, as a servo's input is;
         # without it the lag and rate-limiter states wind up beyond the clip (flightsim.actuators)
         x.open("pure_gain", name=f"fcs/{ch}-command-limiter")
-        x.leaf("input", CMD[ch])
+        x.leaf("input", cmd_p[ch])
         x.leaf("gain", "1.0")
         x.open("clipto")
         x.leaf("min", _f(spec.lo))
         x.leaf("max", _f(spec.hi))
         x.close("clipto")
-        x.leaf("output", LIM[ch])
+        x.leaf("output", lim_p[ch])
         x.close("pure_gain")
         x.open("actuator", name=f"fcs/{ch}-actuator")
         x.leaf("description", f"{ch}: first-order lag (rad/s), rate limit, clip ({unit})")
-        x.leaf("input", LIM[ch])
+        x.leaf("input", lim_p[ch])
         x.leaf("lag", _f(spec.bandwidth_radps))
         x.leaf("rate_limit", _f(spec.rate_limit))
         x.open("clipto")
         x.leaf("min", _f(spec.lo))
         x.leaf("max", _f(spec.hi))
         x.close("clipto")
-        x.leaf("output", ACT[ch])
+        x.leaf("output", act_p[ch])
         x.close("actuator")
         x.open("fcs_function", name=f"fcs/{ch}-surface-fault")
         x.leaf("description", f"{ch} reaching the airframe: rho * actuator + bias, inside the stops ({unit})")
         x.open("function")
         x.open("sum")
         x.open("product")
-        x.leaf("property", FAULT_RHO[ch])
-        x.leaf("property", ACT[ch])
+        x.leaf("property", rho_p[ch])
+        x.leaf("property", act_p[ch])
         x.close("product")
-        x.leaf("property", FAULT_BIAS[ch])
+        x.leaf("property", bias_p[ch])
         x.close("sum")
         x.close("function")
         x.open("clipto")
         x.leaf("min", _f(spec.lo))
         x.leaf("max", _f(spec.hi))
         x.close("clipto")
-        x.leaf("output", SURF[ch])
+        x.leaf("output", out_p[ch])
         x.close("fcs_function")
     x.close("channel")
     x.close("flight_control")
@@ -343,7 +434,7 @@ def generate_xml(airframe: Airframe) -> str:
     bp = [("property", "aero/bi2vel"), ("property", "velocities/p-aero-rad_sec")]
     br = [("property", "aero/bi2vel"), ("property", "velocities/r-aero-rad_sec")]
     cq = [("property", "aero/ci2vel"), ("property", "velocities/q-aero-rad_sec")]
-    da, de, dr = (("property", SURF[s]) for s in SURFACES)
+    da, de, dr = (("property", out_p[s]) for s in SURFACES)
 
     def v(c: float) -> tuple[str, str]:
         return ("value", _f(c))

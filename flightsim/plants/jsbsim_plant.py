@@ -54,8 +54,22 @@ from flightsim.geometry import (  # noqa: F401 (the plant's geodesy, importable 
     ecef_to_ned_matrix,
     geodetic_to_ecef,
 )
-from flightsim.jsbsim_model import ACT, CMD, DIST_FORCE, DIST_MOMENT, FAULT_BIAS, FAULT_RHO, FT_M, LBF_N, LBFFT_NM, SURF
+from flightsim.jsbsim_model import (
+    ACT,
+    CMD,
+    DIST_FORCE,
+    DIST_MOMENT,
+    FAULT_BIAS,
+    FAULT_RHO,
+    FT_M,
+    LBF_N,
+    LBFFT_NM,
+    PROPULSION_OUT,
+    SURF,
+    channel_properties,
+)
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
+from flightsim.plants.thrust import ThrustMap
 
 log = logging.getLogger(__name__)
 
@@ -137,6 +151,45 @@ PROPERTIES: dict[str, str] = {
     "atmosphere/wind-east-fps": "check: steady wind east (ft/s) after run_ic",
     "atmosphere/wind-down-fps": "check: steady wind down (ft/s) after run_ic (0: carried by the gust)",
 }
+
+#: 1 slug/ft^3 in kg/m^3 (JSBSim's density unit).
+SLUGFT3_KGM3 = 515.3788183931961
+#: The propulsion hook's extra properties (propeller aircraft): JSBSim's outputs and the density.
+PROPULSION_PROPERTIES: dict[str, str] = {
+    PROPULSION_OUT["thrust"]: "propulsion: propeller thrust (lbf)",
+    PROPULSION_OUT["rpm"]: "propulsion: propeller speed (rpm)",
+    PROPULSION_OUT["torque"]: "propulsion: motor torque reacting on the airframe, -sense * P / Omega (lbf ft)",
+    PROPULSION_OUT["power"]: "propulsion: power absorbed by the propeller (lbf ft/s)",
+    PROPULSION_OUT["current"]: "propulsion: motor current (A)",
+    PROPULSION_OUT["advance_ratio"]: "propulsion: advance ratio J = u / (n D)",
+    "atmosphere/rho-slugs_ft3": "propulsion: air density for the thrust map (slug/ft^3)",
+}
+#: Fields the propeller aircraft adds to ``/uav{i}/actuator`` (:attr:`JSBSimPlant.propulsion_row`).
+PROPULSION_FIELDS = ("throttle_cmd", "throttle", "propeller_speed_radps", "motor_torque_nm", "motor_current_a")
+#: Grid of the thrust map built from the published motor and propeller (m/s; throttle).
+MAP_SPEEDS_MPS = tuple(2.0 * i for i in range(41))  # 0 .. 80 m/s
+MAP_THROTTLES = tuple(0.02 * i for i in range(51))  # 0 .. 1
+#: Spin-up of the propeller at reset (s): at the start throttle the rotor runs this long, then the
+#: initial condition is applied again (JSBSim's run_ic keeps the rotor speed).
+SPIN_UP_S = (0.4, 0.1)
+
+
+def properties_for(airframe: Airframe) -> dict[str, str]:
+    """:data:`PROPERTIES` of ``airframe``'s model: with the throttle chain in place of the thrust
+    channel and :data:`PROPULSION_PROPERTIES` for a propeller aircraft."""
+    if airframe.propulsion is None:
+        return PROPERTIES
+    names = channel_properties(airframe)
+    swap = {
+        CMD["thrust"]: names["cmd"]["thrust"],
+        ACT["thrust"]: names["act"]["thrust"],
+        FAULT_RHO["thrust"]: names["rho"]["thrust"],
+        FAULT_BIAS["thrust"]: names["bias"]["thrust"],
+        SURF["thrust"]: names["out"]["thrust"],
+    }
+    out = {swap.get(k, k): (v.replace("(N)", "(throttle 0..1)") if k in swap else v) for k, v in PROPERTIES.items()}
+    return {**out, **PROPULSION_PROPERTIES}
+
 
 _STATE_PROPS = (
     "position/ecef-x-ft",
@@ -262,6 +315,18 @@ class JSBSimPlant:
         self._force_scale = m / LBF_N  # (m/s^2) -> lbf
         self._J = airframe.inertia
         self._limit_pairs = tuple((airframe.actuators[ch].lo, airframe.actuators[ch].hi) for ch in CHANNELS)
+        self._names = channel_properties(airframe)
+        self._properties = properties_for(airframe)
+        prop = airframe.propulsion
+        #: The thrust interface of a propeller aircraft: the published motor and propeller's
+        #: steady-state map inverts the thrust command (N) into the throttle (flightsim.plants.thrust).
+        self.thrust_map: ThrustMap | None = None
+        if prop is not None:
+            self.thrust_map = ThrustMap.from_motor(prop.motor, MAP_SPEEDS_MPS, MAP_THROTTLES)
+            self._limit_pairs = ((prop.throttle.lo, prop.throttle.hi), *self._limit_pairs[1:])
+        self._throttle_cmd = 0.0
+        self._throttle_limit = 0
+        self._set_fault_thrust_dirty = False
         self._applied: Command | None = None
         self._fdm: jsbsim.FGFDMExec | None = None
         self._fresh = False
@@ -294,7 +359,7 @@ class JSBSimPlant:
         if not ok:
             raise AircraftError(f"{path}: JSBSim could not load the aircraft: {cap.text() or 'no message'}")
         pm = fdm.get_property_manager()
-        missing = [name for name in PROPERTIES if not pm.hasNode(name)]
+        missing = [name for name in self._properties if not pm.hasNode(name)]
         if missing:
             raise AircraftError(
                 f"{path}: JSBSim properties used by the plant do not exist after loading "
@@ -302,14 +367,18 @@ class JSBSimPlant:
             )
         self._fdm = fdm
         self._pm = pm
-        node = {name: pm.get_node(name) for name in PROPERTIES}
+        node = {name: pm.get_node(name) for name in self._properties}
         self._node = node
-        self._set_cmd = tuple(node[CMD[ch]].set_double_value for ch in CHANNELS)
-        self._get_act = tuple(node[ACT[ch]].get_double_value for ch in CHANNELS)
-        self._get_surf = tuple(node[SURF[ch]].get_double_value for ch in CHANNELS)
+        nm = self._names
+        self._set_cmd = tuple(node[nm["cmd"][ch]].set_double_value for ch in CHANNELS)
+        self._get_act = tuple(node[nm["act"][ch]].get_double_value for ch in CHANNELS)
+        self._get_surf = tuple(node[nm["out"][ch]].get_double_value for ch in CHANNELS)
         self._set_fault = tuple(
-            (node[FAULT_RHO[ch]].set_double_value, node[FAULT_BIAS[ch]].set_double_value) for ch in CHANNELS
+            (node[nm["rho"][ch]].set_double_value, node[nm["bias"][ch]].set_double_value) for ch in CHANNELS
         )
+        if self.thrust_map is not None:
+            self._get_prop = tuple(node[PROPULSION_OUT[k]].get_double_value for k in ("thrust", "rpm", "torque", "current"))
+            self._get_rho = node["atmosphere/rho-slugs_ft3"].get_double_value
         self._surface: ChannelEffects = IDENTITY_EFFECTS
         self._set_f = tuple(node[f"external_reactions/{DIST_FORCE}/{c}"].set_double_value for c in "xyz")
         self._set_m = tuple(node[f"external_reactions/{DIST_MOMENT}/{c}"].set_double_value for c in "lmn")
@@ -358,6 +427,8 @@ class JSBSimPlant:
         self._dv = (0.0, 0.0, 0.0)
         self._dw = (0.0, 0.0, 0.0)
         self._write_surface(IDENTITY_EFFECTS)
+        self._set_fault_thrust_dirty = False
+        self._throttle_limit = 0
         # position: NED about the origin -> geodetic (height above the origin altitude = terrain)
         lat, lon, hgt = fr.to_geodetic(ic.north, ic.east, ic.down)
         set_("ic/terrain-elevation-ft", fr.alt / FT_M)
@@ -386,12 +457,29 @@ class JSBSimPlant:
         for s, val in zip(self._set_cmd, (act.thrust, act.aileron, act.elevator, act.rudder)):
             s(float(val))
         fdm = self.fdm
-        with _captured() as cap:
-            fdm.set_trim_status(True)
-            ok = fdm.run_ic()
-            fdm.set_trim_status(False)
-        if not ok:
-            raise RuntimeError(f"JSBSim run_ic failed: {cap.text() or 'no message'}")
+
+        def run_ic() -> None:
+            with _captured() as cap:
+                fdm.set_trim_status(True)
+                ok = fdm.run_ic()
+                fdm.set_trim_status(False)
+            if not ok:
+                raise RuntimeError(f"JSBSim run_ic failed: {cap.text() or 'no message'}")
+
+        if self.thrust_map is not None:
+            # the throttle of the IC's thrust (the map, at the IC's airspeed and JSBSim's density);
+            # the rotor spun up to it by JSBSim itself, then the IC applied again (the rotor keeps
+            # its speed): the run starts with the propeller turning at its steady speed
+            self._set_cmd[0](0.0)
+            run_ic()
+            V0 = math.sqrt(ic.u * ic.u + ic.v * ic.v + ic.w * ic.w)
+            self._throttle_cmd = self.thrust_map.throttle(act.thrust, V0, self._get_rho() * SLUGFT3_KGM3).throttle
+            self._set_cmd[0](self._throttle_cmd)
+            for t_spin in SPIN_UP_S:
+                run_ic()
+                for _ in range(int(round(t_spin / self.dt))):
+                    fdm.run()
+        run_ic()
         self._check_start(ic)
         self._k = 0
         self._act_cache = None
@@ -416,8 +504,9 @@ class JSBSimPlant:
             if abs(get(name) - value) > 1e-6 * max(1.0, abs(value)):
                 raise RuntimeError(f"JSBSim start: {name} = {get(name)!r}, expected {value!r}")
         a = ic.actuator
+        thrust0 = a.thrust if self.thrust_map is None else self._throttle_cmd
         for ch, g, (lo, hi), val in zip(
-            CHANNELS, self._get_act, self._limit_pairs, (a.thrust, a.aileron, a.elevator, a.rudder)
+            CHANNELS, self._get_act, self._limit_pairs, (thrust0, a.aileron, a.elevator, a.rudder)
         ):
             if g() != min(max(val, lo), hi):
                 raise RuntimeError(f"JSBSim start: {ch} actuator at {g()!r}, expected {val!r}")
@@ -443,10 +532,14 @@ class JSBSimPlant:
         if self._run is None:
             raise RuntimeError("JSBSimPlant.step: the plant is closed")
         if surface is not self._surface and surface != self._surface:
-            self._write_surface(surface)
+            self._write_surface(surface if self.thrust_map is None else ((1.0, 0.0), *surface[1:]))
+            self._surface = surface
         s0, s1, s2, s3 = self._set_cmd
         self._applied = applied
-        s0(applied.thrust)
+        if self.thrust_map is None:
+            s0(applied.thrust)
+        else:
+            self._throttle_hook(applied.thrust, surface)
         s1(applied.aileron)
         s2(applied.elevator)
         s3(applied.rudder)
@@ -471,6 +564,39 @@ class JSBSimPlant:
         self._k += 1
         self._act_cache = None
         self._state = None  # read by `state` when asked
+
+    def _throttle_hook(self, thrust_cmd_n: float, surface: ChannelEffects) -> None:
+        """Propeller aircraft: the thrust command (N) through the thrust map to the throttle, at the
+        last state's airspeed and JSBSim's density; a thrust fault at the surface (rho, bias in N)
+        acts on the thrust the map gives for the throttle actuator's output, turned back into a
+        throttle held by the surface-fault function (rho 0, bias = that throttle)."""
+        m = self.thrust_map
+        s = self._state
+        V = s.V if s is not None else self._node["velocities/vt-fps"].get_double_value() * FT_M
+        rho = self._get_rho() * SLUGFT3_KGM3
+        r = m.throttle(thrust_cmd_n, V, rho)
+        self._throttle_cmd, self._throttle_limit = r.throttle, r.limit
+        self._set_cmd[0](r.throttle)
+        rho_f, bias_f = surface[0]
+        if (rho_f, bias_f) != (1.0, 0.0):
+            T_f = rho_f * m.thrust(self._get_act[0](), V, rho) + bias_f
+            set_rho, set_bias = self._set_fault[0]
+            set_rho(0.0)
+            set_bias(m.throttle(T_f, V, rho).throttle)
+        elif self._set_fault_thrust_dirty:
+            set_rho, set_bias = self._set_fault[0]
+            set_rho(1.0)
+            set_bias(0.0)
+        self._set_fault_thrust_dirty = (rho_f, bias_f) != (1.0, 0.0)
+
+    @property
+    def propulsion_row(self) -> tuple[float, ...]:
+        """Propeller aircraft: (throttle command, throttle reaching the motor, propeller speed rad/s,
+        motor shaft torque N m (its reaction on the airframe is -sense times it, about body x), motor
+        current A), the fields :data:`PROPULSION_FIELDS`."""
+        thrust, rpm, torque, current = (g() for g in self._get_prop)
+        sense = self.airframe.propulsion.sense
+        return (self._throttle_cmd, self._get_surf[0](), rpm * (2.0 * math.pi / 60.0), -sense * torque * LBFFT_NM, current)
 
     @property
     def state(self) -> State:
@@ -513,7 +639,9 @@ class JSBSimPlant:
         applied command, after the surface faults (thrust N, deflections rad)."""
         if self._act_cache is None:
             g = self._get_surf
-            self._act_cache = Command(g[0](), g[1](), g[2](), g[3]())
+            # a propeller aircraft's thrust: what JSBSim's propeller produced (N)
+            T = g[0]() if self.thrust_map is None else self._get_prop[0]() * LBF_N
+            self._act_cache = Command(T, g[1](), g[2](), g[3]())
         return self._act_cache
 
     @property
@@ -531,6 +659,10 @@ class JSBSimPlant:
         else:
             c0, c1, c2, c3 = c.thrust, c.aileron, c.elevator, c.rudder
         k0, k1, k2, k3 = CHANNELS
+        if self.thrust_map is not None:  # the throttle at a limit, or the inversion beyond them
+            c0 = self._throttle_cmd
+            if self._throttle_limit:
+                c0 = h0 + 1.0
         return {
             k0: a0 >= h0 or a0 <= l0 or c0 > h0 or c0 < l0,
             k1: a1 >= h1 or a1 <= l1 or c1 > h1 or c1 < l1,

@@ -159,8 +159,18 @@ class ThrustMap:
         throttles: Sequence[float],
         rho_ref_kgpm3: float = 1.225,
     ) -> ThrustMap:
-        """The steady-state table of a :class:`PropellerMotor` on the given grid."""
-        rows = [[motor.thrust_torque(dt, V, rho_ref_kgpm3)[0] for dt in throttles] for V in speeds_mps]
+        """The steady-state table of a :class:`PropellerMotor` on the given grid, made monotone: at low
+        throttle in forward flight the windmilling propeller's drag first grows with throttle (by up
+        to 0.8 N at 80 m/s, below throttle 0.26), so each row is its running maximum over throttle
+        (the inversion then never picks a throttle in that dip; commands below the thrust at the
+        lowest throttle are reported as at the limit)."""
+        rows = []
+        for V in speeds_mps:
+            row, top = [], -math.inf
+            for dt in throttles:
+                top = max(top, motor.thrust_torque(dt, V, rho_ref_kgpm3)[0])
+                row.append(top)
+            rows.append(row)
         return cls(speeds_mps, throttles, rows, rho_ref_kgpm3)
 
     def _row(self, V_mps: float) -> list[float] | tuple[float, ...]:

@@ -1,0 +1,151 @@
+"""aerosonde-hifi: the second aircraft (Beard & McLain 2012 set A, mavsim's motor and propeller
+computed by JSBSim) and the thrust interface (flightsim.plants.thrust)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from flightsim.airframe import load_airframe
+from flightsim.jsbsim_model import generate_xml, main, model_path
+from flightsim.plants import make_plant
+from flightsim.plants.base import ZERO_DISTURBANCE, Command, InitialCondition
+from flightsim.plants.jsbsim_plant import SLUGFT3_KGM3
+from flightsim.plants.thrust import PropellerMotor, ThrustMap
+
+HIFI = load_airframe("aerosonde-hifi")
+MOTOR = HIFI.propulsion.motor
+
+
+def test_shipped_hifi_xml_is_the_generated_one():
+    assert model_path("aerosonde-hifi").read_text() == generate_xml(HIFI)
+    assert main(["aerosonde-hifi", "--check"]) == 0
+
+
+def test_hifi_numbers_are_the_2012_book_set_not_the_nominal():
+    """Set A of randybeard/mavsim_template_files (airframe-data.md), where the nominal has set B."""
+    nom = load_airframe("aerosonde")
+    a, b = HIFI.aero, nom.aero
+    assert HIFI.mass_kg == 13.5 and nom.mass_kg == 11.0
+    assert (a.C_L0, a.C_La, a.C_Lq, a.C_Lde) == (0.28, 3.45, 0.0, -0.36)
+    assert (a.C_m0, a.C_ma, a.C_mq, a.C_mde) == (-0.02338, -0.38, -3.6, -0.5)
+    assert (a.C_lb, a.C_lp, a.C_lr, a.C_lda, a.C_ldr) == (-0.12, -0.26, 0.14, 0.08, 0.105)
+    assert (a.C_nb, a.C_np, a.C_nr, a.C_nda, a.C_ndr) == (0.25, 0.022, -0.35, 0.06, -0.032)
+    assert (b.C_La, b.C_mq) == (5.61, -38.21)
+    assert (HIFI.Jx, HIFI.Jy, HIFI.Jz, HIFI.Jxz) == (nom.Jx, nom.Jy, nom.Jz, nom.Jxz)
+
+
+def test_published_motor_model_numbers():
+    """mavsim_public's parameters: KV 145 rpm/V -> K_V = 0.0659 V s/rad; at 25 m/s, throttle 1,
+    rho 1.2682 the steady speed solves the torque balance (checked by putting it back)."""
+    assert MOTOR.k_v == pytest.approx(60.0 / (2.0 * math.pi * 145.0), rel=1e-15)
+    assert MOTOR.k_v == pytest.approx(0.0659, abs=5e-5)
+    for dt, V in ((1.0, 25.0), (0.6, 15.0), (0.8, 30.0)):
+        om = MOTOR.omega_steady(dt, V, 1.2682)
+        _, Q = MOTOR.thrust_torque_at(om, V, 1.2682)
+        assert MOTOR.motor_torque(dt, om) == pytest.approx(Q, rel=1e-9)
+
+
+def _plant(V: float, thrust_n: float):
+    p = make_plant("jsbsim", airframe=HIFI, dt=0.002, origin_altitude_m=0.0, origin_latitude_deg=34.25)
+    ic = InitialCondition(0.0, 0.0, -150.0, V, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, Command(thrust_n, 0, 0, 0))
+    p.reset(ic)
+    return p
+
+
+@pytest.mark.parametrize("V", [0.5, 10.0, 20.0, 30.0])
+@pytest.mark.parametrize("thrust_n", [5.0, 20.0, 40.0])
+def test_jsbsim_propulsion_is_the_published_motor_and_propeller(V, thrust_n):
+    """JSBSim's brushless DC motor and propeller tables against mavsim's model: at the rotor speed
+    JSBSim reached after the reset's spin-up, thrust and torque are the published C_T, C_Q fits to
+    1e-3 or 0.01 N (table interpolation 1.1e-5 of C_T; JSBSim computes them with the rotor speed at the start
+    of the frame and reports the speed after the frame's update, the rotor still settling by up to
+    3e-4; the advance ratio on the body-x air speed, u = V here); the rotor speed is the motor's steady
+    speed at that throttle to 0.3 % (the spin-up ends 0.1 s after a re-start, and JSBSim's motor has
+    a dead band |i| < i0 that mavsim's has not)."""
+    p = _plant(V, thrust_n)
+    thr, thr_out, om, Q_jsb, _ = p.propulsion_row
+    if p.saturated["thrust"]:
+        assert thr == 1.0  # beyond what full throttle gives at this speed: reported
+    rho = p.read_property("atmosphere/rho-slugs_ft3") * SLUGFT3_KGM3
+    u = p.read_property("velocities/u-aero-fps") * 0.3048
+    T_ref, Q_ref = MOTOR.thrust_torque_at(om, u, rho)
+    T_jsb = p.actuator.thrust
+    Q_prop = p.read_property("propulsion/engine/propeller-power-ftlbps") * 1.3558179483314 / om
+    assert T_jsb == pytest.approx(T_ref, rel=1e-3, abs=0.01)
+    assert Q_prop == pytest.approx(Q_ref, rel=1e-3, abs=1e-4)
+    # JSBSim's motor torque: K_Q (i - i0), i = (V_in - K_V Omega) / R (its constant 1.3558 N m/ft lbf)
+    assert Q_jsb == pytest.approx(MOTOR.motor_torque(thr_out, om), rel=1e-4)
+    assert om == pytest.approx(MOTOR.omega_steady(thr_out, u, rho), rel=3e-3)
+    # the motor torque reacts on the airframe: a rolling moment -sense * Q (JSBSim's propeller)
+    l_prop = p.read_property("moments/l-prop-lbsft") * 1.3558179483314
+    assert l_prop == pytest.approx(-HIFI.propulsion.sense * MOTOR.motor_torque(thr_out, om), rel=5e-3)
+    p.close()
+
+
+def test_map_error_against_jsbsim_is_small_but_not_zero():
+    """The thrust interface's map (steady state, J on the airspeed) against JSBSim's propeller
+    right after the reset: the commanded 20 N at 20 m/s arrive within 3 %."""
+    p = _plant(20.0, 20.0)
+    assert p.actuator.thrust == pytest.approx(20.0, rel=0.03)
+    assert p.actuator.thrust != pytest.approx(20.0, rel=1e-6)
+    p.close()
+
+
+def test_spin_up_dynamics_of_the_rotor():
+    """A throttle step: the rotor speed follows over tens of milliseconds (rotor inertia), not at once."""
+    p = _plant(20.0, 5.0)
+    om0 = p.propulsion_row[2]
+    p.step(Command(40.0, 0, 0, 0), ZERO_DISTURBANCE)
+    p.step(Command(40.0, 0, 0, 0), ZERO_DISTURBANCE)
+    om2 = p.propulsion_row[2]
+    for _ in range(500):
+        p.step(Command(40.0, 0, 0, 0), ZERO_DISTURBANCE)
+    om_end = p.propulsion_row[2]
+    assert om0 < om2 < om_end
+    assert (om2 - om0) < 0.5 * (om_end - om0)
+    p.close()
+
+
+# -- the thrust map --------------------------------------------------------------------------------
+def _map() -> ThrustMap:
+    return ThrustMap.from_motor(MOTOR, [0.0, 10.0, 20.0, 30.0], [0.02 * i for i in range(51)], 1.225)
+
+
+def test_thrust_map_inverse_round_trips_and_reports_limits():
+    m = _map()
+    for V in (0.0, 5.0, 17.0, 30.0):
+        for rho in (1.225, 1.0):
+            lo, hi = m.thrust(0.0, V, rho), m.thrust(1.0, V, rho)
+            for T in (lo + 0.1 * (hi - lo), 0.5 * (lo + hi), hi - 1e-6):
+                r = m.throttle(T, V, rho)
+                assert r.limit == 0 and 0.0 <= r.throttle <= 1.0
+                assert m.thrust(r.throttle, V, rho) == pytest.approx(T, abs=1e-9)
+            above = m.throttle(hi + 5.0, V, rho)
+            assert (above.throttle, above.limit) == (1.0, 1) and above.thrust_n == pytest.approx(hi)
+            below = m.throttle(lo - 5.0, V, rho)
+            assert (below.throttle, below.limit) == (0.0, -1)
+
+
+def test_thrust_map_scales_with_density_and_matches_the_model_at_the_nodes():
+    m = _map()
+    assert m.thrust(0.5, 20.0, 0.6125) == pytest.approx(0.5 * m.thrust(0.5, 20.0, 1.225), rel=1e-12)
+    assert m.thrust(0.8, 20.0, 1.225) == pytest.approx(MOTOR.thrust_torque(0.8, 20.0, 1.225)[0], rel=1e-12)
+
+
+def test_thrust_map_takes_plain_arrays_and_rejects_a_non_monotone_row():
+    m = ThrustMap([10.0, 20.0], [0.0, 0.5, 1.0], [[0.0, 10.0, 30.0], [-5.0, 5.0, 20.0]], 1.2)
+    assert m.thrust(0.5, 15.0, 1.2) == pytest.approx(7.5)
+    assert m.throttle(7.5, 15.0, 1.2).throttle == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="decreases with throttle at V = 20"):
+        ThrustMap([10.0, 20.0], [0.0, 1.0], [[0.0, 1.0], [2.0, 1.0]], 1.2)
+    with pytest.raises(ValueError, match="strictly increasing"):
+        ThrustMap([10.0, 10.0], [0.0, 1.0], [[0.0, 1.0], [0.0, 1.0]], 1.2)
+
+
+def test_published_propulsion_cannot_fly_the_papers_speeds():
+    """The measured limit that keeps the paper's 40-60 m/s tasks off this aircraft: at full throttle
+    mavsim's propeller gives no thrust beyond about 38 m/s (C_T(J) = 0 at J = 0.69)."""
+    assert MOTOR.thrust_torque(1.0, 36.0, 1.225)[0] > 0.0 > MOTOR.thrust_torque(1.0, 40.0, 1.225)[0]
+    assert isinstance(MOTOR, PropellerMotor)
