@@ -1,5 +1,5 @@
 """Command line: ``flightsim run``, ``validate``, ``bench``, ``report``, ``plot``, ``compare``, ``compare-plants``,
-``sweep``, ``sweep-plot``.
+``sweep``, ``sweep-plot``, ``identify``.
 
 Every error ends with a non-zero exit and a one-line reason (several lines only when a scenario
 has several problems, one per problem).
@@ -303,8 +303,10 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("-o", "--output", help="output folder (default figures/ beside the results)")
     sp.set_defaults(func=cmd_sweep_plot)
     from flightsim.bench import add_parser as add_bench
+    from flightsim.identify import add_parser as add_identify
 
     add_bench(sub)
+    add_identify(sub)
     return ap
 
 
