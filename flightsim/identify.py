@@ -402,6 +402,9 @@ class Identification:
     surfaces: dict[str, SurfaceProps]
     thrust_table: dict | None = None
     notes: list[str] = field(default_factory=list)
+    #: flightsim.trim's trim of the identified nominal model at each speed (JSBSim's density and
+    #: gravity), or the reason it has none: against ``trims``, how far the nominal form is off.
+    nominal_trims: list[Trim | str] = field(default_factory=list)
 
     def aero(self) -> Aero:
         return Aero(**{k: self.coefficients[k].value for k in Aero.__slots__})
@@ -457,17 +460,25 @@ def _stall_fit(ev: Evaluator, V: float, C_L0: float, C_La: float) -> tuple[float
             lin_end = a
             break
     probe = Aero(**{k: 0.0 for k in Aero.__slots__})
+    # the blend must leave the linear band linear: sigma(top of the band) <= 1e-3, i.e.
+    # M (alpha0 - top) >= ln 1000; parametrised as M = ln(1000) / (alpha0 - top) + m, m >= 0
+    top = math.radians(ALPHA_BAND_DEG[1])
+
+    def blend(x: np.ndarray) -> tuple[float, float]:
+        a0 = float(x[1])
+        return math.log(1000.0) / (a0 - top) + float(x[0]), a0
 
     def resid(x: np.ndarray) -> np.ndarray:
-        M, a0 = float(x[0]), float(x[1])
+        M, a0 = blend(x)
         ae = _replace(probe, C_L0=C_L0, C_La=C_La, stall_M=M, stall_alpha0_rad=a0)
         return np.array([lift_coefficient_alpha(ae, a) for a in alphas]) - cl
 
     best = None
-    for a0 in (0.2, 0.3, 0.4, 0.5):
-        s = least_squares(resid, [30.0, a0], bounds=([1.0, 0.05], [150.0, 1.2]), xtol=1e-14, ftol=1e-14)
+    for a0 in (0.25, 0.35, 0.45, 0.55):
+        s = least_squares(resid, [10.0, a0], bounds=([0.0, top + 0.02], [150.0, 1.2]), xtol=1e-14, ftol=1e-14)
         if best is None or s.cost < best.cost:
             best = s
+    best.x = np.array(blend(best.x))
     r = float(np.sqrt(np.mean(best.fun**2)))
     return float(best.x[0]), float(best.x[1]), r, lin_end
 
@@ -579,10 +590,34 @@ def identify(
     missing = [k for k in Aero.__slots__ if k not in coeffs]
     if missing:  # pragma: no cover (every field is identified above)
         raise RuntimeError(f"identify: not identified: {missing}")
-    return Identification(
+    idn = Identification(
         xml=xml, altitude_m=altitude_m, speeds=list(speeds), trims=trims, coefficients=coeffs,
         couplings=couplings, surface_limits=limits, stall_residual=stall_r, surfaces=surf, notes=notes, **mg,
     )  # fmt: skip
+    o = ev.evaluate(speeds[0], 0.0)
+    idn.nominal_trims = _nominal_trims(idn, o["rho"], o["gravity"])
+    return idn
+
+
+def _nominal_trims(idn: Identification, rho: float, g: float) -> list[Trim | str]:
+    """The identified nominal model trimmed by flightsim.trim (the analytic model) at each speed."""
+    from flightsim.airframe import Actuator, Airframe
+    from flightsim.trim import TrimError, trim
+
+    aero = _replace(idn.aero(), **dict.fromkeys(ASYMMETRY, 0.0))
+    acts = {s: Actuator(50.0, 1.0, *idn.surface_limits[s]) for s in SURFACES}
+    acts["thrust"] = Actuator(10.0, 1.0, -1e9, 1e9)
+    af = Airframe(idn.xml.stem, idn.mass_kg, idn.Jx, idn.Jy, idn.Jz, idn.Jxz, idn.S_m2, idn.b_m, idn.c_m,
+                  aero, acts, idn.xml)  # fmt: skip
+    out: list[Trim | str] = []
+    for V in idn.speeds:
+        try:
+            tp = trim(af, V, rho, g=g)
+        except TrimError as e:
+            out.append(str(e))
+        else:
+            out.append(Trim(V, tp.alpha, tp.elevator, tp.thrust))
+    return out
 
 
 def reference_density(altitude_m: float) -> float:
@@ -725,6 +760,17 @@ def report(idn: Identification) -> str:
         L.append(
             f"  V {t.V:6.2f} m/s: alpha {math.degrees(t.alpha):6.2f} deg, "
             f"elevator {math.degrees(t.elevator):6.2f} deg, thrust {t.thrust_n:8.2f} N"
+        )
+    if idn.nominal_trims:
+        L.append("the identified nominal model's own trim (flightsim.trim), against JSBSim's above:")
+    for t, n in zip(idn.trims, idn.nominal_trims):
+        if isinstance(n, str):
+            L.append(f"  V {t.V:6.2f} m/s: no trim ({n})")
+            continue
+        L.append(
+            f"  V {t.V:6.2f} m/s: alpha {math.degrees(n.alpha):6.2f} deg ({math.degrees(n.alpha - t.alpha):+.2f}), "
+            f"elevator {math.degrees(n.elevator):6.2f} deg ({math.degrees(n.elevator - t.elevator):+.2f}), "
+            f"thrust {n.thrust_n:8.2f} N ({n.thrust_n - t.thrust_n:+.1f})"
         )
     L.append(f"{'coefficient':18s} {'value':>12s} {'residual':>10s} {'spread':>10s}")
     for c in idn.coefficients.values():

@@ -119,9 +119,9 @@ def test_cli_speed_that_does_not_trim(capsys, tmp_path):
 
 
 def test_cli_writes_a_file_that_loads(tmp_path, capsys):
-    from flightsim.airframe import parse_airframe
-
     import yaml
+
+    from flightsim.airframe import parse_airframe
 
     out = tmp_path / "aero2" / "airframe.yaml"
     assert main(["identify", str(AEROSONDE_XML), "--speeds", "20,30", "--altitude", "100", "-o", str(out)]) == 0

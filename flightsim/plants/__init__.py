@@ -12,6 +12,14 @@ def make_plant(kind: str, **kwargs) -> Plant:
 
         return AnalyticPlant(**kwargs)
     if kind == "jsbsim":
+        from flightsim.aircraft_interface import interface_of
+
+        af = kwargs.get("airframe")
+        iface = interface_of(af.path) if af is not None else None
+        if iface is not None:  # a model flightsim did not generate: driven through its interface file
+            from flightsim.plants.jsbsim_external import InterfacedJSBSimPlant
+
+            return InterfacedJSBSimPlant(interface=iface, **kwargs)
         from flightsim.plants.jsbsim_plant import JSBSimPlant
 
         return JSBSimPlant(**kwargs)

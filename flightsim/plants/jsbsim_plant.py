@@ -409,17 +409,7 @@ class JSBSimPlant:
         self._fresh = False
         node = self._node
         set_ = lambda name, value: node[name].set_double_value(float(value))  # noqa: E731
-        fr = self.frame
-        # the environment first: the turbulence and seed before run_ic (which already draws from it)
-        for name, code in INTEGRATORS.items():
-            set_(name, code)
-        kind, w20, sev = self._turb
-        set_("atmosphere/turb-type", kind)
-        set_("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", w20)
-        set_("atmosphere/turbulence/milspec/severity", sev)
-        set_("simulation/randomseed", self.seed)
-        wn, we, wd = self.wind
-        set_("atmosphere/gust-down-fps", wd / FT_M)
+        self._write_ic(ic)
         set_(f"external_reactions/{DIST_FORCE}/magnitude", 1.0)
         set_(f"external_reactions/{DIST_MOMENT}/magnitude-lbsft", 1.0)
         for s in (*self._set_f, *self._set_m):
@@ -429,29 +419,6 @@ class JSBSimPlant:
         self._write_surface(IDENTITY_EFFECTS)
         self._set_fault_thrust_dirty = False
         self._throttle_limit = 0
-        # position: NED about the origin -> geodetic (height above the origin altitude = terrain)
-        lat, lon, hgt = fr.to_geodetic(ic.north, ic.east, ic.down)
-        set_("ic/terrain-elevation-ft", fr.alt / FT_M)
-        set_("ic/long-gc-rad", lon)
-        set_("ic/lat-geod-rad", lat)
-        set_("ic/h-agl-ft", (hgt - fr.alt) / FT_M)
-        set_("ic/phi-rad", ic.phi)
-        set_("ic/theta-rad", ic.theta)
-        set_("ic/psi-true-rad", ic.psi)
-        set_("ic/p-rad_sec", ic.p)
-        set_("ic/q-rad_sec", ic.q)
-        set_("ic/r-rad_sec", ic.r)
-        # horizontal wind through the IC (run_ic copies the IC's wind into the atmosphere); the IC
-        # keeps it while the Earth-relative body velocity u_air + R1^T wind is set next
-        wh = math.hypot(wn, we)
-        set_("ic/vw-mag-fps", wh / FT_M)
-        if wh > 0.0:
-            set_("ic/vw-dir-deg", math.degrees(math.atan2(we, wn)))
-        Rt = R1(ic.phi, ic.theta, ic.psi).T  # NED -> body
-        wb = Rt @ (wn, we, wd)
-        set_("ic/u-fps", (ic.u + wb[0]) / FT_M)
-        set_("ic/v-fps", (ic.v + wb[1]) / FT_M)
-        set_("ic/w-fps", (ic.w + wb[2]) / FT_M)
         # actuators start at the IC's values: trim status makes every actuator pass its input
         act = ic.actuator
         for s, val in zip(self._set_cmd, (act.thrust, act.aileron, act.elevator, act.rudder)):
@@ -488,8 +455,60 @@ class JSBSimPlant:
         self._started = True
         return self.state
 
+    def _write_ic(self, ic: InitialCondition) -> None:
+        """Write the environment (integrators, turbulence, seed, vertical wind) and the initial
+        condition (position, attitude, rates, horizontal wind, velocity) into JSBSim's ``ic/*`` and
+        ``atmosphere/*`` properties, before ``run_ic``."""
+        node = self._node
+        set_ = lambda name, value: node[name].set_double_value(float(value))  # noqa: E731
+        fr = self.frame
+        # the environment first: the turbulence and seed before run_ic (which already draws from it)
+        for name, code in INTEGRATORS.items():
+            set_(name, code)
+        kind, w20, sev = self._turb
+        set_("atmosphere/turb-type", kind)
+        set_("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", w20)
+        set_("atmosphere/turbulence/milspec/severity", sev)
+        set_("simulation/randomseed", self.seed)
+        wn, we, wd = self.wind
+        set_("atmosphere/gust-down-fps", wd / FT_M)
+        # position: NED about the origin -> geodetic (height above the origin altitude = terrain)
+        lat, lon, hgt = fr.to_geodetic(ic.north, ic.east, ic.down)
+        set_("ic/terrain-elevation-ft", fr.alt / FT_M)
+        set_("ic/long-gc-rad", lon)
+        set_("ic/lat-geod-rad", lat)
+        set_("ic/h-agl-ft", (hgt - fr.alt) / FT_M)
+        set_("ic/phi-rad", ic.phi)
+        set_("ic/theta-rad", ic.theta)
+        set_("ic/psi-true-rad", ic.psi)
+        set_("ic/p-rad_sec", ic.p)
+        set_("ic/q-rad_sec", ic.q)
+        set_("ic/r-rad_sec", ic.r)
+        # horizontal wind through the IC (run_ic copies the IC's wind into the atmosphere); the IC
+        # keeps it while the Earth-relative body velocity u_air + R1^T wind is set next
+        wh = math.hypot(wn, we)
+        set_("ic/vw-mag-fps", wh / FT_M)
+        if wh > 0.0:
+            set_("ic/vw-dir-deg", math.degrees(math.atan2(we, wn)))
+        Rt = R1(ic.phi, ic.theta, ic.psi).T  # NED -> body
+        wb = Rt @ (wn, we, wd)
+        set_("ic/u-fps", (ic.u + wb[0]) / FT_M)
+        set_("ic/v-fps", (ic.v + wb[1]) / FT_M)
+        set_("ic/w-fps", (ic.w + wb[2]) / FT_M)
+
     def _check_start(self, ic: InitialCondition) -> None:
         """The started state must be the IC (guards against JSBSim IC semantics changing)."""
+        self._check_ic_state(ic)
+        a = ic.actuator
+        thrust0 = a.thrust if self.thrust_map is None else self._throttle_cmd
+        for ch, g, (lo, hi), val in zip(
+            CHANNELS, self._get_act, self._limit_pairs, (thrust0, a.aileron, a.elevator, a.rudder)
+        ):
+            if g() != min(max(val, lo), hi):
+                raise RuntimeError(f"JSBSim start: {ch} actuator at {g()!r}, expected {val!r}")
+
+    def _check_ic_state(self, ic: InitialCondition) -> None:
+        """After run_ic: the air-relative velocity is the IC's and the wind the scenario's."""
         get = self.read_property
         wn, we, wd = self.wind
         want = {
@@ -503,13 +522,6 @@ class JSBSimPlant:
         for name, value in want.items():
             if abs(get(name) - value) > 1e-6 * max(1.0, abs(value)):
                 raise RuntimeError(f"JSBSim start: {name} = {get(name)!r}, expected {value!r}")
-        a = ic.actuator
-        thrust0 = a.thrust if self.thrust_map is None else self._throttle_cmd
-        for ch, g, (lo, hi), val in zip(
-            CHANNELS, self._get_act, self._limit_pairs, (thrust0, a.aileron, a.elevator, a.rudder)
-        ):
-            if g() != min(max(val, lo), hi):
-                raise RuntimeError(f"JSBSim start: {ch} actuator at {g()!r}, expected {val!r}")
 
     def _write_surface(self, surface: ChannelEffects) -> None:
         for (set_rho, set_bias), (r, b) in zip(self._set_fault, surface):
