@@ -285,7 +285,8 @@ def trim_level(ev: Evaluator, V: float, mass_kg: float, alpha_max: float) -> Tri
     r = max(abs(v) for v in res([alpha, de, T]))
     where = f"{ev.xml.stem} does not trim at {V:g} m/s (altitude {ev.altitude_m:g} m)"
     if r > 1e-7:
-        raise TrimFailure(f"{where}: no solution ({sol.message.strip()}; residual {r:.1e})")
+        why = " ".join(str(sol.message).split())
+        raise TrimFailure(f"{where}: no solution (the solver: {why}; residual {r:.1e})")
     if not e_lo <= de <= e_hi:
         raise TrimFailure(
             f"{where}: the elevator would have to be at {math.degrees(de):.1f} deg, outside its range "
@@ -450,13 +451,14 @@ def _static_fits(ev: Evaluator, V: float, AR: float) -> tuple[dict[str, tuple[fl
 
 def _stall_fit(ev: Evaluator, V: float, C_L0: float, C_La: float) -> tuple[float, float, float, float]:
     """Stall blend (M, alpha0) of (4.10) fitted to JSBSim's C_L over 0..40 deg (and -20..0); the RMS
-    residual in C_L and the alpha (rad) where the linear law first errs by more than 5 %."""
+    residual in C_L and the alpha (rad) above the fitted band where the linear law first errs by
+    more than 5 % (the trims' upper bound)."""
     alphas = [math.radians(a) for a in np.arange(-20.0, 40.01, 0.5)]
     cl = np.array([ev.evaluate(V, a)["C_L"] for a in alphas])
     lin_end = math.radians(40.0)
     for a, c in zip(alphas, cl):
         lin = C_L0 + C_La * a
-        if a > 0 and abs(c - lin) > 0.05 * abs(lin):
+        if a > math.radians(ALPHA_BAND_DEG[1]) and abs(c - lin) > 0.05 * abs(lin):  # beyond the fitted band
             lin_end = a
             break
     probe = Aero(**{k: 0.0 for k in Aero.__slots__})

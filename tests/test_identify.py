@@ -116,6 +116,12 @@ def test_cli_speed_that_does_not_trim(capsys, tmp_path):
     assert not out.exists()
     assert main(["identify", str(AEROSONDE_XML), "--speeds", "25,fast", "-o", str(out)]) == 1
     assert "--speeds" in capsys.readouterr().err
+    # a model nobody here wrote, far below its stall speed: one line naming the speed
+    out = tmp_path / "c172p" / "airframe.yaml"
+    assert main(["identify", "c172p", "--speeds", "45,15", "-o", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "c172p does not trim at 15 m/s" in err and len(err.strip().splitlines()) == 1
+    assert not out.parent.exists()
 
 
 def test_cli_writes_a_file_that_loads(tmp_path, capsys):

@@ -1,6 +1,15 @@
-# Interface of the JSBSim aircraft 'c172p' (draft written by flightsim identify: check it;
-# docs/aircraft.md). Surface maps measured from JSBSim; actuator dynamics and the throttle's lag are
-# assumptions of the nominal model (the analytic plant and the controllers' limits), not JSBSim's.
+# Interface of JSBSim's c172p (the jsbsim package's aircraft/c172p/c172p.xml, loaded from there):
+# which properties flightsim writes and reads, and the nominal model's actuator assumptions.
+# Format: docs/aircraft.md. First written by `flightsim identify c172p` (surface maps measured from
+# JSBSim: its aerosurface_scale components, gain 0.01745 per deg, so 23 deg reads 22.9957), then checked
+# and edited by hand:
+#   - throttle.bandwidth_radps 0.7, rate_limit_n_per_s 800: the engine's thrust response measured with
+#     the airframe held (throttle 0.5 -> 0.7 at 45 m/s, 1000 m: 63 % in 1.5 s, 90 % in 2.5 s); the
+#     analytic plant's thrust lag and the controllers' rate limit, not JSBSim's (JSBSim runs the engine);
+#   - surfaces: JSBSim's c172p has no surface actuator dynamics (the command sets the position); the
+#     bandwidth and rate limits are the analytic plant's servo (the generated Aerosonde's values);
+#   - throttle.range starts at 0.3: below it the thrust falls with throttle at some speeds
+#     (windmilling), so the thrust map has no monotone inverse there (identify finds the 0.3).
 model: c172p
 setup: {fcs/mixture-cmd-norm: 1.0}
 engine:
