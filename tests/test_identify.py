@@ -139,3 +139,21 @@ def test_cli_writes_a_file_that_loads(tmp_path, capsys):
     assert af.aero.C_mq == pytest.approx(ref.aero.C_mq, rel=REL_TOL)
     assert af.actuators["thrust"].hi == ref.actuators["thrust"].hi
     assert "C_mq" in capsys.readouterr().out
+
+
+def test_shipped_c172p_files_are_what_identify_writes(tmp_path, capsys):
+    """aircraft/c172p/airframe.yaml and thrust_map.yaml are exactly the output of the command in
+    their headers (with the hand-checked interface.yaml beside them): every number in them, and in
+    docs/aircraft.md's c172p section, is reproducible."""
+    import shutil
+
+    ship = aircraft_root() / "c172p"
+    d = tmp_path / "c172p"
+    d.mkdir()
+    shutil.copy(ship / "interface.yaml", d / "interface.yaml")
+    out = d / "airframe.yaml"
+    assert main(["identify", "c172p", "--speeds", "35,45,55", "--altitude", "1000", "-o", str(out)]) == 0
+    capsys.readouterr()
+    for name in ("airframe.yaml", "thrust_map.yaml"):
+        got = (d / name).read_text().replace(str(out), "aircraft/c172p/airframe.yaml")
+        assert got == (ship / name).read_text(), name
