@@ -114,6 +114,19 @@ def load_fdm(xml: Path, dt: float) -> jsbsim.FGFDMExec:
     return fdm
 
 
+def run_ic_trimmed(fdm: jsbsim.FGFDMExec, where: object = "") -> None:
+    """JSBSim's initial-condition evaluation in trim mode (every actuator passes its command; all
+    models run once, nothing is integrated); JSBSim's log captured, a failure raised naming ``where``."""
+    from flightsim.plants.jsbsim_plant import _captured
+
+    with _captured() as cap:
+        fdm.set_trim_status(True)
+        ok = fdm.run_ic()
+        fdm.set_trim_status(False)
+    if not ok:
+        raise RuntimeError(f"{where}: JSBSim run_ic failed: {cap.text() or 'no message'}")
+
+
 # -- which properties move the surfaces ------------------------------------------------------------
 @dataclass(frozen=True, slots=True)
 class SurfaceProps:
@@ -197,11 +210,7 @@ class Evaluator:
         for sname, sp in self.surfaces.items():
             s(sp.command, (commands or {}).get(sname, self.command_for(sname, 0.0)))
         fdm = self.fdm
-        fdm.set_trim_status(True)
-        ok = fdm.run_ic()
-        fdm.set_trim_status(False)
-        if not ok:
-            raise RuntimeError(f"{self.xml}: JSBSim run_ic failed at V = {V} m/s, alpha = {alpha} rad")
+        run_ic_trimmed(fdm, f"{self.xml} at V = {V} m/s, alpha = {alpha} rad")
         qbar = fdm["aero/qbar-psf"]
         S, b, c = fdm["metrics/Sw-sqft"], fdm["metrics/bw-ft"], fdm["metrics/cbarw-ft"]
         F = np.array([fdm["forces/fbx-aero-lbs"], fdm["forces/fby-aero-lbs"], fdm["forces/fbz-aero-lbs"]])
@@ -230,9 +239,7 @@ class Evaluator:
         pos = []
         for cmd in cmds:
             self._set(sp.command, cmd)
-            self.fdm.set_trim_status(True)
-            self.fdm.run_ic()
-            self.fdm.set_trim_status(False)
+            run_ic_trimmed(self.fdm, self.xml)
             pos.append(self.fdm[sp.position])
         self._set(sp.command, 0.0)
         return cmds, pos
@@ -985,9 +992,7 @@ def _clip(fdm: jsbsim.FGFDMExec, cmd: str, out: str) -> tuple[float, float]:
     vals = []
     for c in (-1e9, 1e9):
         fdm[cmd] = c
-        fdm.set_trim_status(True)
-        fdm.run_ic()
-        fdm.set_trim_status(False)
+        run_ic_trimmed(fdm, cmd)
         vals.append(_g(fdm[out]))
     fdm[cmd] = 0.0
     return vals[0], vals[1]

@@ -32,7 +32,7 @@ from flightsim.airframe import SURFACES, Airframe
 from flightsim.errors import AircraftError
 from flightsim.jsbsim_model import FT_M, LBF_N
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
-from flightsim.plants.jsbsim_plant import _STATE_PROPS, INTEGRATORS, PROPERTIES, SLUGFT3_KGM3, JSBSimPlant, _captured
+from flightsim.plants.jsbsim_plant import _STATE_PROPS, INTEGRATORS, PROPERTIES, SLUGFT3_KGM3, JSBSimPlant
 
 #: The generated-model catalogue's names a foreign model has too (JSBSim's own properties).
 BUILTIN = tuple(
@@ -63,7 +63,7 @@ class InterfacedJSBSimPlant(JSBSimPlant):
 
     # -- loading -------------------------------------------------------------------------------
     def _load(self) -> None:
-        from flightsim.identify import load_fdm
+        from flightsim.identify import load_fdm, run_ic_trimmed
 
         self.close()
         iface = self.interface
@@ -74,12 +74,7 @@ class InterfacedJSBSimPlant(JSBSimPlant):
             raise AircraftError(f"{self._xml}: JSBSim properties the plant needs do not exist: {missing}")
 
         def run_ic() -> None:
-            with _captured() as cap:
-                fdm.set_trim_status(True)
-                ok = fdm.run_ic()
-                fdm.set_trim_status(False)
-            if not ok:
-                raise RuntimeError(f"JSBSim run_ic failed: {cap.text() or 'no message'}")
+            run_ic_trimmed(fdm, self._xml)
 
         def set_(name: str, v: float) -> None:
             fdm[name] = float(v)
