@@ -157,3 +157,26 @@ def test_shipped_c172p_files_are_what_identify_writes(tmp_path, capsys):
     for name in ("airframe.yaml", "thrust_map.yaml"):
         got = (d / name).read_text().replace(str(out), "aircraft/c172p/airframe.yaml")
         assert got == (ship / name).read_text(), name
+
+
+def test_high_fidelity_aerosonde_its_sources_and_its_propeller():
+    """aircraft/aerosonde-hifi (issue 20: the 2012 book's set A, mavsim's motor and propeller inside
+    JSBSim): identify gives back its own airframe file's aerodynamics (not the nominal's set B: the
+    differences are the two published sets'), and the thrust map measured from JSBSim's motor and
+    propeller with the airframe held equals the published steady-state model
+    (flightsim.plants.thrust.PropellerMotor, an independent implementation) to 0.02 N."""
+    from flightsim.plants.thrust import ThrustMap
+
+    xml = aircraft_root() / "aerosonde-hifi" / "aerosonde-hifi.xml"
+    hifi = load_airframe("aerosonde-hifi")
+    idn = I.identify(xml, [20.0, 30.0], altitude_m=100.0)
+    for name in Aero.__slots__:
+        want, got = getattr(hifi.aero, name), idn.coefficients[name].value
+        tol = STALL_TOL if name.startswith("stall") else REL_TOL
+        assert abs(got - want) <= max(tol * abs(want), ZERO_TOL), (name, got, want)
+    assert idn.mass_kg == pytest.approx(hifi.mass_kg, rel=1e-9)
+    speeds, throttles = [10.0, 25.0, 40.0], [0.4, 0.7, 1.0]
+    tb = I.thrust_table(xml, speeds, throttles, 100.0)
+    ref = ThrustMap.from_motor(hifi.propulsion.motor, speeds, throttles, tb["rho_ref_kgpm3"])
+    for got_row, want_row in zip(tb["thrust_n"], ref.thrust_n):
+        assert got_row == pytest.approx(list(want_row), abs=0.02)
