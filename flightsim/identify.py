@@ -596,6 +596,9 @@ def identify(
     per["stall_alpha0_rad"] = [a0]
     resid["stall_M"] = resid["stall_alpha0_rad"] = 0.0  # its fit quality: stall_residual
     coeffs = {k: Coefficient(k, v, resid.get(k, 0.0)) for k, v in per.items()}
+    bad = [k for k, c in coeffs.items() if not all(math.isfinite(x) for x in c.per_speed)]
+    if bad:  # e.g. a drag that does not grow with lift has no oswald_e
+        raise FlightsimError(f"{xml}: not expressible in the nominal form: {', '.join(bad)} not finite")
     missing = [k for k in Aero.__slots__ if k not in coeffs]
     if missing:  # pragma: no cover (every field is identified above)
         raise RuntimeError(f"identify: not identified: {missing}")

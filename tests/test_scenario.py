@@ -186,4 +186,6 @@ def test_time_varying_bounds_are_checked_over_the_run(tmp_path, base_scenario):
 
 def test_unknown_aircraft(tmp_path, base_scenario):
     base_scenario["aircraft"] = "cessna"
-    assert "aircraft: expected one of ['aerosonde']" in error_of(tmp_path, base_scenario)
+    msg = error_of(tmp_path, base_scenario)
+    assert "aircraft: expected one of [" in msg  # every folder of aircraft/ with an airframe.yaml
+    assert "'aerosonde'" in msg and "'c172p'" in msg
