@@ -231,10 +231,10 @@ class Evaluator:
             out[f"pos_{sname}"] = fdm[sp.position]
         return out
 
-    def surface_map(self, surface: str, n: int = 21) -> tuple[list[float], list[float]]:
+    def surface_map(self, surface: str, n: int = 81) -> tuple[list[float], list[float]]:
         """The surface's static map, measured: commands over its range and the positions (rad).
         The range is [-1, 1] for normalised commands, +-1 rad for commands in rad (both clip)."""
-        cmds = [-1.0 + 2.0 * i / (n - 1) for i in range(n)]
+        cmds = [round(-1.0 + 2.0 * i / (n - 1), 9) for i in range(n)]
         sp = self.surfaces[surface]
         pos = []
         for cmd in cmds:
@@ -870,7 +870,14 @@ def _map_points(ev: Evaluator, surface: str) -> list[list[float]]:
     cmds, pos = ev._cmd_maps[surface]
     three = [(-1.0, pos[0]), (0.0, float(np.interp(0.0, cmds, pos))), (1.0, pos[-1])]
     fit = np.interp(cmds, [c for c, _ in three], [p for _, p in three])
-    pts = three if float(np.max(np.abs(fit - np.asarray(pos)))) < math.radians(0.001) else list(zip(cmds, pos))
+    if float(np.max(np.abs(fit - np.asarray(pos)))) < math.radians(0.001):
+        pts = three
+    else:  # every measured point, the flat ends (the command clipped before +-1) cut to their first point
+        pts = list(zip(cmds, pos))
+        while len(pts) > 2 and abs(pts[1][1] - pts[0][1]) < 1e-12:
+            pts.pop(0)
+        while len(pts) > 2 and abs(pts[-2][1] - pts[-1][1]) < 1e-12:
+            pts.pop()
     return [[float(c), round(math.degrees(p), 6)] for c, p in pts]
 
 

@@ -11,28 +11,28 @@
 #   C_ma: -1.65483, residual 3.5e-02, spread 4.2e-02
 #   C_Dp: 0.0266718, residual 4.2e-03, spread 6.3e-03
 #   oswald_e: 0.510799, residual 4.2e-03, spread 9.9e-03
-#   C_Y0: 4.16156e-17, residual 0.0e+00, spread 1.0e-16
+#   C_Y0: 3.38125e-17, residual 0.0e+00, spread 1.1e-16
 #   C_l0: -0.0015859, residual 0.0e+00, spread 8.8e-01
 #   C_n0: 9.80374e-05, residual 0.0e+00, spread 9.0e-01
-#   C_Yb: -0.39255, residual 2.8e-15, spread 2.4e-14
+#   C_Yb: -0.39255, residual 2.7e-15, spread 2.2e-14
 #   C_lb: -0.115339, residual 3.2e-04, spread 1.9e-02
 #   C_nb: 0.059893, residual 1.4e-03, spread 1.8e-03
-#   C_Yp: -0.108232, residual 4.4e-16, spread 6.2e-01
+#   C_Yp: -0.108232, residual 6.4e-16, spread 6.2e-01
 #   C_lp: -0.489457, residual 2.2e-10, spread 6.9e-03
 #   C_np: -0.0275272, residual 3.8e-10, spread 6.2e-03
-#   C_Yr: 0.239161, residual 5.7e-16, spread 2.1e-01
+#   C_Yr: 0.239161, residual 5.1e-16, spread 2.1e-01
 #   C_lr: 0.142676, residual 1.0e-04, spread 7.4e-01
 #   C_nr: -0.0943041, residual 9.7e-06, spread 1.4e-03
-#   C_Lq: 5.53913, residual 8.3e-04, spread 3.3e-14
-#   C_Dq: 6.57384e-32, residual 0.0e+00, spread 5.0e-15
+#   C_Lq: 5.53913, residual 8.3e-04, spread 3.6e-14
+#   C_Dq: -5.11997e-16, residual 0.0e+00, spread 4.8e-15
 #   C_mq: -19.6035, residual 1.0e-03, spread 9.5e-03
-#   C_Yda: -6.38526e-35, residual 0.0e+00, spread 1.9e-34
-#   C_lda: 0.229, residual 7.5e-17, spread 3.6e-16
-#   C_nda: -0.0053, residual 1.0e-16, spread 1.6e-16
-#   C_Lde: 0.424279, residual 3.8e-05, spread 2.1e-14
+#   C_Yda: 8.14217e-32, residual 0.0e+00, spread 5.5e-31
+#   C_lda: 0.229, residual 5.5e-17, spread 0.0e+00
+#   C_nda: -0.0053, residual 6.1e-17, spread 8.2e-16
+#   C_Lde: 0.424279, residual 3.8e-05, spread 5.2e-14
 #   C_Dde: 0.0112826, residual 2.5e-01, spread 1.1e+01
 #   C_mde: -1.10427, residual 2.8e-03, spread 4.4e-02
-#   C_Ydr: 0.187, residual 7.0e-17, spread 0.0e+00
+#   C_Ydr: 0.187, residual 6.0e-17, spread 3.0e-16
 #   C_ldr: 0.0241287, residual 1.4e-06, spread 1.8e-08
 #   C_ndr: -0.0433222, residual 7.4e-08, spread 9.0e-03
 #   stall_M: 32.4416, residual 0.0e+00, spread 0.0e+00
@@ -72,13 +72,13 @@ aero:
   C_Dp: 0.02667180962
   C_Dq: 0.0
   C_Dde: 0.01128256889
-  C_m0: 0.0878429392
+  C_m0: 0.08784293924
   C_ma: -1.654828912
   C_mq: -19.60347262
   C_mde: -1.104266753
   oswald_e: 0.5107993303
-  stall_M: 32.44157393
-  stall_alpha0_rad: 0.3525554445
+  stall_M: 32.44157394
+  stall_alpha0_rad: 0.3525554444
   C_Y0: 0.0
   C_Yb: -0.3925501433
   C_Yp: -0.1082319794
