@@ -141,21 +141,22 @@ def test_cli_writes_a_file_that_loads(tmp_path, capsys):
     assert "C_mq" in capsys.readouterr().out
 
 
-def test_shipped_c172p_files_are_what_identify_writes(tmp_path, capsys):
-    """aircraft/c172p/airframe.yaml and thrust_map.yaml are exactly the output of the command in
+@pytest.mark.parametrize(("folder", "model", "speeds"), [("c172p", "c172p", "35,45,55"), ("a4", "A4", "120,140,160")])
+def test_shipped_identified_files_are_what_identify_writes(tmp_path, capsys, folder, model, speeds):
+    """aircraft/<folder>/airframe.yaml and thrust_map.yaml are exactly the output of the command in
     their headers (with the hand-checked interface.yaml beside them): every number in them, and in
-    docs/aircraft.md's c172p section, is reproducible."""
+    docs/aircraft.md's sections on them, is reproducible."""
     import shutil
 
-    ship = aircraft_root() / "c172p"
-    d = tmp_path / "c172p"
+    ship = aircraft_root() / folder
+    d = tmp_path / folder
     d.mkdir()
     shutil.copy(ship / "interface.yaml", d / "interface.yaml")
     out = d / "airframe.yaml"
-    assert main(["identify", "c172p", "--speeds", "35,45,55", "--altitude", "1000", "-o", str(out)]) == 0
+    assert main(["identify", model, "--speeds", speeds, "--altitude", "1000", "-o", str(out)]) == 0
     capsys.readouterr()
     for name in ("airframe.yaml", "thrust_map.yaml"):
-        got = (d / name).read_text().replace(str(out), "aircraft/c172p/airframe.yaml")
+        got = (d / name).read_text().replace(str(out), f"aircraft/{folder}/airframe.yaml")
         assert got == (ship / name).read_text(), name
 
 
