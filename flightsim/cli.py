@@ -2,16 +2,27 @@
 ``sweep``, ``sweep-plot``.
 
 Every error ends with a non-zero exit and a one-line reason (several lines only when a scenario
-has several problems, one per problem).
+has several problems, one per problem). Exit codes: 0 done (a run that finished), 1 bad input or an
+error (usage errors too), 2 a run that ended early, 130 Ctrl-C.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import threading
 from pathlib import Path
 
+from flightsim import __version__
 from flightsim.errors import FlightsimError
+
+DESCRIPTION = (
+    "Fly teams of fixed-wing UAVs under distributed fault-tolerant control (JSBSim or the analytic 6-DOF "
+    "plant), write each run as an MCAP log, and analyse the logs. Start with: flightsim run "
+    "scenarios/paper_task1_penetration.yaml, then flightsim report LOG and flightsim plot LOG."
+)
+#: Seconds of set-up after which ``flightsim run`` says what it is waiting for.
+SETUP_NOTICE_S = 3.0
 
 
 def _default_log_path(scenario: Path, name: str, plant: str, controller: str) -> Path:
@@ -24,7 +35,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     bad = 0
     for p in args.scenarios:
         try:
-            sc = load_scenario(p)
+            sc = load_scenario(p, limits=not args.no_limits)
         except FlightsimError as e:
             print(str(e), file=sys.stderr)
             bad += 1
@@ -34,14 +45,48 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return 1 if bad else 0
 
 
+def _setup_notice(quiet: bool) -> threading.Timer:
+    """A timer that, unless cancelled within :data:`SETUP_NOTICE_S`, says why the set-up takes long
+    (numba compiles the kernels on a first run and caches them)."""
+
+    def say() -> None:
+        print(
+            f"setting up: loading the aircraft and trimming; on the first run after installing, numba also "
+            "compiles the controller and reference kernels (about 20 s on 2 cores; cached for later runs)",
+            file=sys.stderr,
+            flush=True,
+        )
+
+    timer = threading.Timer(SETUP_NOTICE_S, say)
+    timer.daemon = True
+    if not quiet:
+        timer.start()
+    return timer
+
+
+def _log_target(args: argparse.Namespace, default: Path) -> tuple[Path, str]:
+    """The log path and what to do with a file already there (flightsim.log.files.EXISTS): ``-o``
+    onto an existing file is refused unless ``--force``; the default path keeps earlier logs."""
+    if not args.output:
+        return default, "rotate"
+    out = Path(args.output)
+    if args.force:
+        return out, "replace"
+    if out.exists() or out.is_symlink():
+        raise FlightsimError(f"-o {out}: the file exists; pass --force to replace it, or choose another path")
+    return out, "keep"
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from flightsim.log.foxglove import open_log
+    from flightsim.log.mcap_sink import WriterError
+    from flightsim.log.sink import NullSink
     from flightsim.scenario import load_scenario
     from flightsim.sim import EndReason, Simulation
 
-    loaded = load_scenario(args.scenario)
+    loaded = load_scenario(args.scenario, limits=not args.no_limits)
     sc = loaded.model
     plant = args.plant or sc.plant
     ctrl = args.controller or sc.controller.name
@@ -54,26 +99,40 @@ def cmd_run(args: argparse.Namespace) -> int:
         )
     if ctrl not in controllers.available():
         raise FlightsimError(f"--controller: unknown controller {ctrl!r}; known: {', '.join(controllers.available())}")
-    out = Path(args.output) if args.output else _default_log_path(Path(args.scenario), loaded.name, plant, ctrl)
-    sink = open_log(out, sc)
-    try:
-        sim = Simulation(loaded, sink, plant=plant, controller=ctrl)
-    except BaseException:
-        sink.close()
-        raise
+    out, exists = _log_target(args, _default_log_path(Path(args.scenario), loaded.name, plant, ctrl))
+    notice = _setup_notice(args.quiet)
+    try:  # the set-up (aircraft, trim, kernels) before any log exists: Ctrl-C here leaves none
+        sim = Simulation(loaded, NullSink(), plant=plant, controller=ctrl)
+    except BaseException as e:
+        notice.cancel()
+        if not isinstance(e, KeyboardInterrupt):
+            raise
+        print(f"{loaded.name}: interrupted during set-up, before the first tick; no log written", file=sys.stderr)
+        return 130
+    sim.sink = sink = open_log(out, sc, exists=exists)
+    mcap = sink.inner
     bar = tqdm(total=sim.ticks, unit="tick", delay=1.0, disable=args.quiet or None, file=sys.stderr, leave=False)
     last = [0]
 
     def progress(k: int) -> None:
+        notice.cancel()
         bar.update(k - last[0])
         last[0] = k
 
     try:
         res = sim.run(progress=progress)
+    except WriterError as e:  # the log is closed and its readable part in place: say where
+        raise FlightsimError(f"{e}; log {mcap.path}" if mcap.path.is_file() else str(e)) from None
     finally:
+        notice.cancel()
         bar.close()
-    line = f"{loaded.name}: {res.reason.value}: {res.message}; log {out}"
-    print(line if res.ok else line, file=sys.stdout if res.ok else sys.stderr)
+    where = f"log {mcap.path}"
+    if mcap.path != out:
+        where += f" ({out} was written by another run meanwhile)"
+    elif mcap.previous is not None:
+        where += f" (the earlier log there is now {mcap.previous})"
+    line = f"{loaded.name}: {res.reason.value}: {res.message}; {where}"
+    print(line, file=sys.stdout if res.ok else sys.stderr)
     if res.reason is EndReason.INTERRUPTED:
         return 130
     return 0 if res.ok else 2
@@ -250,18 +309,51 @@ def cmd_sweep_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with usage errors exiting 1, like every other bad input (argparse's own code, 2, is
+    flightsim's "the run ended early")."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.print_usage(sys.stderr)
+        self.exit(1, f"{self.prog}: error: {message}\n")
+
+
+class _ControllerNames(str):
+    """A help text naming the registered controllers, looked up only when the help is printed
+    (importing every controller takes a second or two): argparse formats a help with ``%``."""
+
+    def __mod__(self, params: object) -> str:
+        import controllers
+
+        return f"{self}: {', '.join(controllers.available())}"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="flightsim", description=__doc__.splitlines()[0])
-    sub = ap.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="fly a scenario and write an MCAP log")
+    ap = _Parser(prog="flightsim", description=DESCRIPTION)
+    ap.add_argument("--version", action="version", version=f"flightsim {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    r = sub.add_parser("run", help="fly a scenario and write an MCAP log", description="Fly a scenario and "
+                       "write an MCAP log; then flightsim report LOG (metrics) and flightsim plot LOG (figures).")  # fmt: skip
     r.add_argument("scenario", help="scenario YAML file")
     r.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
-    r.add_argument("--controller", help="override the scenario's controller (a registered name)")
-    r.add_argument("-o", "--output", help="log file (default logs/<scenario>-<plant>-<controller>.mcap)")
-    r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--controller", help=_ControllerNames("override the scenario's controller; registered"))
+    r.add_argument(
+        "-o",
+        "--output",
+        help="log file, refused if it exists unless --force (default logs/<scenario>-<plant>-<controller>.mcap, "
+        "the newest run; earlier ones are kept beside it as <name>.1.mcap, <name>.2.mcap, ...)",
+    )
+    r.add_argument("--force", action="store_true", help="let -o replace an existing file")
+    r.add_argument(
+        "--no-limits",
+        action="store_true",
+        help="fly runs beyond the ceilings of ticks (duration_s / dt_s, 10^6) and UAVs (100)",
+    )
+    r.add_argument("-q", "--quiet", action="store_true", help="no progress bar or set-up notice")
     r.set_defaults(func=cmd_run)
     v = sub.add_parser("validate", help="check scenario files without flying them")
-    v.add_argument("scenarios", nargs="+")
+    v.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario YAML files")
+    v.add_argument("--no-limits", action="store_true", help="accept runs beyond the ceilings of ticks and UAVs")
     v.set_defaults(func=cmd_validate)
     rp = sub.add_parser("report", help="metrics of a log per UAV and channel")
     rp.add_argument("log", help="MCAP log of flightsim run")

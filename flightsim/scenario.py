@@ -3,12 +3,20 @@
 Degrees and named units appear only here, at the boundary; :func:`load_scenario` returns the
 validated model, and the loop converts to SI radians. Every error names the file, the field path
 (``uavs[2].initial.speed_mps``) and what was expected, and all checks run before any simulation.
+
+Validation is bounded whatever the input: files above :data:`MAX_FILE_BYTES`, YAML nested deeper than
+:data:`MAX_YAML_DEPTH` or whose aliases expand to more than :data:`MAX_ALIAS_NODES` nodes are refused
+before they are built (one pass over the parser's events, line numbers from it); a bad value is quoted
+by at most a short prefix (:func:`short`); the checks of time-varying bounds sample at most
+:data:`CHECK_SAMPLES` instants (:func:`check_times`). :func:`load_scenario` also refuses runs beyond
+:data:`MAX_TICKS` ticks or :data:`MAX_UAVS` UAVs unless asked not to (``flightsim run --no-limits``).
 """
 
 from __future__ import annotations
 
 import hashlib
 import math
+import reprlib
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -23,6 +31,48 @@ NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 ExprItem = Annotated[float | str, Field(union_mode="left_to_right")]
 Channel = Literal["thrust", "aileron", "elevator", "rudder"]
+
+#: Largest scenario (or sweep) file read, bytes (the shipped ones are 2-6 kB).
+MAX_FILE_BYTES = 1 << 20
+#: Deepest nesting of YAML collections accepted (the schema needs 5).
+MAX_YAML_DEPTH = 64
+#: Nodes that YAML aliases may add to a document when expanded (a billion-laughs file adds 10^9).
+MAX_ALIAS_NODES = 100_000
+#: Ceilings of one run (flightsim run --no-limits lifts them): ticks (duration_s / dt_s; 10^6 ticks of
+#: Task 1 take about 2.5 min and a 3.4 GB log here) and UAVs (the largest team measured, N = 100).
+MAX_TICKS = 1_000_000
+MAX_UAVS = 100
+#: The constraint checks over time sample every CHECK_STEP_S, at most CHECK_SAMPLES instants (check_times).
+CHECK_STEP_S = 0.01
+CHECK_SAMPLES = 20_000
+#: Characters of a bad value quoted in an error message.
+QUOTE_CHARS = 60
+
+_repr = reprlib.Repr()
+_repr.maxstring = _repr.maxother = QUOTE_CHARS
+_repr.maxlist = _repr.maxtuple = _repr.maxdict = _repr.maxset = 4
+_repr.maxlevel = 2
+
+
+def short(value: Any) -> str:
+    """``repr(value)`` cut to a short prefix (:data:`QUOTE_CHARS`, nested containers elided), without
+    walking the whole of a large value."""
+    r = _repr.repr(value)
+    return r if len(r) <= QUOTE_CHARS + 5 else r[:QUOTE_CHARS] + "..."
+
+
+def check_times(t0: float, t1: float) -> list[float]:
+    """The instants at which a bound that varies in time is checked over [t0, t1] (s): every
+    :data:`CHECK_STEP_S` from t0 when that is at most :data:`CHECK_SAMPLES` instants (every shipped
+    scenario), else every 10 ms over the first CHECK_SAMPLES / 2 of them and CHECK_SAMPLES / 2
+    spread evenly over the whole interval (the prefiltered reference moves most just after a step)."""
+    span = max(t1 - t0, 0.0)
+    n = int(span / CHECK_STEP_S) + 1
+    if n <= CHECK_SAMPLES:
+        return [t0 + k * CHECK_STEP_S for k in range(n)]
+    half = CHECK_SAMPLES // 2
+    dense = [t0 + k * CHECK_STEP_S for k in range(half)]
+    return sorted(set(dense + [t0 + span * k / (half - 1) for k in range(half)]))
 
 
 class Strict(BaseModel):
@@ -339,7 +389,7 @@ def format_validation_error(err: ValidationError, source: str, model: type[BaseM
         elif e["type"] == "missing":
             msg = "required field is missing"
         else:
-            msg = f"{e['msg']} (got {e.get('input')!r})"
+            msg = f"{e['msg']} (got {short(e.get('input'))})"
             inp = e.get("input")
             if isinstance(inp, str):
                 try:
@@ -408,10 +458,8 @@ def _check(sc: Scenario, src: str) -> list[str]:
         except ExpressionError as e:
             bad(f"constraints.{path}", str(e))
     if len(fns) == 8:
-        n_samples = int(sc.duration_s / 0.01) + 1
         ok = True
-        for k in range(n_samples):
-            t = k * 0.01
+        for t in _bound_times(c, 0.0, sc.duration_s):
             lo, hi = fns["speed_mps.min"](t), fns["speed_mps.max"](t)
             msgs = []
             if not (0.0 <= lo < hi):
@@ -475,7 +523,7 @@ def _check(sc: Scenario, src: str) -> list[str]:
     for k, s in enumerate(segs):  # each step value inside the bounds over its whole segment
         t_end = segs[k + 1].start_s if k + 1 < len(segs) else sc.duration_s
         n_before = len(errs)
-        for t in [s.start_s + j * 0.01 for j in range(int(max(t_end - s.start_s, 0.0) / 0.01) + 1)]:
+        for t in _bound_times(c, s.start_s, t_end):
             inside_speed(f"reference.segments[{k}].speed_mps", s.speed_mps, t)
             inside_att(f"reference.segments[{k}].attitude_deg", s.attitude_deg, t)
             if len(errs) > n_before:
@@ -526,10 +574,38 @@ def _check(sc: Scenario, src: str) -> list[str]:
     # network
     _check_network(sc, bad)
     # log
-    for topic in sc.log.decimation:
-        if not topic.startswith("/"):
-            bad(f"log.decimation.{topic}", "expected a topic name starting with '/'")
+    _check_decimation(sc, bad)
     return errs
+
+
+def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:
+    """Where the bounds are checked over [t0, t1]: t0 alone when every bound is a number, else
+    :func:`check_times`."""
+    vals = (c.speed_mps.min, c.speed_mps.max, c.attitude_deg.phi, c.attitude_deg.theta, c.attitude_deg.psi,
+            c.rates_degps.p, c.rates_degps.q, c.rates_degps.r)  # fmt: skip
+    return [t0] if all(isinstance(v, float) for v in vals) else check_times(t0, t1)
+
+
+def _check_decimation(sc: Scenario, bad: Any) -> None:
+    """Each ``log.decimation`` key is a topic the loop writes: ``/uav{i}/<name>`` (every UAV) or
+    ``/uav<k>/<name>`` for a UAV of the scenario, or a Foxglove topic."""
+    from flightsim.log.foxglove import DEFAULT_RATES_HZ
+    from flightsim.sim import UAV_TOPICS
+
+    n = len(sc.uavs)
+    names = sorted({*UAV_TOPICS, *(x for x in DEFAULT_RATES_HZ if x != "scene")})
+    known = [f"/uav{{i}}/{x}" for x in names] + ["/scene"]
+    for topic in sc.log.decimation:
+        parts = topic.split("/")
+        ok = False
+        if topic in known:
+            ok = True
+        elif len(parts) == 3 and parts[0] == "" and parts[1].startswith("uav") and parts[2] in names:
+            k = parts[1][3:]
+            ok = k.isdigit() and 1 <= int(k) <= n and str(int(k)) == k
+        if not ok:
+            bad(f"log.decimation.{short(topic)[1:-1]}", f"unknown topic; expected one of: {', '.join(known)} "
+                f"(/uav{{i}}/... for every UAV, or /uav<k>/... with k in 1..{n})")  # fmt: skip
 
 
 def _overlap(a0: float, a1: float | None, b0: float, b1: float | None) -> bool:
@@ -632,9 +708,12 @@ def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
     c = sc.constraints.rates_degps
     lim_f = {a: parse_expression(getattr(c, a)) for a in ("p", "q", "r")}
     worst = {"p": (0.0, 0.0), "q": (0.0, 0.0), "r": (0.0, 0.0)}  # worst ratio |rate| / bound, at t
-    n = int(sc.duration_s / 0.01) + 1
-    for k in range(n):
-        t = k * 0.01
+    times = check_times(0.0, sc.duration_s)
+    if len(times) == CHECK_SAMPLES:  # a long run: also every 10 ms after each reference step
+        for s in sc.reference.segments[1:]:
+            times += check_times(s.start_s, min(s.start_s + 30.0, sc.duration_s))
+        times = sorted(set(times))
+    for t in times:
         r = ref(t)
         sf, cf = math.sin(r.phi), math.cos(r.phi)
         st, ct = math.sin(r.theta), math.cos(r.theta)
@@ -675,17 +754,70 @@ def validate_data(data: Any, source: str, model: type[BaseModel], check: Any, er
     return obj
 
 
+def _check_events(text: str, source: str, error: type[FlightsimError]) -> None:
+    """One pass over the YAML parser's events (no document is built): nesting depth at most
+    :data:`MAX_YAML_DEPTH`, and the nodes the aliases add when expanded at most
+    :data:`MAX_ALIAS_NODES` (each anchor's expanded size is counted once, so the pass stays linear)."""
+    sizes: dict[str, int] = {}  # anchor -> expanded nodes
+    stack: list[list] = []  # open collections: [anchor, expanded size so far]
+    added = 0
+    for ev in yaml.parse(text, Loader=yaml.SafeLoader):
+        line = ev.start_mark.line + 1 if ev.start_mark else 0
+        if isinstance(ev, yaml.CollectionStartEvent):
+            if len(stack) >= MAX_YAML_DEPTH:
+                raise error(f"{source}: line {line}: nested deeper than {MAX_YAML_DEPTH} levels")
+            stack.append([ev.anchor, 1])
+        elif isinstance(ev, yaml.CollectionEndEvent):
+            anchor, size = stack.pop()
+            if anchor is not None:
+                sizes[anchor] = size
+            if stack:
+                stack[-1][1] += size
+        elif isinstance(ev, yaml.ScalarEvent | yaml.AliasEvent):
+            size = 1
+            if isinstance(ev, yaml.AliasEvent):
+                size = sizes.get(ev.anchor, 1)
+                added += size
+                if added > MAX_ALIAS_NODES:
+                    raise error(
+                        f"{source}: line {line}: YAML aliases (*{short(ev.anchor)[1:-1]}) expand to more than "
+                        f"{MAX_ALIAS_NODES} nodes; expected a scenario without alias bombs"
+                    )
+            elif ev.anchor is not None:
+                sizes[ev.anchor] = 1
+            if stack:
+                stack[-1][1] += size
+
+
 def read_yaml(path: Path, error: type[FlightsimError]) -> tuple[str, Any]:
-    """The text of a YAML file and its data (safe loader); ``error`` names the file when it cannot
-    be read or parsed."""
+    """The text of a YAML file and its data (safe loader); ``error`` names the file (and the line,
+    where known) when it cannot be read or parsed: too large, not UTF-8 text, too deep, alias bombs,
+    bad syntax (module docstring)."""
     try:
-        text = path.read_text()
+        with path.open("rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)
     except OSError as e:
         raise error(f"{path}: cannot read: {e.strerror}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise error(f"{path}: larger than {MAX_FILE_BYTES} bytes; expected a scenario file (a few kB of YAML)")
     try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = raw.count(b"\n", 0, e.start) + 1
+        raise error(
+            f"{path}: line {line}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {e.start}); "
+            "expected a YAML scenario file"
+        ) from None
+    try:
+        _check_events(text, str(path), error)
         return text, yaml.safe_load(text)
     except yaml.YAMLError as e:
-        raise error(f"{path}: not valid YAML: {e}") from None
+        mark = getattr(e, "problem_mark", None)
+        where = f"line {mark.line + 1}: " if mark is not None else ""
+        what = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise error(f"{path}: {where}not valid YAML: {short(what)[1:-1]}") from None
+    except RecursionError:  # pragma: no cover - the depth check comes first
+        raise error(f"{path}: nested too deeply to parse") from None
 
 
 def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:
@@ -693,8 +825,30 @@ def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:
     return validate_data(data, source, Scenario, _check, ScenarioError, "scenario")
 
 
-def load_scenario(path: str | Path) -> LoadedScenario:
-    """Read and validate a scenario file (YAML, safe loader)."""
+def check_limits(sc: Scenario, source: str) -> list[str]:
+    """The run's size against :data:`MAX_TICKS` and :data:`MAX_UAVS`: error lines (empty when inside)."""
+    errs = []
+    ticks = sc.duration_s / sc.dt_s
+    if ticks > MAX_TICKS:
+        errs.append(
+            f"{source}: duration_s: {sc.duration_s:g} s at dt_s = {sc.dt_s:g} s is {ticks:.3g} ticks, expected at most "
+            f"{MAX_TICKS} (each tick steps every UAV; 10^6 ticks of 3 UAVs take minutes and GB of log); "
+            "flightsim run --no-limits flies it anyway"
+        )
+    if len(sc.uavs) > MAX_UAVS:
+        errs.append(
+            f"{source}: uavs: {len(sc.uavs)} UAVs, expected at most {MAX_UAVS}; flightsim run --no-limits flies them"
+        )
+    return errs
+
+
+def load_scenario(path: str | Path, limits: bool = True) -> LoadedScenario:
+    """Read and validate a scenario file (YAML, safe loader); ``limits``: also refuse a run beyond
+    :data:`MAX_TICKS` or :data:`MAX_UAVS` (:func:`check_limits`)."""
     p = Path(path)
     text, data = read_yaml(p, ScenarioError)
-    return LoadedScenario(parse_scenario(data, str(p)), p, text)
+    sc = parse_scenario(data, str(p))
+    errs = check_limits(sc, str(p)) if limits else []
+    if errs:
+        raise ScenarioError("\n".join(errs))
+    return LoadedScenario(sc, p, text)

@@ -317,12 +317,13 @@ class FoxgloveSink:
         self.inner.close()
 
 
-def open_log(path: str | Path, sc: Scenario, writer: str = "process") -> FoxgloveSink:
+def open_log(path: str | Path, sc: Scenario, writer: str = "process", exists: str = "replace") -> FoxgloveSink:
     """The run log of a scenario: an MCAP file at ``path`` (epoch ``log.start_time_utc``) with the
     Foxglove topics. Used by ``flightsim run`` and ``flightsim bench``. ``writer``: where the MCAP
-    writer runs, ``process`` or ``inline`` (flightsim.log.mcap_sink; the same bytes)."""
+    writer runs, ``process`` or ``inline`` (flightsim.log.mcap_sink; the same bytes); ``exists``: what
+    happens to a file already at ``path`` (flightsim.log.files.EXISTS)."""
     t0 = epoch_ns(sc.log.start_time_utc)
-    return FoxgloveSink.for_scenario(McapSink(path, t0, writer=writer), sc, t0)
+    return FoxgloveSink.for_scenario(McapSink(path, t0, writer=writer, exists=exists), sc, t0)
 
 
 def layout(n_uavs: int, follow: int = 1) -> dict:

@@ -26,6 +26,14 @@ sends what is pending, waits for the writer to finish the file and raises if the
 the writer process dies, the next batch or ``close`` raises with its error. If the run's own process
 dies without closing the sink, the writer process sees the pipe close, finishes the file with what it
 received and exits, so the log still opens.
+
+The file is written beside its path (flightsim.log.files: a hidden temporary file) and renamed into
+place when the sink closes (or, if the run's process died, when the writer process finishes it):
+no reader sees half a file at the log's path. ``exists`` says what happens to a file already there
+(``replace``, ``keep``, ``rotate``); :attr:`McapSink.path` is where the log went once closed. A write
+that fails (disk full, a bad device) is raised as a :class:`WriterError` naming the path and the OS
+error at the next batch; the writer keeps what it wrote readable (flightsim.log.mcap_writer), takes
+the run's last metadata (its ``result``) if it still can, and the file is still renamed into place.
 """
 
 from __future__ import annotations
@@ -33,6 +41,7 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import select
 import struct
 import subprocess
 import sys
@@ -44,6 +53,7 @@ from typing import BinaryIO
 
 import orjson
 
+from flightsim.log import files
 from flightsim.log.contract import schema_for
 from flightsim.log.mcap_writer import McapWriter
 
@@ -174,6 +184,20 @@ class WriterError(RuntimeError):
     """The MCAP writer (process) failed; the message carries its error."""
 
 
+def _os_failure(path: Path, err: OSError | str) -> WriterError:
+    why = f"{err.strerror or err} (errno {err.errno})" if isinstance(err, OSError) else err
+    return WriterError(f"{path}: cannot write the log: {why}; what was written before stays readable")
+
+
+def _call_failed(w: McapWriter, name: str, args: tuple) -> None:
+    """A metadata or attachment call after a failed write: tried, its OSError dropped (the first
+    failure is the one reported)."""
+    try:
+        getattr(w, name)(*args)
+    except OSError:
+        pass
+
+
 class _InlineWriter:
     """The writer on the caller's thread."""
 
@@ -182,14 +206,24 @@ class _InlineWriter:
         self._w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
         self._dec = _BatchDecoder()
 
+    def failure(self) -> OSError | None:
+        """The OSError of the first write that failed (None while all went well)."""
+        return self._w.failed
+
     def messages(self, batch: bytes) -> None:
-        self._w.add_messages(batch)
+        try:
+            self._w.add_messages(batch)
+        except OSError:
+            pass  # McapWriter.failed holds it; McapSink reports it
 
     def batch(self, cids: array, marks: array, vals: bytes, payloads: bytearray) -> None:
         floats = array("d")
         floats.frombytes(vals)
         c, p = self._dec.payloads(cids, marks, floats, bytes(payloads))
-        self._w.add_json_messages(c, marks, p)
+        try:
+            self._w.add_json_messages(c, marks, p)
+        except OSError:
+            pass  # as in messages
 
     def row_fields(self, cid: int, fields: tuple[str, ...]) -> None:
         self._dec.rows[cid] = fields
@@ -198,11 +232,13 @@ class _InlineWriter:
         self._dec.add_derived(cid, factory, args)
 
     def call(self, name: str, *args: object) -> None:
-        getattr(self._w, name)(*args)
+        _call_failed(self._w, name, args)
 
     def close(self) -> None:
         try:
             self._w.finish()
+        except OSError:
+            pass  # McapWriter.failed holds it
         finally:
             self._f.close()
 
@@ -211,7 +247,7 @@ class _ProcessWriter:
     """The writer in a child process fed through a pipe (module docstring). The parent opens the
     file (so that a bad path fails here, at once) and hands the child its descriptor."""
 
-    def __init__(self, f: BinaryIO, chunk_size: int, path: Path) -> None:
+    def __init__(self, f: BinaryIO, chunk_size: int, path: Path, publish: tuple[str, str, str] | None = None) -> None:
         self._f = f
         self.path = path
         root = str(Path(__file__).resolve().parents[2])  # the folder holding the flightsim package
@@ -220,8 +256,10 @@ class _ProcessWriter:
             "from flightsim.log.mcap_sink import _writer_main; _writer_main()"
         )
         fd = f.fileno()
+        self._oserror: OSError | None = None
+        self._early = b""  # output read by failure() that close() still has to see
         self._proc = subprocess.Popen(
-            [sys.executable, "-c", code, root, str(fd), str(int(chunk_size))],
+            [sys.executable, "-c", code, root, str(fd), str(int(chunk_size)), *(publish or ())],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             pass_fds=(fd,),
@@ -252,6 +290,21 @@ class _ProcessWriter:
         except BaseException:  # e.g. a second Ctrl-C inside write: the frame may be cut, send no more
             self._broken = True
             raise
+
+    def failure(self) -> OSError | None:
+        """The OSError the writer process reported for a write that failed (it prints the line
+        ``oserror <errno> <message>`` at once and goes on), else None. One poll of its output."""
+        if self._oserror is None and self._proc.stdout is not None:
+            try:
+                ready = select.select([self._proc.stdout], [], [], 0)[0]
+            except (OSError, ValueError):  # pragma: no cover - a closed pipe: close() reads the rest
+                ready = []
+            if ready:
+                line = self._proc.stdout.readline()
+                self._oserror = _parse_oserror(line)
+                if self._oserror is None:
+                    self._early += line
+        return self._oserror
 
     def messages(self, batch: bytes) -> None:
         self._send(_F_MESSAGES, batch)
@@ -289,10 +342,13 @@ class _ProcessWriter:
         except OSError:  # BrokenPipeError on flushing: the child is gone, its status says why
             pass
         assert self._proc.stdout is not None
-        out = self._proc.stdout.read()
+        out = getattr(self, "_early", b"") + self._proc.stdout.read()
         rc = self._proc.wait()
         self._proc.stdout.close()
         self._f.close()
+        if out.startswith(b"oserror ") and rc == 0:
+            head, _, out = out.partition(b"\n")
+            self._oserror = self._oserror or _parse_oserror(head)
         if rc != 0 or out != b"ok\n":
             raise WriterError(
                 f"MCAP writer process for {self.path} failed (exit code {rc}): "
@@ -302,19 +358,31 @@ class _ProcessWriter:
             raise first
 
 
+def _parse_oserror(line: bytes) -> OSError | None:
+    """The OSError of a writer process's ``oserror <errno> <message>`` line (None for another line)."""
+    if not line.startswith(b"oserror "):
+        return None
+    code, _, msg = line[8:].decode(errors="replace").strip().partition(" ")
+    return OSError(int(code) if code.isdigit() else 0, msg)
+
+
 def _writer_main() -> None:
-    """The writer process (``python -c``; argv: package root, file descriptor, chunk size): read
-    frames from stdin and apply them to a :class:`McapWriter` on the descriptor; at the finish frame
-    or at the end of the pipe (the loop's process is gone) finish the file. Prints ``ok`` or the
-    error on stdout and exits 0 or 1."""
+    """The writer process (``python -c``; argv: package root, file descriptor, chunk size, and the
+    temporary path, the log's path and the ``exists`` policy for publishing it): read frames from
+    stdin and apply them to a :class:`McapWriter` on the descriptor; at the finish frame or at the end
+    of the pipe (the loop's process is gone) finish the file, and in the second case rename it into
+    place itself. A write that fails is reported at once (``oserror <errno> <message>``) and the
+    writer goes on in its failed state. Prints ``ok`` or the error on stdout and exits 0 or 1."""
     import signal
     import traceback
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     fd, chunk_size = int(sys.argv[2]), int(sys.argv[3])
+    publish = sys.argv[4:7]
     inp, out = sys.stdin.buffer, sys.stdout.buffer
+    orphan, reported = True, False
     try:
-        with os.fdopen(fd, "wb") as f:
+        with os.fdopen(fd, "wb", buffering=0) as f:
             w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
             dec = _BatchDecoder()  # the row channels' fields, the derived channels' encoders
             while True:
@@ -325,25 +393,49 @@ def _writer_main() -> None:
                 payload = inp.read(n)
                 if len(payload) < n:
                     break  # a frame cut short (the loop was killed inside a write): drop it
-                if tag == _F_BATCH:
-                    cids, marks, vals, joined = _decode_batch(payload)
-                    c, p = dec.payloads(cids, marks, vals, joined)
-                    w.add_json_messages(c, marks, p)
-                elif tag == _F_ROWS:
-                    cid, fields = pickle.loads(payload)
-                    dec.rows[cid] = fields
-                elif tag == _F_DERIVED:
-                    dec.add_derived(*pickle.loads(payload))
-                elif tag == _F_MESSAGES:
-                    w.add_messages(payload)
-                elif tag == _F_CALL:
-                    name, args = pickle.loads(payload)
-                    getattr(w, name)(*args)
-                elif tag == _F_FINISH:
-                    break
-                else:
-                    raise ValueError(f"unknown frame tag {tag}")
-            w.finish()
+                failed = w.failed
+                if not reported and failed is not None:  # tell the loop at once
+                    out.write(f"oserror {failed.errno or 0} {failed.strerror or failed}\n".encode())
+                    out.flush()
+                    reported = True
+                try:
+                    if tag == _F_BATCH:
+                        cids, marks, vals, joined = _decode_batch(payload)
+                        c, p = dec.payloads(cids, marks, vals, joined)
+                        w.add_json_messages(c, marks, p)
+                    elif tag == _F_ROWS:
+                        cid, fields = pickle.loads(payload)
+                        dec.rows[cid] = fields
+                    elif tag == _F_DERIVED:
+                        dec.add_derived(*pickle.loads(payload))
+                    elif tag == _F_MESSAGES:
+                        w.add_messages(payload)
+                    elif tag == _F_CALL:
+                        name, args = pickle.loads(payload)
+                        if failed is None:
+                            getattr(w, name)(*args)
+                        else:
+                            _call_failed(w, name, args)
+                    elif tag == _F_FINISH:
+                        orphan = False
+                        break
+                    else:
+                        raise ValueError(f"unknown frame tag {tag}")
+                except OSError:
+                    if w.failed is None:
+                        raise
+                if not reported and w.failed is not None:  # tell the loop at once
+                    e = w.failed
+                    out.write(f"oserror {e.errno or 0} {e.strerror or e}\n".encode())
+                    out.flush()
+                    reported = True
+            try:
+                w.finish()
+            except OSError:
+                if w.failed is None:
+                    raise
+        if orphan and len(publish) == 3:
+            files.publish(Path(publish[0]), Path(publish[1]), publish[2])
     except BaseException:
         out.write(traceback.format_exc().encode())
         out.flush()
@@ -356,24 +448,41 @@ def _writer_main() -> None:
 
 
 class McapSink:
-    """Writes an MCAP file at ``path`` (parent folders created). ``t0_ns`` maps sim time 0;
-    ``writer``: ``process`` or ``inline`` (module docstring; the same bytes either way)."""
+    """Writes an MCAP file at ``path`` (parent folders created; written beside it and renamed into
+    place on :meth:`close`). ``t0_ns`` maps sim time 0; ``writer``: ``process`` or ``inline`` (module
+    docstring; the same bytes either way); ``exists``: what happens to a file already at ``path``
+    (flightsim.log.files.EXISTS). After :meth:`close`, :attr:`path` is where the log went and
+    :attr:`previous` where the earlier file at the path went (``rotate``; else None)."""
 
-    def __init__(self, path: str | Path, t0_ns: int, chunk_size: int = 1 << 20, writer: str = "process") -> None:
+    def __init__(
+        self, path: str | Path, t0_ns: int, chunk_size: int = 1 << 20, writer: str = "process", exists: str = "replace"
+    ) -> None:
         if writer not in WRITERS:
             raise ValueError(f"writer: expected one of {', '.join(WRITERS)}, got {writer!r}")
+        if exists not in files.EXISTS:
+            raise ValueError(f"exists: expected one of {', '.join(files.EXISTS)}, got {exists!r}")
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.previous: Path | None = None
+        self.exists = exists
         self.t0_ns = t0_ns
-        f = self.path.open("wb")
+        self._tmp: Path | None = None
+        if files.writes_directly(self.path):  # a device or FIFO: no temporary file
+            f = self.path.open("wb", buffering=0)
+        else:
+            self._tmp, fd = files.open_temp(self.path)
+            f = os.fdopen(fd, "wb", buffering=0)
         try:
             self._back: _InlineWriter | _ProcessWriter = (
-                _ProcessWriter(f, chunk_size, self.path) if writer == "process" else _InlineWriter(f, chunk_size)
+                _ProcessWriter(f, chunk_size, self.path, self._publish_args())
+                if writer == "process"
+                else _InlineWriter(f, chunk_size)
             )
         except BaseException:
             f.close()
+            self._discard()
             raise
         self.writer = writer
+        self._failed: WriterError | None = None  # a failed write, raised once
         self._channels: dict[str, int] = {}  # topic -> channel id
         self._schemas: dict[tuple[str, bytes], int] = {}  # one schema record per (name, content)
         # the batch: the JSON payloads, each ended by b"\n" (one buffer: the payloads' bytes objects are
@@ -387,6 +496,13 @@ class McapSink:
         self._t = float("nan")  # the sim time of the last mark
         self._closed = False
 
+    def _publish_args(self) -> tuple[str, str, str] | None:
+        return None if self._tmp is None else (str(self._tmp), str(self.path), self.exists)
+
+    def _discard(self) -> None:
+        if self._tmp is not None:
+            self._tmp.unlink(missing_ok=True)
+
     def _ship(self) -> None:
         # the buffers are emptied in place (the per-topic row writers hold them); the writer has
         # copied or used what it needs when batch() returns, and a batch that failed is dropped
@@ -394,6 +510,8 @@ class McapSink:
         if cids:
             vals = self._vals
             try:
+                if self._failed is not None:
+                    return  # the writer drops messages after a failed write: none are sent
                 try:
                     packed = struct.pack(f"<{len(vals)}d", *vals)  # float64, one row after the other
                 except struct.error as e:
@@ -401,6 +519,15 @@ class McapSink:
                 self._back.batch(cids, self._marks, packed, self._payloads)
             finally:
                 del cids[:], self._marks[:], vals[:], self._payloads[:]
+            self._check()
+
+    def _check(self) -> None:
+        """Raise a write failure the writer reported (once: the run's end is still logged)."""
+        if self._failed is None:
+            err = self._back.failure()
+            if err is not None:
+                self._failed = _os_failure(self.path, err)
+                raise self._failed
 
     def _channel(self, topic: str, record: dict) -> int:
         name, schema = schema_for(topic, record)
@@ -524,12 +651,30 @@ class McapSink:
         self._back.call("add_attachment", self.t0_ns, self.t0_ns, name, media_type, bytes(data))
 
     def close(self) -> None:
-        """Send what is pending, finish the file (summary, footer) and wait for the writer; raises
-        :class:`WriterError` if the writer failed. Idempotent."""
+        """Send what is pending, finish the file (summary, footer), wait for the writer and rename the
+        file into place; raises :class:`WriterError` if the writer failed (a failed write only if it
+        was not raised before). Idempotent."""
         if self._closed:
             return
         self._closed = True
         try:
-            self._ship()
-        finally:
-            self._back.close()
+            try:
+                self._ship()
+            finally:
+                self._back.close()
+        except BaseException:
+            self._place()
+            raise
+        self._place()
+        if self._failed is None and self._back.failure() is not None:
+            self._failed = _os_failure(self.path, self._back.failure())
+            raise self._failed
+
+    def _place(self) -> None:
+        """Rename the finished (or, after a failure, the readable part of the) file into place."""
+        if self._tmp is None or not self._tmp.exists():
+            return
+        try:
+            self.path, self.previous = files.publish(self._tmp, self.path, self.exists)
+        except OSError as e:
+            raise WriterError(f"{self.path}: cannot move the log into place from {self._tmp}: {e}") from None

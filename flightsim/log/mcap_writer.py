@@ -8,6 +8,12 @@ Why not the ``mcap`` package's writer: it builds every record field by field in 
 ``mcap`` package stays the reader (``flightsim.log.reader``) and the tests read every file this
 writer writes with it, CRCs validated. Output is a pure function of the calls made, so the same
 run gives the same bytes.
+
+A write that fails (disk full, a bad device: ``OSError``) leaves the file cut back to the end of the
+last complete record and the writer in a failed state (:attr:`McapWriter.failed`): messages are
+dropped from then on, metadata and attachments are still tried, and :meth:`McapWriter.finish` ends the
+file without a summary (the data end, a footer, the magic), so what was written stays a readable MCAP;
+if even that fails the file ends at the last complete record (readers that stream read it).
 """
 
 from __future__ import annotations
@@ -81,14 +87,36 @@ class McapWriter:
         self._t_max = 0
         self._n_attach = self._n_meta = self._n_chunks = 0
         self._finished = False
+        self.failed: OSError | None = None  # the first write that failed (module docstring)
         self._batch_ts = 0  # the log time the last add_json_messages batch ended with (ns)
         self._new_chunk()
-        self._out(MAGIC)
-        self._out(_record(HEADER, _s(profile) + _s(library)))
+        try:
+            self._out(MAGIC)
+            self._out(_record(HEADER, _s(profile) + _s(library)))
+        except OSError:
+            pass  # self.failed holds it (module docstring)
 
     # -- low level -------------------------------------------------------------------------------
+    def _write(self, b: bytes) -> None:
+        """Write all of ``b`` (a raw file may take part of it per call); on OSError cut the file
+        back to the last complete record (``self._pos``) and enter the failed state."""
+        try:
+            view, done = memoryview(b), 0
+            while done < len(view):
+                n = self._f.write(view[done:])
+                done += len(view) - done if n is None else n
+        except OSError as e:
+            if self.failed is None:
+                self.failed = e
+            try:
+                self._f.seek(self._pos)
+                self._f.truncate(self._pos)
+            except (OSError, ValueError):  # pragma: no cover - a stream that cannot seek
+                pass
+            raise
+
     def _out(self, b: bytes) -> None:
-        self._f.write(b)
+        self._write(b)
         self._pos += len(b)
         self._crc = zlib.crc32(b, self._crc)
 
@@ -106,6 +134,9 @@ class McapWriter:
     def _flush_chunk(self) -> None:
         if not self._buf:
             return
+        if self.failed is not None:  # messages after a failed write are dropped
+            self._new_chunk()
+            return
         data = b"".join(self._buf)
         compressed = self._zstd.compress(data)
         t0 = self._c_min if self._c_min is not None else 0
@@ -118,13 +149,16 @@ class McapWriter:
         chunk_start = self._pos
         self._out(_record(CHUNK, content))
         chunk_len = self._pos - chunk_start
-        idx_start = self._pos
-        offsets = []
-        for cid in sorted(self._index):
+        idx_start = pos = self._pos
+        offsets, recs = [], []
+        for cid in sorted(self._index):  # the message indexes, written at once
             flat = self._index[cid]
-            offsets.append((cid, self._pos))
+            offsets.append((cid, pos))
             body = struct.pack(f"<{len(flat)}Q", *flat)
-            self._out(_record(MESSAGE_INDEX, struct.pack("<HI", cid, len(body)) + body))
+            recs.append(_record(MESSAGE_INDEX, struct.pack("<HI", cid, len(body)) + body))
+            pos += len(recs[-1])
+        if recs:
+            self._out(b"".join(recs))
         idx_len = self._pos - idx_start
         off_map = b"".join(struct.pack("<HQ", c, o) for c, o in offsets)
         self._chunk_indexes.append(
@@ -298,10 +332,15 @@ class McapWriter:
         self._out(_record(DATA_END, struct.pack("<I", self._crc)))
         summary_start = self._pos
         summary_crc = 0
+        if self.failed is not None:  # no summary: its counts would include the dropped messages
+            head = _REC.pack(FOOTER, 20) + struct.pack("<QQ", 0, 0)
+            self._write(head + struct.pack("<I", zlib.crc32(head)) + MAGIC)
+            self._f.flush()
+            return
 
         def out_summary(b: bytes) -> None:
             nonlocal summary_crc
-            self._f.write(b)
+            self._write(b)
             self._pos += len(b)
             summary_crc = zlib.crc32(b, summary_crc)
 
@@ -342,5 +381,5 @@ class McapWriter:
         # the footer's CRC covers the summary and the footer up to (not including) the CRC itself
         head = _REC.pack(FOOTER, 20) + struct.pack("<QQ", summary_start, summary_offset_start)
         summary_crc = zlib.crc32(head, summary_crc)
-        self._f.write(head + struct.pack("<I", summary_crc) + MAGIC)
+        self._write(head + struct.pack("<I", summary_crc) + MAGIC)
         self._f.flush()
