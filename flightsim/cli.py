@@ -51,7 +51,7 @@ def _setup_notice(quiet: bool) -> threading.Timer:
 
     def say() -> None:
         print(
-            f"setting up: loading the aircraft and trimming; on the first run after installing, numba also "
+            "setting up: loading the aircraft and trimming; on the first run after installing, numba also "
             "compiles the controller and reference kernels (about 20 s on 2 cores; cached for later runs)",
             file=sys.stderr,
             flush=True,
@@ -332,8 +332,12 @@ def build_parser() -> argparse.ArgumentParser:
     ap = _Parser(prog="flightsim", description=DESCRIPTION)
     ap.add_argument("--version", action="version", version=f"flightsim {__version__}")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    r = sub.add_parser("run", help="fly a scenario and write an MCAP log", description="Fly a scenario and "
-                       "write an MCAP log; then flightsim report LOG (metrics) and flightsim plot LOG (figures).")  # fmt: skip
+    r = sub.add_parser(
+        "run",
+        help="fly a scenario and write an MCAP log",
+        description="Fly a scenario and write an MCAP log; then flightsim report LOG (metrics) and flightsim plot "
+        "LOG (figures).",
+    )
     r.add_argument("scenario", help="scenario YAML file")
     r.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
     r.add_argument("--controller", help=_ControllerNames("override the scenario's controller; registered"))
