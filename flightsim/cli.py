@@ -143,7 +143,9 @@ REPORT_TOPICS = ("state", "reference", "command", "margins", "controller")
 
 
 def _read(path: str, names: tuple[str, ...] | None = None):
-    """Read a log for analysis (only the per-UAV topics ``names`` when given)."""
+    """Read a log for analysis (only the per-UAV topics ``names`` when given). A log cut short is
+    read up to its last complete chunk, with a line on stderr saying so; a log without the state of
+    any UAV (e.g. a run stopped before its first tick) is an error."""
     from flightsim.log.reader import log_topics, read_log
 
     p = Path(path)
@@ -151,11 +153,21 @@ def _read(path: str, names: tuple[str, ...] | None = None):
         raise FlightsimError(f"{p}: no such log file")
     topics = None
     if names is not None:
-        topics = [t for t in log_topics(p) if t.startswith("/uav") and t.rsplit("/", 1)[-1] in names]
+        known = log_topics(p)
+        if known is not None:
+            topics = [t for t in known if t.startswith("/uav") and t.rsplit("/", 1)[-1] in names]
     try:
-        return read_log(p, topics)
-    except Exception as e:  # a truncated or foreign file: one line naming it
+        log = read_log(p, topics)
+    except FlightsimError:
+        raise
+    except Exception as e:  # a damaged or foreign file: one line naming it
         raise FlightsimError(f"{p}: not a readable flightsim MCAP log ({type(e).__name__}: {e})") from None
+    if log.truncated:
+        print(f"warning: {log.truncated}; the rest of this output is about that part", file=sys.stderr)
+    if not log.uav_ids():
+        why = log.result.get("message") or "no result recorded"
+        raise FlightsimError(f"{p}: no UAV state messages in the log ({why}); nothing to analyse")
+    return log
 
 
 def cmd_report(args: argparse.Namespace) -> int:
@@ -164,7 +176,10 @@ def cmd_report(args: argparse.Namespace) -> int:
     from flightsim.analysis.metrics import metrics_of
     from flightsim.analysis.report import format_report
 
-    m = metrics_of(_read(args.log, REPORT_TOPICS))
+    log = _read(args.log, REPORT_TOPICS)
+    m = metrics_of(log)
+    if log.truncated:
+        m["log_truncated"] = log.truncated
     print(json.dumps(m, indent=2, allow_nan=False) if args.json else format_report(m))
     return 0
 

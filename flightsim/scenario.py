@@ -799,14 +799,14 @@ def read_yaml(path: Path, error: type[FlightsimError]) -> tuple[str, Any]:
     except OSError as e:
         raise error(f"{path}: cannot read: {e.strerror}") from None
     if len(raw) > MAX_FILE_BYTES:
-        raise error(f"{path}: larger than {MAX_FILE_BYTES} bytes; expected a scenario file (a few kB of YAML)")
+        raise error(f"{path}: larger than {MAX_FILE_BYTES} bytes; expected a YAML file of a few kB")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
         line = raw.count(b"\n", 0, e.start) + 1
         raise error(
             f"{path}: line {line}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {e.start}); "
-            "expected a YAML scenario file"
+            "expected a YAML file"
         ) from None
     try:
         _check_events(text, str(path), error)

@@ -42,12 +42,15 @@ _TO_SI = {"deg": 1.0 / DEG, "deg/s": 1.0 / DEG}
 
 def load_bands(path: str | Path = BANDS_FILE) -> dict[str, Any]:
     """The bands file, validated, with every bound in SI (``unit`` kept for display)."""
-    import yaml
+
+    from flightsim.scenario import read_yaml
 
     p = Path(path)
     if not p.is_file():
         raise FlightsimError(f"{p}: no such bands file")
-    data = yaml.safe_load(p.read_text()) or {}
+    data = read_yaml(p, FlightsimError)[1] or {}
+    if not isinstance(data, dict):
+        raise FlightsimError(f"{p}: (top level): expected a mapping with tasks, got {type(data).__name__}")
     tasks = data.get("tasks")
     if not isinstance(tasks, dict) or not tasks:
         raise FlightsimError(f"{p}: tasks: expected a mapping of scenario name -> bands")

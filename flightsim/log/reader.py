@@ -21,11 +21,17 @@ records (same columns, NaN for non-finite values as the MCAP sink writes them as
 
 Time: every topic's ``t`` is sim time in s from the log's epoch ``t0_ns`` (``log.start_time_utc``):
 the record's own ``t`` field where it has one, else ``(log_time - t0_ns) / 1e9``.
+
+Damaged files: every error is a :class:`LogError` naming the file (empty, not MCAP, unreadable). A
+log cut short (a disk that filled, a copy stopped half-way) or without its summary is read from the
+start, record by record, up to its last complete chunk; :attr:`RunLog.truncated` then says where it
+ends (None for a complete log).
 """
 
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,6 +40,14 @@ from typing import Any
 import numpy as np
 import orjson
 from mcap.reader import make_reader
+
+from flightsim.errors import FlightsimError
+
+MCAP_MAGIC = b"\x89MCAP0\r\n"
+
+
+class LogError(FlightsimError, ValueError):
+    """A log file cannot be read; the message names the file and why."""
 
 
 class Topic(Mapping[str, np.ndarray]):
@@ -116,6 +130,8 @@ class RunLog:
     schemas: dict[str, dict] = field(default_factory=dict)
     schema_names: dict[str, str] = field(default_factory=dict)
     t0_ns: int = 0
+    #: None for a complete log; for one read only in part (cut short), where it ends and why.
+    truncated: str | None = None
 
     def __getitem__(self, topic: str) -> Topic:
         return self.topics[topic]
@@ -331,44 +347,142 @@ class RunLogSink:
         return self._log
 
 
-def log_topics(path: str | Path) -> list[str]:
-    """The topics of a log, from its summary (without reading the messages)."""
-    with Path(path).open("rb") as f:
-        summary = make_reader(f).get_summary()
-    return sorted({ch.topic for ch in summary.channels.values()}) if summary else []
+def _check_file(p: Path) -> int:
+    """The size of the log file ``p``; LogError naming it when it is missing, empty or not MCAP."""
+    try:
+        with p.open("rb") as f:
+            head = f.read(len(MCAP_MAGIC))
+            size = os.fstat(f.fileno()).st_size
+    except OSError as e:
+        raise LogError(f"{p}: cannot read the log: {e.strerror}") from None
+    if size == 0:
+        raise LogError(f"{p}: empty file (0 bytes); expected an MCAP log of flightsim run")
+    if head != MCAP_MAGIC:
+        raise LogError(f"{p}: not an MCAP file (it starts with {head[:8]!r}); expected a log of flightsim run")
+    return size
+
+
+def log_topics(path: str | Path) -> list[str] | None:
+    """The topics of a log, from its summary (without reading the messages); None when the log has
+    no readable summary (cut short, or written by a writer that failed: :func:`read_log` streams it)."""
+    p = Path(path)
+    _check_file(p)
+    try:
+        with p.open("rb") as f:
+            summary = make_reader(f).get_summary()
+    except Exception:  # a damaged end: no summary to trust
+        return None
+    return sorted({ch.topic for ch in summary.channels.values()}) if summary else None
+
+
+class _Collector:
+    """The columns, schemas, metadata and attachments of the messages read, as they come."""
+
+    def __init__(self, out: RunLog) -> None:
+        self.out = out
+        self.cols: dict[str, _Columns] = {}
+        self.nested: dict[str, bool] = {}  # topics with nested objects are flattened (the Foxglove ones)
+        self.n = 0
+        self.last_ns = 0
+        self.cut: tuple[int, int, str] | None = None  # a log cut short: readable bytes, size, why
+
+    def add(self, schema: Any, topic: str, data: bytes, log_time: int) -> None:
+        c = self.cols.get(topic)
+        if c is None:
+            c = self.cols[topic] = _Columns()
+            if schema is not None:
+                self.out.schemas[topic] = json.loads(schema.data)
+                self.out.schema_names[topic] = schema.name
+        rec = orjson.loads(data)
+        flat = self.nested.get(topic)
+        if flat is None:
+            flat = self.nested[topic] = any(isinstance(v, dict) for v in rec.values())
+        c.add(_flatten(rec, "", {}) if flat else rec, log_time)
+        self.n += 1
+        self.last_ns = max(self.last_ns, log_time)
+
+
+def _read_indexed(p: Path, topics: list[str] | None) -> _Collector:
+    """Read through the summary (the mcap reader; it streams a log without one)."""
+    got = _Collector(RunLog(path=p))
+    with p.open("rb") as f:
+        reader = make_reader(f, validate_crcs=True)
+        # per channel the messages are in write order (non-decreasing time): no global merge needed
+        for schema, channel, message in reader.iter_messages(topics=topics, log_time_order=False):
+            got.add(schema, channel.topic, message.data, message.log_time)
+        for md in reader.iter_metadata():
+            got.out.metadata[md.name] = dict(md.metadata)
+        for att in reader.iter_attachments():
+            got.out.attachments[att.name] = bytes(att.data)
+    return got
+
+
+def _read_stream(p: Path, topics: list[str] | None, size: int) -> _Collector:
+    """Read record by record from the start up to the first record that cannot be read (the end of
+    a log cut short); ``truncated`` says where that is."""
+    from mcap.records import Attachment, Channel, DataEnd, Footer, Message, Metadata, Schema
+    from mcap.stream_reader import StreamReader
+
+    got = _Collector(RunLog(path=p))
+    out = got.out
+    want = set(topics) if topics is not None else None
+    schemas: dict[int, Any] = {}
+    channels: dict[int, Any] = {}
+    good = 0  # the offset after the last record read whole (for a chunk's messages: the chunk's end)
+    with p.open("rb") as f:
+        try:
+            for rec in StreamReader(f, validate_crcs=True).records:
+                if isinstance(rec, Message):
+                    ch = channels[rec.channel_id]
+                    if want is None or ch.topic in want:
+                        got.add(schemas.get(ch.schema_id), ch.topic, rec.data, rec.log_time)
+                elif isinstance(rec, Schema):
+                    schemas[rec.id] = rec
+                elif isinstance(rec, Channel):
+                    channels[rec.id] = rec
+                elif isinstance(rec, Metadata):
+                    out.metadata[rec.name] = dict(rec.metadata)
+                elif isinstance(rec, Attachment):
+                    out.attachments[rec.name] = bytes(rec.data)
+                elif isinstance(rec, DataEnd | Footer):
+                    return got  # complete (the data section read whole); only the summary is missing
+                good = f.tell()
+        except Exception as e:  # the first damaged or cut record: keep what came before it
+            why = f"{type(e).__name__}: {short_text(str(e))}" if str(e) else type(e).__name__
+        else:
+            why = "no data end record"
+    got.cut = (good, size, why)
+    return got
+
+
+def short_text(text: str, n: int = 80) -> str:
+    """``text`` cut to ``n`` characters."""
+    return text if len(text) <= n else text[: n - 3] + "..."
 
 
 def read_log(path: str | Path, topics: list[str] | None = None) -> RunLog:
     """Read every (or the named) topic of a flightsim MCAP log; CRCs are validated.
 
     Memory is about that of the arrays returned (flightsim topics are packed in float blocks as
-    they are read); read only the topics you need from a long run."""
+    they are read); read only the topics you need from a long run. A damaged log is read up to its
+    last complete chunk (module docstring); a file that is not a readable MCAP log raises
+    :class:`LogError` naming it."""
     p = Path(path)
-    out = RunLog(path=p)
-    cols: dict[str, _Columns] = {}
-    nested: dict[str, bool] = {}  # topics with nested objects are flattened (the Foxglove ones)
-    with p.open("rb") as f:
-        reader = make_reader(f, validate_crcs=True)
-        # per channel the messages are in write order (non-decreasing time): no global merge needed
-        for schema, channel, message in reader.iter_messages(topics=topics, log_time_order=False):
-            topic = channel.topic
-            c = cols.get(topic)
-            if c is None:
-                c = cols[topic] = _Columns()
-                if schema is not None:
-                    out.schemas[topic] = json.loads(schema.data)
-                    out.schema_names[topic] = schema.name
-            rec = orjson.loads(message.data)
-            flat = nested.get(topic)
-            if flat is None:
-                flat = nested[topic] = any(isinstance(v, dict) for v in rec.values())
-            c.add(_flatten(rec, "", {}) if flat else rec, message.log_time)
-        for md in reader.iter_metadata():
-            out.metadata[md.name] = dict(md.metadata)
-        for att in reader.iter_attachments():
-            out.attachments[att.name] = bytes(att.data)
+    size = _check_file(p)
+    try:
+        got = _read_indexed(p, topics)
+    except Exception:  # cut short or damaged: read what comes before the damage
+        try:
+            got = _read_stream(p, topics, size)
+        except Exception as e:  # pragma: no cover - the stream read keeps what it could
+            raise LogError(f"{p}: not a readable MCAP log ({type(e).__name__}: {short_text(str(e))})") from None
+    out, cols = got.out, got.cols
     arrays = {topic: c.arrays() for topic, c in cols.items()}
     out.t0_ns = _epoch(arrays, out.attachments)
+    if got.cut is not None:
+        good, size, why = got.cut
+        t = f", the last at t = {(got.last_ns - out.t0_ns) / 1e9:.3f} s" if got.n else ""
+        out.truncated = f"{p}: truncated at byte {good} of {size}: read {got.n} messages{t} ({why})"
     for topic, (fields, times) in arrays.items():
         out.topics[topic] = Topic(topic, fields, times, out.t0_ns, out.schema_names.get(topic, ""))
         out.log_time_ns[topic] = times
