@@ -61,6 +61,11 @@ def short(value: Any) -> str:
     return r if len(r) <= QUOTE_CHARS + 5 else r[:QUOTE_CHARS] + "..."
 
 
+def clip(text: str, n: int = 2 * QUOTE_CHARS) -> str:
+    """``text`` cut to its first ``n`` characters (an ellipsis marks the cut)."""
+    return text if len(text) <= n else text[: n - 3] + "..."
+
+
 def check_times(t0: float, t1: float) -> list[float]:
     """The instants at which a bound that varies in time is checked over [t0, t1] (s): every
     :data:`CHECK_STEP_S` from t0 when that is at most :data:`CHECK_SAMPLES` instants (every shipped
@@ -604,7 +609,7 @@ def _check_decimation(sc: Scenario, bad: Any) -> None:
             k = parts[1][3:]
             ok = k.isdigit() and 1 <= int(k) <= n and str(int(k)) == k
         if not ok:
-            bad(f"log.decimation.{short(topic)[1:-1]}", f"unknown topic; expected one of: {', '.join(known)} "
+            bad(f"log.decimation.{clip(topic)}", f"unknown topic; expected one of: {', '.join(known)} "
                 f"(/uav{{i}}/... for every UAV, or /uav<k>/... with k in 1..{n})")  # fmt: skip
 
 
@@ -780,7 +785,7 @@ def _check_events(text: str, source: str, error: type[FlightsimError]) -> None:
                 added += size
                 if added > MAX_ALIAS_NODES:
                     raise error(
-                        f"{source}: line {line}: YAML aliases (*{short(ev.anchor)[1:-1]}) expand to more than "
+                        f"{source}: line {line}: YAML aliases (*{clip(ev.anchor)}) expand to more than "
                         f"{MAX_ALIAS_NODES} nodes; expected a scenario without alias bombs"
                     )
             elif ev.anchor is not None:
@@ -805,17 +810,19 @@ def read_yaml(path: Path, error: type[FlightsimError]) -> tuple[str, Any]:
     except UnicodeDecodeError as e:
         line = raw.count(b"\n", 0, e.start) + 1
         raise error(
-            f"{path}: line {line}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {e.start}); "
-            "expected a YAML file"
+            f"{path}: line {line}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {e.start}); expected a YAML file"
         ) from None
     try:
         _check_events(text, str(path), error)
         return text, yaml.safe_load(text)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
-        where = f"line {mark.line + 1}: " if mark is not None else ""
+        line = mark.line + 1 if mark is not None else None
+        if isinstance(e, yaml.reader.ReaderError):  # a character YAML does not allow (control characters)
+            line = text.count("\n", 0, e.position) + 1
         what = getattr(e, "problem", None) or str(e).splitlines()[0]
-        raise error(f"{path}: {where}not valid YAML: {short(what)[1:-1]}") from None
+        where = f"line {line}: " if line is not None else ""
+        raise error(f"{path}: {where}not valid YAML: {clip(what)}") from None
     except RecursionError:  # pragma: no cover - the depth check comes first
         raise error(f"{path}: nested too deeply to parse") from None
 

@@ -1,0 +1,422 @@
+"""Nothing lost, nothing hangs (issue 17): concurrent runs on one log path, hostile scenario files
+(alias bombs, deep nesting, binary junk, oversized files), absurd but well-typed values, writer
+failures (disk full), damaged logs and Ctrl-C during set-up. Each case ends with one clear line
+naming the file (and the field or line), and no log path ever holds a file that does not open."""
+
+from __future__ import annotations
+
+import errno
+import os
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import ROOT, SCENARIOS, write_scenario
+from flightsim import scenario as S
+from flightsim.cli import main
+from flightsim.log import files
+from flightsim.log.mcap_sink import McapSink, WriterError
+from flightsim.log.reader import LogError, read_log
+from flightsim.scenario import ScenarioError, check_times, load_scenario
+from flightsim.sim import Simulation
+
+ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+
+
+def _cli(*args: str, cwd: Path | None = None, **kw) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "flightsim", *args], cwd=cwd, env=ENV, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)  # fmt: skip
+
+
+def _complete(path: Path) -> bool:
+    """Whether the file ends with the MCAP magic (a finished log, not one being written)."""
+    with path.open("rb") as f:
+        f.seek(-8, os.SEEK_END)
+        return f.read() == b"\x89MCAP0\r\n"
+
+
+def _no_temp_files(folder: Path) -> None:
+    assert not [p.name for p in folder.iterdir() if p.name.endswith(".tmp")]
+
+
+# -- concurrent runs on one path ---------------------------------------------------------------------
+
+
+def test_two_processes_on_one_o_path_keep_both_logs_and_never_show_half_a_file(tmp_path, base_scenario):
+    """Two real `flightsim run -o X`, the second shorter, started 0.3 s apart: both finish, X holds
+    the one that finished first, the other goes to X.1.mcap (and says so); while they run X is
+    either absent or a finished log; both logs open and are the runs they claim to be."""
+    base_scenario["duration_s"] = 3.0
+    long = write_scenario(tmp_path, base_scenario, "long.yaml")
+    base_scenario["duration_s"] = 1.0
+    short = write_scenario(tmp_path, base_scenario, "short.yaml")
+    out = tmp_path / "logs" / "x.mcap"
+    a = _cli("run", str(long), "-o", str(out), "-q")
+    time.sleep(0.3)
+    b = _cli("run", str(short), "-o", str(out), "-q")
+    seen_partial = False
+    while a.poll() is None or b.poll() is None:
+        try:
+            seen_partial |= not _complete(out)
+        except (FileNotFoundError, OSError):
+            pass  # not there yet (or too short to seek: also not a finished log, but absent is fine)
+        time.sleep(0.02)
+    (oa, ea), (ob, eb) = a.communicate(), b.communicate()
+    assert a.returncode == 0 and b.returncode == 0, (ea, eb)
+    assert not seen_partial
+    logs = {p.name: read_log(p) for p in (out, out.with_name("x.1.mcap"))}
+    durations = sorted(float(L.run["duration_s"]) for L in logs.values())
+    assert durations == [1.0, 3.0]
+    assert all(L.result["reason"] == "finished" and L.truncated is None for L in logs.values())
+    assert "written by another run meanwhile" in (oa + ob)
+    _no_temp_files(out.parent)
+
+
+def test_the_default_path_keeps_earlier_logs_numbered(tmp_path, base_scenario):
+    """Equal runs on the default path, two at once and a third after: the path holds the newest,
+    the earlier ones are kept as <name>.1.mcap, <name>.2.mcap, every one a complete log."""
+    p = write_scenario(tmp_path, base_scenario)
+    procs = [_cli("run", str(p), "-q", cwd=tmp_path) for _ in range(2)]
+    assert [q.wait(timeout=300) for q in procs] == [0, 0]
+    third = _cli("run", str(p), "-q", cwd=tmp_path)
+    out, _ = third.communicate(timeout=300)
+    assert third.returncode == 0
+    logs = tmp_path / "logs"
+    names = sorted(x.name for x in logs.iterdir())
+    assert names == ["unit-analytic-pid.1.mcap", "unit-analytic-pid.2.mcap", "unit-analytic-pid.mcap"]
+    assert "the earlier log there is now logs/unit-analytic-pid.2.mcap" in out
+    assert all(read_log(logs / n).result["reason"] == "finished" for n in names)
+
+
+def test_o_onto_an_existing_file_needs_force(tmp_path, base_scenario, capsys):
+    p = write_scenario(tmp_path, base_scenario)
+    out = tmp_path / "x.mcap"
+    out.write_bytes(b"precious")
+    assert main(["run", str(p), "-o", str(out), "-q"]) == 1
+    err = capsys.readouterr().err
+    assert f"-o {out}: the file exists; pass --force" in err and len(err.splitlines()) == 1
+    assert out.read_bytes() == b"precious"
+    assert main(["run", str(p), "-o", str(out), "-q", "--force"]) == 0
+    assert read_log(out).result["reason"] == "finished"
+    _no_temp_files(tmp_path)
+
+
+def test_publish_policies(tmp_path):
+    """replace, keep and rotate on a path with and without a file (flightsim.log.files)."""
+
+    def tmp(text: str) -> Path:
+        t, fd = files.open_temp(target)
+        os.write(fd, text.encode())
+        os.close(fd)
+        return t
+
+    target = tmp_path / "a.mcap"
+    assert files.publish(tmp("1"), target, "keep") == (target, None)
+    assert files.publish(tmp("2"), target, "keep") == (tmp_path / "a.1.mcap", None)
+    assert files.publish(tmp("3"), target, "rotate") == (target, tmp_path / "a.2.mcap")
+    assert files.publish(tmp("4"), target, "replace") == (target, None)
+    got = {p.name: p.read_text() for p in tmp_path.iterdir()}
+    assert got == {"a.mcap": "4", "a.1.mcap": "2", "a.2.mcap": "1"}
+    with pytest.raises(FileExistsError):
+        files._rename_noreplace(tmp_path / "a.1.mcap", target)
+
+
+# -- hostile scenario files ---------------------------------------------------------------------------
+
+BOMB = """\
+a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]
+b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]
+c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]
+d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]
+e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]
+f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]
+g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f]
+h: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g]
+i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h]
+"""
+
+
+@pytest.mark.parametrize("field", ["seed", "name"])
+def test_an_alias_bomb_is_refused_under_a_memory_ceiling(tmp_path, base_scenario, field):
+    """A billion laughs inside ``seed:`` or ``name:``, validated in a process limited to 400 MB of
+    address space: one line naming the file, the line and the aliases, exit 1."""
+    text = yaml.safe_dump({k: v for k, v in base_scenario.items() if k != field}, sort_keys=False)
+    p = tmp_path / "bomb.yaml"
+    p.write_text(BOMB.replace("\n", "\n  ").rstrip().replace("a: &a", f"{field}:\n  a: &a", 1) + "\n" + text)
+    code = textwrap.dedent(
+        f"""
+        import resource, sys
+        resource.setrlimit(resource.RLIMIT_AS, (400 * 2**20, 400 * 2**20))
+        from flightsim.cli import main
+        sys.exit(main(["validate", {str(p)!r}]))
+        """
+    )
+    r = subprocess.run([sys.executable, "-c", code], env=ENV, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1, r.stderr
+    (line,) = r.stderr.splitlines()
+    assert line.startswith(f"{p}: line ") and f"expand to more than {S.MAX_ALIAS_NODES} nodes" in line
+
+
+def test_aliases_within_the_budget_still_work(tmp_path, base_scenario):
+    text = yaml.safe_dump(base_scenario, sort_keys=False)
+    text = text.replace("speed_mps: 40.0", "speed_mps: &v 40.0", 1).replace("speed_mps: 40.0", "speed_mps: *v")
+    p = tmp_path / "ok.yaml"
+    p.write_text(text)
+    assert load_scenario(p).model.uavs[1].initial.speed_mps == 40.0
+
+
+@pytest.mark.parametrize(
+    "text", ["[" * 50_000, "{a: " * 20_000, "".join(f"{' ' * k}k{k}:\n" for k in range(100)) + " " * 100 + "x"]
+)
+def test_deep_nesting_is_one_line_with_the_line_number(tmp_path, text, capsys):
+    p = tmp_path / "deep.yaml"
+    p.write_text(text)
+    assert main(["validate", str(p)]) == 1
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith(f"{p}: line ") and f"nested deeper than {S.MAX_YAML_DEPTH} levels" in line
+
+
+def test_binary_junk_and_oversized_files(tmp_path, capsys):
+    junk = tmp_path / "junk.yaml"
+    junk.write_bytes(b"name: x\nseed: 1\n\xff\xfe\x00\x81" + os.urandom(500))
+    assert main(["validate", str(junk)]) == 1
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line == f"{junk}: line 3: not UTF-8 text (byte 0xff at offset 16); expected a YAML file"
+    nul = tmp_path / "nul.yaml"
+    nul.write_bytes(b"name: x\nseed: \x00\x01\n")
+    assert main(["validate", str(nul)]) == 1
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith(f"{nul}: line 2: not valid YAML")
+    big = tmp_path / "big.yaml"
+    big.write_bytes(b"#" * (S.MAX_FILE_BYTES + 1))
+    assert main(["validate", str(big)]) == 1
+    assert capsys.readouterr().err.startswith(f"{big}: larger than {S.MAX_FILE_BYTES} bytes")
+
+
+def test_a_bad_value_is_quoted_by_a_short_prefix(tmp_path, base_scenario):
+    base_scenario["seed"] = "x" * 100_000
+    base_scenario["name"] = [list(range(1000))] * 50
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(write_scenario(tmp_path, base_scenario))
+    lines = str(e.value).splitlines()
+    assert len(lines) == 2 and all(len(x) < 300 for x in lines), lines
+    assert "seed" in lines[1] and "'xxxxxxxx" in lines[1] and "..." in lines[1]
+
+
+# -- absurd values -------------------------------------------------------------------------------------
+
+
+def test_ticks_and_uavs_have_ceilings_with_an_explicit_override(tmp_path, base_scenario, capsys):
+    base_scenario["duration_s"] = 1e9
+    p = write_scenario(tmp_path, base_scenario, "long.yaml")
+    assert main(["validate", str(p)]) == 1
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith(f"{p}: duration_s: 1e+09 s at dt_s = 0.002 s is 5e+11 ticks, expected at most 1000000")
+    assert main(["validate", "--no-limits", str(p)]) == 0
+    base_scenario.update(duration_s=18.0, dt_s=1e-9)
+    assert main(["validate", str(write_scenario(tmp_path, base_scenario, "dt.yaml"))]) == 1
+    assert "is 1.8e+10 ticks" in capsys.readouterr().err
+    n = S.MAX_UAVS + 1
+    base_scenario.update(dt_s=0.002, uavs=[base_scenario["uavs"][0]] * n, graph={
+        "adjacency": [[0 if i == j else 1 for j in range(n)] for i in range(n)], "leader": [1] * n})  # fmt: skip
+    with pytest.raises(ScenarioError, match=rf"uavs: {n} UAVs, expected at most {S.MAX_UAVS}"):
+        load_scenario(write_scenario(tmp_path, base_scenario, "many.yaml"))
+    assert len(load_scenario(tmp_path / "many.yaml", limits=False).model.uavs) == n
+
+
+def test_time_varying_bounds_are_sampled_a_bounded_number_of_times(tmp_path, base_scenario):
+    """A 10^9 s run with a bound in t: at most CHECK_SAMPLES (+ the 10 ms after each step) instants,
+    so validating it takes as long as a short run; a bound that breaks late is still caught."""
+    assert len(check_times(0.0, 1e9)) <= S.CHECK_SAMPLES and check_times(0.0, 1e9)[-1] == 1e9
+    assert check_times(0.0, 18.0) == [k * 0.01 for k in range(1801)]  # short runs: every 10 ms, as before
+    base_scenario["duration_s"] = 1e9
+    base_scenario["constraints"] = {"rates_degps": {"p": "10 + 5*sin(t)"}}
+    assert len(load_scenario(write_scenario(tmp_path, base_scenario), limits=False).model.uavs) == 2
+    base_scenario["constraints"] = {"rates_degps": {"p": "10 - 20*step(t - 600000000)"}}
+    with pytest.raises(ScenarioError, match=r"constraints\.rates_degps\.p: expected a bound in \(0, inf\]"):
+        load_scenario(write_scenario(tmp_path, base_scenario), limits=False)
+
+
+def test_unknown_decimation_topics_are_errors_listing_the_known(tmp_path, base_scenario):
+    base_scenario["log"] = {"decimation": {"/uav1/bogus": 5, "/uav{i}/sate": 2, "/uav3/state": 2}}
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(write_scenario(tmp_path, base_scenario))
+    lines = str(e.value).splitlines()
+    assert [x.split(": ")[1] for x in lines] == ["log.decimation./uav1/bogus", "log.decimation./uav{i}/sate",
+                                                 "log.decimation./uav3/state"]  # fmt: skip
+    assert all("/uav{i}/state" in x and "/uav{i}/tf" in x and "/scene" in x and "k in 1..2" in x for x in lines)
+    base_scenario["log"] = {"decimation": {"/uav{i}/tf": 10, "/uav2/state": 2, "/scene": 500}}
+    assert load_scenario(write_scenario(tmp_path, base_scenario)).model.log.decimation["/uav2/state"] == 2
+
+
+# -- writer failures -------------------------------------------------------------------------------------
+
+
+class _FullDisk:
+    """A raw file on a disk of ``capacity`` bytes: a write beyond it is cut short, the next one
+    fails with ENOSPC, and cutting the file back frees the room (a real file underneath)."""
+
+    def __init__(self, f, capacity: int) -> None:
+        self.f, self.capacity = f, capacity
+
+    def write(self, b) -> int:
+        room = self.capacity - self.f.tell()
+        if room <= 0:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return self.f.write(bytes(b[:room]))
+
+    def __getattr__(self, name):
+        return getattr(self.f, name)
+
+
+def test_a_disk_that_fills_mid_run_names_the_path_and_keeps_a_readable_log(tmp_path, base_scenario):
+    """The writer's file fills after 300 kB: the run ends with a WriterError naming the path and the
+    OS error; the log at the path opens (every message before the failure, CRCs checked), and its
+    result metadata records the failure (written once the cut chunk freed its room)."""
+    base_scenario["duration_s"] = 5.0
+    loaded = load_scenario(write_scenario(tmp_path, base_scenario))
+    path = tmp_path / "full.mcap"
+    sink = McapSink(path, 0, writer="inline", chunk_size=64 * 1024)
+    sink._back._w._f = _FullDisk(sink._back._w._f, 300_000)
+    with pytest.raises(WriterError) as e:
+        Simulation(loaded, sink, plant="analytic").run()
+    assert str(e.value).startswith(f"{path}: cannot write the log: No space left on device (errno 28)")
+    assert sink.path == path and path.stat().st_size <= 300_000
+    L = read_log(path)
+    assert L.truncated is None  # ended properly (data end, footer), without a summary
+    assert L.result["reason"] == "error" and "No space left on device" in L.result["message"]
+    t = L.uav(1).state.t
+    assert 0.1 < t[-1] < 5.0 and list(t) == pytest.approx([k * 0.002 for k in range(len(t))])
+    _no_temp_files(tmp_path)
+
+
+def _tmpfs(where: Path, size: str) -> bool:
+    where.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(where)], capture_output=True)
+    return r.returncode == 0
+
+
+def test_a_full_file_system_through_the_cli(tmp_path, base_scenario):
+    """A real 1 MiB tmpfs (where this test may mount one) and the default writer process: exit 1 with
+    one line naming the path and errno 28, and the log there opens with its result."""
+    mnt = tmp_path / "small"
+    if not _tmpfs(mnt, "1m"):
+        pytest.skip("cannot mount a tmpfs here (the in-process ENOSPC test covers the writer)")
+    try:
+        base_scenario["duration_s"] = 10.0
+        p = write_scenario(tmp_path, base_scenario)
+        r = subprocess.run([sys.executable, "-m", "flightsim", "run", str(p), "-o", str(mnt / "x.mcap"), "-q"],
+                           env=ENV, capture_output=True, text=True, timeout=300)  # fmt: skip
+        assert r.returncode == 1
+        assert r.stderr.splitlines()[-1].startswith(f"error: {mnt / 'x.mcap'}: cannot write the log: No space left")
+        L = read_log(mnt / "x.mcap")
+        assert L.result["reason"] == "error" and L.uav(1).state.n > 100
+        _no_temp_files(mnt)
+    finally:
+        subprocess.run(["umount", str(mnt)], capture_output=True)
+
+
+def test_a_device_that_takes_nothing(tmp_path, base_scenario, capsys):
+    p = write_scenario(tmp_path, base_scenario)
+    assert main(["run", str(p), "-o", "/dev/full", "-q"]) == 1
+    assert "the file exists; pass --force" in capsys.readouterr().err
+    assert main(["run", str(p), "-o", "/dev/full", "-q", "--force"]) == 1
+    assert capsys.readouterr().err.startswith("error: /dev/full: cannot write the log: No space left on device")
+    assert main(["run", str(p), "-o", "/dev/null", "-q", "--force"]) == 0
+
+
+# -- damaged logs --------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def full_log(tmp_path_factory):
+    d = tmp_path_factory.mktemp("logs")
+    data = yaml.safe_load((SCENARIOS / "fixed_time_single.yaml").read_text())
+    data["duration_s"] = 6.0
+    p = d / "s.yaml"
+    p.write_text(yaml.safe_dump(data))
+    out = d / "full.mcap"
+    assert main(["run", str(p), "--plant", "analytic", "-o", str(out), "-q"]) == 0
+    return out
+
+
+def test_a_truncated_log_is_read_up_to_its_last_complete_chunk(tmp_path, full_log, capsys):
+    whole = read_log(full_log)
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(full_log.read_bytes()[: full_log.stat().st_size * 2 // 3])
+    part = read_log(cut)
+    assert part.truncated.startswith(f"{cut}: truncated at byte ")
+    n = part.uav(1).state.n
+    assert 0 < n < whole.uav(1).state.n
+    for f in ("t", "V", "phi", "theta", "psi"):  # a prefix of the whole log, value for value
+        assert list(part.uav(1).state[f]) == list(whole.uav(1).state[f][:n])
+    assert part.run == whole.run and "result" not in part.metadata
+    assert main(["report", str(cut)]) == 0
+    out = capsys.readouterr()
+    assert f"warning: {cut}: truncated at byte" in out.err and "scenario fixed_time_single" in out.out
+    assert main(["plot", str(cut), "-o", str(tmp_path / "figs")]) == 0
+    assert len(list((tmp_path / "figs").glob("*.png"))) >= 3
+
+
+def test_empty_foreign_and_messageless_logs_are_errors_naming_the_file(tmp_path, capsys):
+    empty, junk, bare = tmp_path / "empty.mcap", tmp_path / "junk.mcap", tmp_path / "bare.mcap"
+    empty.write_bytes(b"")
+    junk.write_bytes(b"PK\x03\x04" + bytes(100))
+    sink = McapSink(bare, 0, writer="inline")
+    sink.metadata("run", {"scenario_name": "x"})
+    sink.close()
+    for path, why in ((empty, "empty file (0 bytes)"), (junk, "not an MCAP file"), (bare, "no UAV state messages")):
+        for verb in ("report", "plot"):
+            assert main([verb, str(path)]) == 1
+            (line,) = capsys.readouterr().err.splitlines()
+            assert line.startswith(f"error: {path}: {why}"), line
+    with pytest.raises(LogError, match="empty file"):
+        read_log(empty)
+
+
+# -- Ctrl-C during set-up, exit codes -----------------------------------------------------------------
+
+
+def test_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario, monkeypatch, capsys):
+    """KeyboardInterrupt while the plants are being made (before the first tick): exit 130, a line
+    saying so, and no file (nor temporary file) at the log's place."""
+    import flightsim.sim as sim_mod
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(sim_mod, "make_plant", interrupted)
+    p = write_scenario(tmp_path, base_scenario)
+    out = tmp_path / "logs" / "x.mcap"
+    assert main(["run", str(p), "-o", str(out), "-q"]) == 130
+    assert "interrupted during set-up, before the first tick; no log written" in capsys.readouterr().err
+    assert not out.exists() and (not out.parent.exists() or not list(out.parent.iterdir()))
+
+
+def test_usage_errors_exit_1_and_the_first_minutes(capsys, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "1000")  # argparse wraps help at the terminal's width
+    with pytest.raises(SystemExit) as e:
+        main(["run", "x.yaml", "--plant", "xplane"])
+    assert e.value.code == 1 and "invalid choice: 'xplane'" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["--version"])
+    assert e.value.code == 0 and capsys.readouterr().out.strip() == "flightsim 0.1.0"
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    h = " ".join(capsys.readouterr().out.split())
+    import controllers
+
+    assert "registered: " + ", ".join(controllers.available()) in h
+    assert "flightsim report LOG" in h and "--force" in h and "--no-limits" in h
+    with pytest.raises(SystemExit):
+        main(["validate", "--help"])
+    assert "scenario YAML files" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    top = capsys.readouterr().out
+    assert "``" not in top and "flightsim report LOG and flightsim plot LOG." in " ".join(top.split())
