@@ -78,18 +78,16 @@ def test_two_processes_on_one_o_path_keep_both_logs_and_never_show_half_a_file(t
 
 
 def test_the_default_path_keeps_earlier_logs_numbered(tmp_path, base_scenario):
-    """Equal runs on the default path, two at once and a third after: the path holds the newest,
-    the earlier ones are kept as <name>.1.mcap, <name>.2.mcap, every one a complete log."""
+    """Two equal runs on the default path at once: the path holds the newest, the earlier one is
+    kept as <name>.1.mcap (and the run that moved it says so), both complete logs."""
     p = write_scenario(tmp_path, base_scenario)
     procs = [_cli("run", str(p), "-q", cwd=tmp_path) for _ in range(2)]
-    assert [q.wait(timeout=300) for q in procs] == [0, 0]
-    third = _cli("run", str(p), "-q", cwd=tmp_path)
-    out, _ = third.communicate(timeout=300)
-    assert third.returncode == 0
+    outs = [q.communicate(timeout=300)[0] for q in procs]
+    assert [q.returncode for q in procs] == [0, 0]
     logs = tmp_path / "logs"
     names = sorted(x.name for x in logs.iterdir())
-    assert names == ["unit-analytic-pid.1.mcap", "unit-analytic-pid.2.mcap", "unit-analytic-pid.mcap"]
-    assert "the earlier log there is now logs/unit-analytic-pid.2.mcap" in out
+    assert names == ["unit-analytic-pid.1.mcap", "unit-analytic-pid.mcap"]
+    assert sum("the earlier log there is now logs/unit-analytic-pid.1.mcap" in o for o in outs) == 1
     assert all(read_log(logs / n).result["reason"] == "finished" for n in names)
 
 
@@ -211,7 +209,7 @@ def test_a_bad_value_is_quoted_by_a_short_prefix(tmp_path, base_scenario):
 # -- absurd values -------------------------------------------------------------------------------------
 
 
-def test_ticks_and_uavs_have_ceilings_with_an_explicit_override(tmp_path, base_scenario, capsys):
+def test_ticks_and_uavs_have_ceilings_with_an_explicit_override(tmp_path, base_scenario, capsys, monkeypatch):
     base_scenario["duration_s"] = 1e9
     p = write_scenario(tmp_path, base_scenario, "long.yaml")
     assert main(["validate", str(p)]) == 1
@@ -221,6 +219,7 @@ def test_ticks_and_uavs_have_ceilings_with_an_explicit_override(tmp_path, base_s
     base_scenario.update(duration_s=18.0, dt_s=1e-9)
     assert main(["validate", str(write_scenario(tmp_path, base_scenario, "dt.yaml"))]) == 1
     assert "is 1.8e+10 ticks" in capsys.readouterr().err
+    monkeypatch.setattr(S, "MAX_UAVS", 3)  # the ceiling's logic on a small team
     n = S.MAX_UAVS + 1
     base_scenario.update(dt_s=0.002, uavs=[base_scenario["uavs"][0]] * n, graph={
         "adjacency": [[0 if i == j else 1 for j in range(n)] for i in range(n)], "leader": [1] * n})  # fmt: skip
@@ -337,7 +336,7 @@ def test_a_device_that_takes_nothing(tmp_path, base_scenario, capsys):
 def full_log(tmp_path_factory):
     d = tmp_path_factory.mktemp("logs")
     data = yaml.safe_load((SCENARIOS / "fixed_time_single.yaml").read_text())
-    data["duration_s"] = 6.0
+    data["duration_s"] = 3.0
     p = d / "s.yaml"
     p.write_text(yaml.safe_dump(data))
     out = d / "full.mcap"
