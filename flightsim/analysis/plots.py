@@ -13,7 +13,10 @@
 Fault windows come from ``/uav{i}/fault`` when the log has it (every numeric field whose name
 contains a channel name, active where non-zero), else from the attached scenario's ``faults``.
 Constraint bounds come from the attached scenario (flightsim.sim.bounds_of); a bound far outside
-the data (e.g. |psi| < 180 deg) is named in the legend instead of drawn, so the signals stay readable.
+the data (e.g. |psi| < 180 deg) is named in the panel's title instead of drawn, so the signals stay
+readable. The actuator limits (the aircraft's airframe.yaml) are drawn on the command panels, so a
+command beyond them shows what saturated. Legends sit outside the axes (one per figure, below it),
+never over the data; the layout is matplotlib's constrained one, so tick labels keep their panel.
 """
 
 from __future__ import annotations
@@ -112,6 +115,30 @@ def _colour(i: int) -> str:
     return f"C{(i - 1) % 10}"
 
 
+def _figure_legend(fig: Any, axes: Any) -> None:
+    """One legend below the figure with every labelled line of ``axes`` (each label once)."""
+    seen: dict[str, Any] = {}
+    for ax in np.ravel(axes):
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    if seen:
+        fig.legend(list(seen.values()), list(seen), loc="outside lower center", ncols=min(len(seen), 6))
+
+
+def actuator_limits(log: Any) -> dict[str, tuple[float, float]] | None:
+    """The position limits (lo, hi) of each command channel (N for thrust, rad for surfaces) of the
+    log's aircraft, or None when it cannot be found here."""
+    from flightsim.airframe import load_airframe
+    from flightsim.errors import FlightsimError
+
+    name = log.run.get("aircraft") or (log.scenario() or {}).get("aircraft", "aerosonde")
+    try:
+        af = load_airframe(str(name))
+    except (FlightsimError, OSError, ValueError):
+        return None
+    return {ch: (a.lo, a.hi) for ch, a in af.actuators.items() if ch in COMMAND_CHANNELS}
+
+
 def plot_states(log: Any, out: Path) -> list[Path]:
     """Fig. 4: states with references and bounds; and the tracking errors. Returns the files."""
     plt = _pyplot()
@@ -119,8 +146,8 @@ def plot_states(log: Any, out: Path) -> list[Path]:
     bounds = _bounds(log, log.uav(ids[0]).state.t) if ids else None
     files = []
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(2, 2, figsize=(7.2, 5.0), sharex=True)
-        efig, eaxes = plt.subplots(2, 2, figsize=(7.2, 5.0), sharex=True)
+        fig, axes = plt.subplots(2, 2, figsize=(7.2, 5.4), sharex=True, layout="constrained")
+        efig, eaxes = plt.subplots(2, 2, figsize=(7.2, 5.4), sharex=True, layout="constrained")
         for ax, eax, ch in zip(axes.flat, eaxes.flat, CHANNELS):
             k = _scale(ch)
             lo_hi = []
@@ -144,10 +171,10 @@ def plot_states(log: Any, out: Path) -> list[Path]:
             name, unit = _LABELS[ch]
             ax.set_ylabel(f"{name} ({unit})")
             eax.set_ylabel(f"{name} error ({unit})")
-            ax.legend(loc="best")
-            eax.legend(loc="best")
         for a in (*axes[1], *eaxes[1]):
             a.set_xlabel("t (s)")
+        _figure_legend(fig, axes)
+        _figure_legend(efig, eaxes)
         title = _title(log)
         fig.suptitle(title, fontsize=9)
         efig.suptitle(title + ": tracking errors", fontsize=9)
@@ -160,12 +187,14 @@ def plot_states(log: Any, out: Path) -> list[Path]:
 
 
 def _draw_bounds(ax: Any, bounds: dict[str, np.ndarray], ch: str, lo: float, hi: float) -> None:
-    """Draw the bounds of channel ``ch`` (display units) that lie near the data range [lo, hi]; name
-    the others in the legend only, so the signals stay readable."""
+    """Draw the bounds of channel ``ch`` (display units) that lie near the data range [lo, hi] and
+    name every bound in the panel's title (the ones not drawn marked off scale), so the signals stay
+    readable."""
     k = _scale(ch)
     span = max(hi - lo, 1.0)
     near = (lo - 3.0 * span, hi + 3.0 * span)
     ylo, yhi = lo - 0.1 * span, hi + 0.1 * span
+    names = []
     for key in _BOUND_KEYS[ch]:
         vals = bounds[key] * k
         curves = [vals] if key.startswith("V_") else [vals, -vals]
@@ -176,8 +205,9 @@ def _draw_bounds(ax: Any, bounds: dict[str, np.ndarray], ch: str, lo: float, hi:
                 ylo, yhi = min(ylo, float(np.min(c))), max(yhi, float(np.max(c)))
                 drawn = True
         unit = "m/s" if ch == "V" else "deg"
-        label = f"{key} {float(np.min(vals)):.4g} {unit}" + ("" if drawn else " (off scale)")
-        ax.plot([], [], "-.", color="tab:red", lw=0.9, label=label)
+        names.append(f"{key} {float(np.min(vals)):.4g} {unit}" + ("" if drawn else " (off scale)"))
+    ax.plot([], [], "-.", color="tab:red", lw=0.9, label="constraint bound")
+    ax.set_title("bounds: " + ", ".join(names), fontsize=7, color="tab:red")
     pad = 0.05 * (yhi - ylo)
     ax.set_ylim(ylo - pad, yhi + pad)
 
@@ -193,8 +223,11 @@ def plot_commands(log: Any, out: Path) -> list[Path]:
     ids = [i for i in log.uav_ids() if log.uav(i).has("command")]
     if not ids:
         return []
+    limits = actuator_limits(log)
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(4, len(ids), figsize=(2.6 * len(ids) + 1.0, 6.4), sharex=True, squeeze=False)
+        fig, axes = plt.subplots(
+            4, len(ids), figsize=(2.8 * len(ids) + 1.2, 6.8), sharex=True, squeeze=False, layout="constrained"
+        )
         for col, i in enumerate(ids):
             u = log.uav(i)
             windows = fault_windows(log, i)
@@ -206,16 +239,20 @@ def plot_commands(log: Any, out: Path) -> list[Path]:
                     ax.plot(u.applied.t, u.applied[ch] * k, "k--", lw=0.9, label="applied")
                 for n, (a, b) in enumerate(windows[ch]):
                     ax.axvspan(a, b, color="tab:red", alpha=0.15, label="fault" if n == 0 else None)
+                if limits is not None and ch in limits:
+                    for m, lim in enumerate(limits[ch]):
+                        ax.axhline(
+                            lim * k, color="tab:red", ls="-.", lw=0.9, label="actuator limit" if m == 0 else None
+                        )
+                if ch == "thrust":  # thousands of N: a power-of-ten offset keeps the tick labels short
+                    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
                 if row == 0:
                     ax.set_title(f"UAV{i}")
                 if col == 0:
                     ax.set_ylabel(f"{ch} ({'N' if ch == 'thrust' else 'deg'})")
                 if row == 3:
                     ax.set_xlabel("t (s)")
-                if row == 0 and col == len(ids) - 1:
-                    ax.legend(loc="best")
-                elif windows[ch]:
-                    ax.legend(loc="best")
+        _figure_legend(fig, axes)
         fig.suptitle(_title(log) + ": commands and applied inputs", fontsize=9)
         p = out / "commands.png"
         fig.savefig(p)
@@ -231,15 +268,17 @@ def plot_adaptive(log: Any, out: Path) -> list[Path]:
     if not names:
         return []
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(len(names), 1, figsize=(6.0, 1.5 * len(names) + 0.8), sharex=True, squeeze=False)
+        fig, axes = plt.subplots(
+            len(names), 1, figsize=(6.0, 1.5 * len(names) + 1.0), sharex=True, squeeze=False, layout="constrained"
+        )
         for ax, n in zip(axes[:, 0], names):
             for i in ids:
                 ct = log.uav(i).controller
                 if n in ct:
                     ax.plot(ct.t, ct[n], color=_colour(i), label=f"UAV{i}")
             ax.set_ylabel(n)
-            ax.legend(loc="best")
         axes[-1, 0].set_xlabel("t (s)")
+        _figure_legend(fig, axes)
         fig.suptitle(_title(log) + ": adaptive estimates", fontsize=9)
         p = out / "adaptive.png"
         fig.savefig(p)
@@ -254,14 +293,14 @@ def plot_margins(log: Any, out: Path) -> list[Path]:
     if not ids:
         return []
     with plt.rc_context(_STYLE):
-        fig, ax = plt.subplots(figsize=(6.0, 2.6))
+        fig, ax = plt.subplots(figsize=(6.0, 3.0), layout="constrained")
         for i in ids:
             mg = log.uav(i).margins
             ax.plot(mg.t, mg["min"], color=_colour(i), label=f"UAV{i}")
         ax.axhline(0.0, color="tab:red", ls="-.", lw=0.9, label="bound")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("min normalised margin")
-        ax.legend(loc="best")
+        _figure_legend(fig, ax)
         fig.suptitle(_title(log) + ": constraint margins", fontsize=9)
         p = out / "margins.png"
         fig.savefig(p)
