@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import errno
 import os
+import signal
 import subprocess
 import sys
 import textwrap
@@ -16,7 +17,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, SCENARIOS, write_scenario
+from conftest import ROOT, SCENARIOS, sigint_as_in_a_terminal, write_scenario
 from flightsim import scenario as S
 from flightsim.cli import main
 from flightsim.log import files
@@ -419,3 +420,23 @@ def test_usage_errors_exit_1_and_the_first_minutes(capsys, monkeypatch):
         main(["--help"])
     top = capsys.readouterr().out
     assert "``" not in top and "flightsim report LOG and flightsim plot LOG." in " ".join(top.split())
+
+
+def test_a_real_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario):
+    """SIGINT to a real `flightsim run` while it makes ten JSBSim aircraft (the set-up notice, made
+    to come at once, says when that is): exit 130 and no log, no temporary file."""
+    n = 10
+    base_scenario.update(plant="jsbsim", uavs=[base_scenario["uavs"][0]] * n, graph={
+        "adjacency": [[0 if i == j else 1 for j in range(n)] for i in range(n)], "leader": [1] * n})  # fmt: skip
+    p = write_scenario(tmp_path, base_scenario)
+    out = tmp_path / "logs" / "x.mcap"
+    argv = ["run", str(p), "-o", str(out)]
+    code = f"import sys, flightsim.cli as c; c.SETUP_NOTICE_S = 0.01; sys.exit(c.main({argv!r}))"
+    proc = subprocess.Popen([sys.executable, "-c", code], env=ENV, text=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, preexec_fn=sigint_as_in_a_terminal)  # fmt: skip
+    assert proc.stderr.readline().startswith("setting up:")
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "interrupted during set-up, before the first tick; no log written" in err
+    assert not out.exists() and (not out.parent.exists() or not list(out.parent.iterdir()))
