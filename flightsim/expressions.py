@@ -140,11 +140,21 @@ def _parse(src: str | float | int, restricted: bool) -> ast.expr:
         return _num(c)
     if not isinstance(src, str):
         raise ExpressionError(f"expected a number or an expression string, got {type(src).__name__}")
+    if len(src) > MAX_EXPRESSION_CHARS:
+        raise ExpressionError(
+            f"expected an expression of at most {MAX_EXPRESSION_CHARS} characters, got {len(src)}: {src[:40]!r}..."
+        )
     try:
         tree = ast.parse(src.strip(), mode="eval")
+        return _build(tree, src, restricted)
     except SyntaxError as e:
-        raise ExpressionError(f"cannot parse {src!r}: {e.msg}") from None
-    return _build(tree, src, restricted)
+        raise ExpressionError(f"cannot parse {src[:60]!r}{'...' if len(src) > 60 else ''}: {e.msg}") from None
+    except RecursionError:
+        raise ExpressionError(f"nested too deeply to parse: {src[:40]!r}...") from None
+
+
+#: Longest expression string accepted (a bound or a disturbance is a short formula).
+MAX_EXPRESSION_CHARS = 1000
 
 
 def parse_expression(src: str | float | int, restricted: bool = False) -> Expr:

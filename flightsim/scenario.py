@@ -546,7 +546,7 @@ def _check(sc: Scenario, src: str) -> list[str]:
 
     names = controllers.available()
     if sc.controller.name not in names:
-        bad("controller.name", f"expected one of {names}, got {sc.controller.name!r}")
+        bad("controller.name", f"expected one of {names}, got {short(sc.controller.name)}")
     for cname, gains in sc.controller.gains.items():
         if cname not in names:
             bad(f"controller.gains.{cname}", f"expected a controller name, one of {names}")

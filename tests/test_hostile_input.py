@@ -205,6 +205,15 @@ def test_a_bad_value_is_quoted_by_a_short_prefix(tmp_path, base_scenario):
     lines = str(e.value).splitlines()
     assert len(lines) == 2 and all(len(x) < 300 for x in lines), lines
     assert "seed" in lines[1] and "'xxxxxxxx" in lines[1] and "..." in lines[1]
+    base_scenario.update(
+        seed=1, name="x", constraints={"rates_degps": {"p": "t+" * 100_000 + "1", "q": "(" * 300 + "t" + ")" * 300}}
+    )
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(write_scenario(tmp_path, base_scenario))
+    lines = str(e.value).splitlines()
+    assert len(lines) == 2 and all(len(x) < 300 for x in lines), lines
+    assert "constraints.rates_degps.p: expected an expression of at most 1000 characters, got 200001" in lines[0]
+    assert "constraints.rates_degps.q: cannot parse '(((" in lines[1] and "too many nested parentheses" in lines[1]
 
 
 # -- absurd values -------------------------------------------------------------------------------------
