@@ -419,10 +419,6 @@ class Simulation:
         sink.metadata("run", self.run_metadata())
         if self.loaded.text:
             sink.attach("scenario.yaml", self.loaded.text.encode(), "application/yaml")
-        states = [p.reset(ic) for p, ic in zip(plants, self.ics)]
-        ref0 = self.reference(0.0)
-        for c, s in zip(ctrls, states):
-            c.reset(s, ref0)
         topics = {i: {n: uav_topic(i, n) for n in UAV_TOPICS} for i in ids}
         # per UAV: each topic's name, decimation factor and the sink's row writer for it, looked up once
         # (the loop reads them per tick; flightsim.log.sink.row_writer)
@@ -475,6 +471,11 @@ class Simulation:
 
             old_handler = signal.signal(signal.SIGINT, on_sigint)
         try:
+            # the plants' and controllers' reset inside: Ctrl-C or an error there still ends the log
+            states = [p.reset(ic) for p, ic in zip(plants, self.ics)]
+            ref0 = self.reference(0.0)
+            for c, s in zip(ctrls, states):
+                c.reset(s, ref0)
             for k in range(self.ticks + 1):
                 if interrupted[0]:
                     raise KeyboardInterrupt
