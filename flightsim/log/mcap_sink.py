@@ -327,7 +327,7 @@ class _ProcessWriter:
             rc = self._proc.wait(timeout=30.0)  # it closed the pipe: it is exiting
         except subprocess.TimeoutExpired:
             return WriterError(f"MCAP writer process for {self.path}: {why}")
-        out = self._proc.stdout.read().decode(errors="replace").strip() if self._proc.stdout else ""
+        out = (self._early + self._proc.stdout.read()).decode(errors="replace").strip() if self._proc.stdout else ""
         return WriterError(f"MCAP writer process for {self.path} failed (exit code {rc}): {out or why}")
 
     def close(self) -> None:
@@ -342,7 +342,7 @@ class _ProcessWriter:
         except OSError:  # BrokenPipeError on flushing: the child is gone, its status says why
             pass
         assert self._proc.stdout is not None
-        out = getattr(self, "_early", b"") + self._proc.stdout.read()
+        out = self._early + self._proc.stdout.read()
         rc = self._proc.wait()
         self._proc.stdout.close()
         self._f.close()
@@ -381,6 +381,15 @@ def _writer_main() -> None:
     publish = sys.argv[4:7]
     inp, out = sys.stdin.buffer, sys.stdout.buffer
     orphan, reported = True, False
+
+    def tell(w: McapWriter) -> None:  # the first failed write, to the loop at once
+        nonlocal reported
+        if not reported and w.failed is not None:
+            e = w.failed
+            out.write(f"oserror {e.errno or 0} {e.strerror or e}\n".encode())
+            out.flush()
+            reported = True
+
     try:
         with os.fdopen(fd, "wb", buffering=0) as f:
             w = McapWriter(f, chunk_size=chunk_size, profile="", library="flightsim")
@@ -393,11 +402,8 @@ def _writer_main() -> None:
                 payload = inp.read(n)
                 if len(payload) < n:
                     break  # a frame cut short (the loop was killed inside a write): drop it
+                tell(w)  # (a failure of the file's first bytes, in McapWriter())
                 failed = w.failed
-                if not reported and failed is not None:  # tell the loop at once
-                    out.write(f"oserror {failed.errno or 0} {failed.strerror or failed}\n".encode())
-                    out.flush()
-                    reported = True
                 try:
                     if tag == _F_BATCH:
                         cids, marks, vals, joined = _decode_batch(payload)
@@ -424,11 +430,7 @@ def _writer_main() -> None:
                 except OSError:
                     if w.failed is None:
                         raise
-                if not reported and w.failed is not None:  # tell the loop at once
-                    e = w.failed
-                    out.write(f"oserror {e.errno or 0} {e.strerror or e}\n".encode())
-                    out.flush()
-                    reported = True
+                tell(w)
             try:
                 w.finish()
             except OSError:
