@@ -752,11 +752,22 @@ def validate_data(data: Any, source: str, model: type[BaseModel], check: Any, er
     try:
         obj = model.model_validate(data)
     except ValidationError as e:
-        raise error(format_validation_error(e, source, model)) from None
+        raise error(_at_most(format_validation_error(e, source, model).splitlines(), source)) from None
     errs = check(obj, source)
     if errs:
-        raise error("\n".join(errs))
+        raise error(_at_most(errs, source))
     return obj
+
+
+#: Problems listed per file (the rest are counted).
+MAX_ERROR_LINES = 50
+
+
+def _at_most(lines: list[str], source: str) -> str:
+    """The first :data:`MAX_ERROR_LINES` lines and a count of the others."""
+    if len(lines) <= MAX_ERROR_LINES:
+        return "\n".join(lines)
+    return "\n".join(lines[:MAX_ERROR_LINES] + [f"{source}: ... and {len(lines) - MAX_ERROR_LINES} more problems"])
 
 
 def _check_events(text: str, source: str, error: type[FlightsimError]) -> None:

@@ -471,3 +471,12 @@ def test_ctrl_c_or_an_error_in_the_reset_before_the_first_tick_is_logged(tmp_pat
     with pytest.raises(RuntimeError, match="trim failed"):
         sim.run()
     assert read_log(path).result["message"] == "RuntimeError: trim failed at t = 0.000 s"
+
+
+def test_a_file_with_thousands_of_problems_lists_the_first_fifty(tmp_path, base_scenario):
+    base_scenario["graph"]["leader"] = ["x"] * 100_000
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(write_scenario(tmp_path, base_scenario))
+    lines = str(e.value).splitlines()
+    assert len(lines) == S.MAX_ERROR_LINES + 1 and lines[0].startswith(f"{tmp_path / 's.yaml'}: graph.leader[0]: ")
+    assert lines[-1] == f"{tmp_path / 's.yaml'}: ... and {100_000 - S.MAX_ERROR_LINES} more problems"
