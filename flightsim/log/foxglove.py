@@ -318,14 +318,21 @@ class FoxgloveSink:
 
 
 def open_log(
-    path: str | Path, sc: Scenario, writer: str = "process", live: Any = None, realtime: float = 0.0
+    path: str | Path,
+    sc: Scenario,
+    writer: str = "process",
+    live: Any = None,
+    realtime: float = 0.0,
+    exists: str = "replace",
 ) -> FoxgloveSink:
     """The run log of a scenario: an MCAP file at ``path`` (epoch ``log.start_time_utc``) with the
     Foxglove topics. Used by ``flightsim run`` and ``flightsim bench``. ``writer``: where the MCAP
     writer runs, ``process`` or ``inline`` (flightsim.log.mcap_sink; the same bytes), or ``sdk`` (the
-    foxglove-sdk package's writer, flightsim.log.live; measured in docs/performance.md). ``live``: a
-    :class:`flightsim.log.live.LiveServer` that also serves every record, paced at ``realtime`` x real
-    time (0: not paced); the server is stopped when the sink closes."""
+    foxglove-sdk package's writer, flightsim.log.live; measured in docs/performance.md; it writes
+    ``path`` directly, for the benchmark). ``live``: a :class:`flightsim.log.live.LiveServer` that also
+    serves every record, paced at ``realtime`` x real time (0: not paced); the server is stopped when
+    the sink closes. ``exists``: what happens to a file already at ``path``
+    (flightsim.log.files.EXISTS)."""
     t0 = epoch_ns(sc.log.start_time_utc)
     if writer == "sdk" or live is not None:
         from flightsim.log.live import SdkSink, sdk_mcap_sink
@@ -336,7 +343,7 @@ def open_log(
             return FoxgloveSink.for_scenario(sdk_mcap_sink(path, t0), sc, t0)
         mc: McapSink | None = None
         try:
-            mc = McapSink(path, t0, writer=writer)
+            mc = McapSink(path, t0, writer=writer, exists=exists)
             inner = SdkSink(live.context, t0, inner=mc, server=live, realtime=realtime)
         except BaseException:
             try:
@@ -346,7 +353,7 @@ def open_log(
                 live.stop()
             raise
         return FoxgloveSink.for_scenario(inner, sc, t0)
-    return FoxgloveSink.for_scenario(McapSink(path, t0, writer=writer), sc, t0)
+    return FoxgloveSink.for_scenario(McapSink(path, t0, writer=writer, exists=exists), sc, t0)
 
 
 #: The path modifier that shows radians in degrees, per Foxglove app: current Foxglove (``.@degrees``)
