@@ -240,7 +240,10 @@ def _propulsion(x: _Xml, af: Airframe) -> None:
     x.leaf("diameter", _f(m.diameter_m / FT_M), unit="FT")
     x.leaf("numblades", "2")
     n = int(round(J_MAX / J_STEP))
-    for name, fn in (("C_THRUST", m.thrust_coefficient), ("C_POWER", lambda J: 2.0 * math.pi * m.torque_coefficient(J))):
+    for name, fn in (
+        ("C_THRUST", m.thrust_coefficient),
+        ("C_POWER", lambda J: 2.0 * math.pi * m.torque_coefficient(J)),
+    ):
         x.open("table", name=name, type="internal")
         x.open("tableData")
         for i in range(n + 1):

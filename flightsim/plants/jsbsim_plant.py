@@ -377,7 +377,9 @@ class JSBSimPlant:
             (node[nm["rho"][ch]].set_double_value, node[nm["bias"][ch]].set_double_value) for ch in CHANNELS
         )
         if self.thrust_map is not None:
-            self._get_prop = tuple(node[PROPULSION_OUT[k]].get_double_value for k in ("thrust", "rpm", "torque", "current"))
+            self._get_prop = tuple(
+                node[PROPULSION_OUT[k]].get_double_value for k in ("thrust", "rpm", "torque", "current")
+            )
             self._get_rho = node["atmosphere/rho-slugs_ft3"].get_double_value
         self._surface: ChannelEffects = IDENTITY_EFFECTS
         self._set_f = tuple(node[f"external_reactions/{DIST_FORCE}/{c}"].set_double_value for c in "xyz")
@@ -596,7 +598,13 @@ class JSBSimPlant:
         current A), the fields :data:`PROPULSION_FIELDS`."""
         thrust, rpm, torque, current = (g() for g in self._get_prop)
         sense = self.airframe.propulsion.sense
-        return (self._throttle_cmd, self._get_surf[0](), rpm * (2.0 * math.pi / 60.0), -sense * torque * LBFFT_NM, current)
+        return (
+            self._throttle_cmd,
+            self._get_surf[0](),
+            rpm * (2.0 * math.pi / 60.0),
+            -sense * torque * LBFFT_NM,
+            current,
+        )
 
     @property
     def state(self) -> State:
