@@ -57,7 +57,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else _default_log_path(Path(args.scenario), loaded.name, plant, ctrl)
     sink = open_log(out, sc)
     try:
-        sim = Simulation(loaded, sink, plant=plant, controller=ctrl)
+        sim = Simulation(loaded, sink, plant=plant, controller=ctrl, aircraft=args.aircraft)
+        if sim.plant_note:
+            print(f"note: {sim.plant_note}", file=sys.stderr)
     except BaseException:
         sink.close()
         raise
@@ -150,7 +152,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     for n in names:
         _say(args, f"{loaded.name}: flying {n} on {plant} ...")
         log_path = None if args.no_logs else out / f"{loaded.name}-{plant}-{n}.mcap"
-        res, log = C.fly(loaded, plant, n, log_path)
+        res, log = C.fly(loaded, plant, n, log_path, aircraft=args.aircraft)
         runs[n], logs[n] = (res, C.metrics_of(log)), log
     uav = C.faulty_uav(sc)
     title = f"{loaded.name} on {plant}: {', '.join(names)}"
@@ -181,10 +183,14 @@ def cmd_compare_plants(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else Path("logs") / f"compare-plants-{loaded.name}-{ctrl}"
     out.mkdir(parents=True, exist_ok=True)
     results, logs, ms = {}, {}, {}
+    # JSBSim flies the scenario's aircraft (or --aircraft), the analytic plant the controllers' nominal
+    # model: the difference is the plant's Delta F, Delta M of (2)-(5) plus the plants' own differences
+    nominal = sc.controller.nominal_aircraft or sc.aircraft
+    flown = {"jsbsim": args.aircraft or sc.aircraft, "analytic": nominal}
     for plant in ("jsbsim", "analytic"):
-        _say(args, f"{loaded.name}: flying {ctrl} on {plant} ...")
+        _say(args, f"{loaded.name}: flying {ctrl} on {plant} ({flown[plant]}) ...")
         log_path = None if args.no_logs else out / f"{loaded.name}-{plant}-{ctrl}.mcap"
-        results[plant], logs[plant] = C.fly(loaded, plant, ctrl, log_path)
+        results[plant], logs[plant] = C.fly(loaded, plant, ctrl, log_path, aircraft=flown[plant])
         ms[plant] = C.metrics_of(logs[plant])
     diff = C.plant_differences(ms["jsbsim"], ms["analytic"])
     md = C.format_plant_differences(
@@ -192,13 +198,20 @@ def cmd_compare_plants(args: argparse.Namespace) -> int:
     )
     bands = B.load_bands(args.bands) if args.bands else B.load_bands()
     verdict = None
-    if loaded.name in bands["tasks"] and args.duration is None and ctrl == bands["tasks"][loaded.name]["controller"]:
+    same_model = flown["jsbsim"] == flown["analytic"]  # the bands hold the consistency of the two plants
+    if (
+        same_model
+        and loaded.name in bands["tasks"]
+        and args.duration is None
+        and ctrl == bands["tasks"][loaded.name]["controller"]
+    ):
         verdict = B.check(bands, loaded.name, ms["jsbsim"], ms["analytic"], results)
         md += "\n" + B.format_check(verdict) + "\n"
     (out / "compare-plants.md").write_text(md + "\n")
     C.write_json(
         out / "compare-plants.json",
         {"scenario": str(args.scenario), "controller": ctrl, "seed": sc.seed, "duration_s": sc.duration_s,
+         "aircraft": flown,
          "results": {p: {"reason": r.reason.value, "message": r.message} for p, r in results.items()},
          "differences": diff, "metrics": ms, "bands": verdict},
     )  # fmt: skip
@@ -257,6 +270,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("scenario", help="scenario YAML file")
     r.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
     r.add_argument("--controller", help="override the scenario's controller (a registered name)")
+    r.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's; controllers keep the nominal)")
     r.add_argument("-o", "--output", help="log file (default logs/<scenario>-<plant>-<controller>.mcap)")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=cmd_run)
@@ -275,6 +289,7 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument("scenario", help="scenario YAML file")
     cp.add_argument("--controllers", help="comma-separated registered names (default: every registered controller)")
     cp.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
+    cp.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's; controllers keep the nominal)")
     cp.add_argument("--duration", type=float, metavar="S", help="fly S seconds instead of the scenario's duration")
     cp.add_argument("-o", "--output", help="output folder (default logs/compare-<scenario>-<plant>)")
     cp.add_argument("--no-logs", action="store_true", help="do not write an MCAP log per run")
@@ -283,6 +298,9 @@ def build_parser() -> argparse.ArgumentParser:
     cq = sub.add_parser("compare-plants", help="one scenario on JSBSim and on the analytic plant: metric differences")
     cq.add_argument("scenario", help="scenario YAML file")
     cq.add_argument("--controller", help="a registered name (default: the scenario's controller)")
+    cq.add_argument(
+        "--aircraft", help="JSBSim's aircraft (default: the scenario's); the analytic plant flies the nominal"
+    )
     cq.add_argument("--duration", type=float, metavar="S", help="fly S seconds instead of the scenario's duration")
     cq.add_argument("-o", "--output", help="output folder (default logs/compare-plants-<scenario>-<controller>)")
     cq.add_argument("--bands", help="bands file (default: flightsim/data/bands.yaml, checked for the tasks it names)")

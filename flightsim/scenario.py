@@ -148,9 +148,12 @@ class Constraints(Strict):
 
 
 class ControllerSpec(Strict):
-    """Controller by registered name, and gains per controller name (each checked by its schema)."""
+    """Controller by registered name, and gains per controller name (each checked by its schema).
+    ``nominal_aircraft``: the aircraft whose airframe.yaml the controllers are given as their model
+    (default: the scenario's ``aircraft``, the plant's)."""
 
     name: str = "pid"
+    nominal_aircraft: str | None = None
     gains: dict[str, dict[str, Any]] = Field(default_factory=dict)
 
 

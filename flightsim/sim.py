@@ -23,7 +23,7 @@ from enum import StrEnum
 
 import controllers
 from flightsim import __version__
-from flightsim.airframe import Airframe, load_airframe
+from flightsim.airframe import Airframe, aircraft_root, load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import Bounds, BoundsSchedule, Controller, ControllerContext
 from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
@@ -46,6 +46,7 @@ from flightsim.plants.base import (
     Plant,
     State,
 )
+from flightsim.plants.thrust import PROPULSION_FIELDS
 from flightsim.reference import REFERENCE_RECORD_FIELDS, PiecewiseReference
 from flightsim.scenario import LoadedScenario, Scenario
 from flightsim.trim import TrimPoint, trim
@@ -304,6 +305,7 @@ class Simulation:
         plant: str | None = None,
         controller: str | None = None,
         network: Network | None = None,
+        aircraft: str | None = None,
     ) -> None:
         sc = loaded.model
         self.loaded = loaded
@@ -314,7 +316,19 @@ class Simulation:
         self.n = len(sc.uavs)
         self.dt = sc.dt_s
         self.ticks = int(round(sc.duration_s / sc.dt_s))
-        self.airframe = load_airframe(sc.aircraft)
+        # the controllers' nominal model and the plant's aircraft (``aircraft`` overrides the
+        # scenario's); an analytic plant needs an airframe.yaml and flies the nominal without one
+        self.nominal_aircraft = sc.controller.nominal_aircraft or sc.aircraft
+        self.airframe = load_airframe(self.nominal_aircraft)
+        self.plant_aircraft = aircraft or sc.aircraft
+        self.plant_note = ""
+        if self.plant_kind == "analytic" and not (aircraft_root() / self.plant_aircraft / "airframe.yaml").is_file():
+            self.plant_note = (
+                f"the analytic plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
+                f"so it flies the nominal aircraft {self.nominal_aircraft!r}"
+            )
+            self.plant_aircraft = self.nominal_aircraft
+        self.plant_airframe = load_airframe(self.plant_aircraft)
         self.schedule = bounds_of(sc)
         self.bounds = self.schedule.at(0.0)[0]
         self.reference = build_reference(sc)
@@ -332,11 +346,13 @@ class Simulation:
         self.ics: list[InitialCondition] = []
         try:
             for i in self.ids:
-                ic, tp = initial_condition(sc, i - 1, self.airframe)
+                # the plant starts trimmed on its own airframe; the controllers get the nominal's trim
+                ic, _ = initial_condition(sc, i - 1, self.plant_airframe)
+                _, tp = initial_condition(sc, i - 1, self.airframe)
                 self.ics.append(ic)
                 plant = make_plant(
                     self.plant_kind,
-                    airframe=self.airframe,
+                    airframe=self.plant_airframe,
                     dt=self.dt,
                     origin_altitude_m=sc.origin.altitude_m,
                     origin_latitude_deg=sc.origin.latitude_deg,
@@ -394,7 +410,9 @@ class Simulation:
             "dt_s": repr(self.dt),
             "duration_s": repr(self.sc.duration_s),
             "uavs": str(self.n),
-            "aircraft": self.sc.aircraft,
+            "aircraft": self.plant_aircraft,
+            "nominal_aircraft": self.nominal_aircraft,
+            "plant_note": self.plant_note,
             "flightsim_version": __version__,
             "jsbsim_version": jv,
             "numpy_version": numpy.__version__,
@@ -451,6 +469,7 @@ class Simulation:
         tel_rows = [getattr(c, "telemetry_row", None) for c in ctrls]
         # the actuator record's fields per UAV, from the plant's first saturated map (its channels)
         act_fields: list[tuple[str, ...] | None] = [None] * len(ids)
+        prop_rows = [getattr(p, "thrust_map", None) is not None for p in plants]
         const_bounds = self.schedule.constant
         reference = self.reference
         ref_block = getattr(reference, "block", None) or (
@@ -613,8 +632,13 @@ class Simulation:
                         fields = act_fields[idx]
                         if fields is None:
                             fields = act_fields[idx] = COMMAND_RECORD_FIELDS + tuple(f"{ch}_saturated" for ch in sat)
-                        wr(topic, t, fields, (t, a.thrust, a.aileron, a.elevator, a.rudder,
-                                                     *[1.0 if on else 0.0 for on in sat.values()]))  # fmt: skip
+                            if prop_rows[idx]:  # a propeller aircraft: throttle, rotor speed, torque, current
+                                fields = act_fields[idx] = fields + PROPULSION_FIELDS
+                        row = (t, a.thrust, a.aileron, a.elevator, a.rudder,
+                               *[1.0 if on else 0.0 for on in sat.values()])  # fmt: skip
+                        if prop_rows[idx]:
+                            row = row + plants[idx].propulsion_row
+                        wr(topic, t, fields, row)
                 if stepped < n_uav:
                     assert failed is not None
                     raise failed

@@ -88,11 +88,13 @@ def fly(
     controller: str,
     log_path: str | Path | None = None,
     decimation: Mapping[str, int] | None = None,
+    aircraft: str | None = None,
 ) -> tuple[Any, Any]:
     """Fly ``loaded`` on ``plant`` with ``controller``; returns (RunResult, RunLog). The RunLog is
     collected in memory (flightsim.log.reader.RunLogSink) and equals what reading the MCAP file
     ``log_path`` (written too when given, with the Foxglove topics) would give. ``decimation``
-    overrides the scenario's ``log.decimation`` (topic -> every k-th tick)."""
+    overrides the scenario's ``log.decimation`` (topic -> every k-th tick); ``aircraft`` the plant's
+    aircraft (the controllers keep ``controller.nominal_aircraft``)."""
     from flightsim.log.mcap_sink import epoch_ns
     from flightsim.log.reader import RunLogSink
     from flightsim.log.sink import TeeSink
@@ -114,7 +116,7 @@ def fly(
     else:
         sink = mem
     try:
-        sim = Simulation(loaded, sink, plant=plant, controller=controller)
+        sim = Simulation(loaded, sink, plant=plant, controller=controller, aircraft=aircraft)
     except BaseException:
         sink.close()
         raise

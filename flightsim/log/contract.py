@@ -85,6 +85,13 @@ ACTUATOR_DOC = {
         f"{ch}_saturated": f"1 when the {ch} actuator output sits at a position limit, else 0"
         for ch in ("thrust", "aileron", "elevator", "rudder")
     },
+    # a propeller aircraft (JSBSim's motor and propeller; flightsim.plants.thrust): "thrust" is then
+    # the thrust JSBSim's propeller produced
+    "throttle_cmd": "throttle the thrust map gives for the thrust command (0..1; propeller aircraft)",
+    "throttle": "throttle reaching the motor, after actuator and faults (0..1; propeller aircraft)",
+    "propeller_speed_radps": "propeller speed (rad/s; propeller aircraft)",
+    "motor_torque_nm": "motor shaft torque; reacts on the airframe about body x (N m; propeller aircraft)",
+    "motor_current_a": "motor current (A; propeller aircraft)",
 }
 
 MARGINS_DOC = {

@@ -69,7 +69,7 @@ from flightsim.jsbsim_model import (
     channel_properties,
 )
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
-from flightsim.plants.thrust import ThrustMap
+from flightsim.plants.thrust import PROPULSION_FIELDS, ThrustMap  # noqa: F401 (re-exported)
 
 log = logging.getLogger(__name__)
 
@@ -164,8 +164,6 @@ PROPULSION_PROPERTIES: dict[str, str] = {
     PROPULSION_OUT["advance_ratio"]: "propulsion: advance ratio J = u / (n D)",
     "atmosphere/rho-slugs_ft3": "propulsion: air density for the thrust map (slug/ft^3)",
 }
-#: Fields the propeller aircraft adds to ``/uav{i}/actuator`` (:attr:`JSBSimPlant.propulsion_row`).
-PROPULSION_FIELDS = ("throttle_cmd", "throttle", "propeller_speed_radps", "motor_torque_nm", "motor_current_a")
 #: Grid of the thrust map built from the published motor and propeller (m/s; throttle).
 MAP_SPEEDS_MPS = tuple(2.0 * i for i in range(41))  # 0 .. 80 m/s
 MAP_THROTTLES = tuple(0.02 * i for i in range(51))  # 0 .. 1

@@ -26,6 +26,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
+#: Fields a propeller aircraft adds to ``/uav{i}/actuator`` (the JSBSim plant's ``propulsion_row``):
+#: throttle command and throttle reaching the motor (0..1), propeller speed (rad/s), motor shaft
+#: torque (N m; its reaction on the airframe is -sense times it about body x), motor current (A).
+PROPULSION_FIELDS = ("throttle_cmd", "throttle", "propeller_speed_radps", "motor_torque_nm", "motor_current_a")
+
 #: 1 rpm/V as a back-EMF constant in V s/rad is 60 / (2 pi) / KV_rpm_per_V.
 _RPM_PER_RADPS = 60.0 / (2.0 * math.pi)
 
