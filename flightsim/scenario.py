@@ -373,6 +373,11 @@ def _check(sc: Scenario, src: str) -> list[str]:
         aircraft_dir(sc.aircraft)
     except AircraftError as e:
         bad("aircraft", str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
+    if sc.controller.nominal_aircraft is not None:  # the controllers' model needs an airframe.yaml
+        try:
+            aircraft_dir(sc.controller.nominal_aircraft)
+        except AircraftError as e:
+            bad("controller.nominal_aircraft", str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
     if sc.duration_s < sc.dt_s:
         bad("duration_s", f"expected at least one step of dt_s = {sc.dt_s} s")
     if sc.dt_s > 0.05:

@@ -186,4 +186,11 @@ def test_time_varying_bounds_are_checked_over_the_run(tmp_path, base_scenario):
 
 def test_unknown_aircraft(tmp_path, base_scenario):
     base_scenario["aircraft"] = "cessna"
-    assert "aircraft: expected one of ['aerosonde']" in error_of(tmp_path, base_scenario)
+    assert "aircraft: expected one of ['aerosonde', 'aerosonde-hifi']" in error_of(tmp_path, base_scenario)
+
+
+def test_unknown_nominal_aircraft(tmp_path, base_scenario):
+    base_scenario["controller"] = {"name": "pid", "nominal_aircraft": "cessna"}
+    assert "controller.nominal_aircraft: expected one of ['aerosonde', 'aerosonde-hifi']" in error_of(
+        tmp_path, base_scenario
+    )
