@@ -66,9 +66,54 @@ class Initial(Strict):
     trim: bool = True
 
 
+class UniformFactor(Strict):
+    """A factor drawn uniformly from [lo, hi] (seeded: flightsim.uncertainty)."""
+
+    uniform: list[Finite] = Field(min_length=2, max_length=2)
+
+
+class NormalSpec(Strict):
+    mean: Finite
+    std: NonNeg
+
+
+class NormalFactor(Strict):
+    """A factor drawn from a normal distribution (seeded: flightsim.uncertainty)."""
+
+    normal: NormalSpec
+
+
+#: A multiplicative factor on a plant parameter: a number, ``{uniform: [lo, hi]}`` or
+#: ``{normal: {mean: m, std: s}}``.
+Factor = Annotated[Finite | UniformFactor | NormalFactor, Field(union_mode="left_to_right")]
+
+
+class InertiaFactors(Strict):
+    """Factors on the inertia tensor's entries of (5) (J13 = -Jxz scales with Jxz)."""
+
+    Jx: Factor | None = None
+    Jy: Factor | None = None
+    Jz: Factor | None = None
+    Jxz: Factor | None = None
+
+
+class Uncertainty(Strict):
+    """Parametric uncertainty of the plant (never of the controllers' nominal model): factors on the
+    mass, the inertia, any aerodynamic coefficient of airframe.yaml's ``aero`` (by its name) and the
+    thrust (the thrust command reaching the plant's actuator is multiplied by it). Drawn per UAV
+    from the scenario seed (flightsim.uncertainty); the drawn values go in the run metadata."""
+
+    mass: Factor | None = None
+    inertia: InertiaFactors = InertiaFactors()
+    coefficients: dict[str, Factor] = Field(default_factory=dict)
+    thrust: Factor | None = None
+
+
 class UAV(Strict):
     name: str | None = None
     initial: Initial
+    #: this UAV's plant uncertainty; its entries replace those of the scenario's ``uncertainty``
+    uncertainty: Uncertainty | None = None
 
 
 class Graph(Strict):
@@ -276,6 +321,7 @@ class Scenario(Strict):
     disturbances: list[DisturbanceSpec] = Field(default_factory=list)
     network: NetworkSpec = NetworkSpec()
     log: LogSpec = LogSpec()
+    uncertainty: Uncertainty | None = None
 
 
 class LoadedScenario:
@@ -531,6 +577,10 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
     if tb.model == "dryden" and sc.plant == "analytic":
         bad("environment.turbulence.model", "dryden needs plant jsbsim (the analytic plant has no turbulence model)")
+    # plant uncertainty: names, distributions, the drawn values (a physically valid plant)
+    from flightsim.uncertainty import check_uncertainty
+
+    check_uncertainty(sc, bad)
     # network
     _check_network(sc, bad)
     # log

@@ -13,6 +13,7 @@ the last ``/events`` entry.
 
 from __future__ import annotations
 
+import json
 import math
 import platform
 import signal
@@ -50,6 +51,9 @@ from flightsim.plants.thrust import PROPULSION_FIELDS
 from flightsim.reference import REFERENCE_RECORD_FIELDS, PiecewiseReference
 from flightsim.scenario import LoadedScenario, Scenario
 from flightsim.trim import TrimPoint, trim
+from flightsim.uncertainty import apply as apply_uncertainty
+from flightsim.uncertainty import draw as draw_uncertainty
+from flightsim.uncertainty import thrust_factor
 
 #: The per-UAV topics the loop writes (``/uav{i}/<name>``, flightsim.log.contract).
 UAV_TOPICS = ("state", "reference", "command", "applied", "actuator", "margins", "controller", "fault", "network")
@@ -344,15 +348,21 @@ class Simulation:
         self.faults: list[FaultModel] = []
         self.disturbances: list[DisturbanceModel] = []
         self.ics: list[InitialCondition] = []
+        self.uncertainty: dict[int, dict[str, float]] = {}  # per UAV the drawn plant factors
         try:
             for i in self.ids:
-                # the plant starts trimmed on its own airframe; the controllers get the nominal's trim
-                ic, _ = initial_condition(sc, i - 1, self.plant_airframe)
+                # the plant (with this UAV's drawn uncertainty) starts trimmed on its own airframe;
+                # the controllers get the nominal's trim
+                factors = draw_uncertainty(sc, i)
+                self.uncertainty[i] = factors
+                plant_af = apply_uncertainty(self.plant_airframe, factors)
+                ic, _ = initial_condition(sc, i - 1, plant_af)
                 _, tp = initial_condition(sc, i - 1, self.airframe)
                 self.ics.append(ic)
                 plant = make_plant(
                     self.plant_kind,
-                    airframe=self.plant_airframe,
+                    airframe=plant_af,
+                    thrust_factor=thrust_factor(factors),
                     dt=self.dt,
                     origin_altitude_m=sc.origin.altitude_m,
                     origin_latitude_deg=sc.origin.latitude_deg,
@@ -413,6 +423,7 @@ class Simulation:
             "aircraft": self.plant_aircraft,
             "nominal_aircraft": self.nominal_aircraft,
             "plant_note": self.plant_note,
+            "uncertainty": json.dumps({f"uav{i}": f for i, f in self.uncertainty.items() if f}, sort_keys=True),
             "flightsim_version": __version__,
             "jsbsim_version": jv,
             "numpy_version": numpy.__version__,

@@ -35,6 +35,7 @@ class AnalyticPlant:
         wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0),
         gravity_mps2: float = G0,
         turbulence: object | None = None,
+        thrust_factor: float = 1.0,
         **_: object,
     ) -> None:
         if turbulence is not None and getattr(turbulence, "model", "none") != "none":
@@ -47,6 +48,7 @@ class AnalyticPlant:
         self.origin_altitude_m = origin_altitude_m
         self.wind = tuple(float(x) for x in wind_ned_mps)
         self.g = gravity_mps2
+        self.thrust_factor = float(thrust_factor)  # plant uncertainty: thrust per newton commanded
         self._act = make_channels(airframe, dt)
         Jx, Jy, Jz, Jxz = airframe.Jx, airframe.Jy, airframe.Jz, airframe.Jxz
         gam = Jx * Jz - Jxz * Jxz
@@ -70,7 +72,7 @@ class AnalyticPlant:
 
     def step(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> State:
         act = self._act
-        T = act["thrust"].update(applied.thrust)
+        T = act["thrust"].update(applied.thrust * self.thrust_factor)
         da = act["aileron"].update(applied.aileron)
         de = act["elevator"].update(applied.elevator)
         dr = act["rudder"].update(applied.rudder)

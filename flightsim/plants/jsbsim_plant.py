@@ -37,13 +37,17 @@ Integrators: :data:`INTEGRATORS` (see docs/jsbsim.md for the measured choice).
 
 from __future__ import annotations
 
+import atexit
 import logging
 import math
+import shutil
+import tempfile
 from collections.abc import Callable
+from pathlib import Path
 
 import jsbsim
 
-from flightsim.airframe import CHANNELS, Airframe, aircraft_root
+from flightsim.airframe import CHANNELS, Airframe, aircraft_root, load_airframe
 from flightsim.errors import AircraftError
 from flightsim.frames import R1
 from flightsim.geometry import (  # noqa: F401 (the plant's geodesy, importable from here as before)
@@ -67,6 +71,7 @@ from flightsim.jsbsim_model import (
     PROPULSION_OUT,
     SURF,
     channel_properties,
+    generate_xml,
 )
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
 from flightsim.plants.thrust import PROPULSION_FIELDS, ThrustMap  # noqa: F401 (re-exported)
@@ -263,6 +268,32 @@ def _quiet() -> None:
     jsbsim.FGJSBBase().debug_lvl = 0
 
 
+def _model_root(airframe: Airframe) -> Path:
+    """The JSBSim root folder holding ``aircraft/<name>/<name>.xml`` for ``airframe``: the installed
+    package's for a shipped airframe; for any other (the scenario's plant uncertainty applied to a
+    shipped airframe file) the model generated from it (flightsim.jsbsim_model) into a private
+    temporary folder, removed when the process ends."""
+    root = aircraft_root()
+    yaml_file = root / airframe.name / "airframe.yaml"
+    if not yaml_file.is_file() or airframe == load_airframe(airframe.name):
+        return root.parent
+    key = generate_xml(airframe)
+    hit = _GENERATED.get(key)
+    if hit is not None:
+        return hit
+    tmp = Path(tempfile.mkdtemp(prefix="flightsim-jsbsim-"))
+    atexit.register(shutil.rmtree, tmp, True)
+    d = tmp / "aircraft" / airframe.name
+    d.mkdir(parents=True)
+    (d / f"{airframe.name}.xml").write_text(key)
+    _GENERATED[key] = tmp
+    return tmp
+
+
+#: Models generated for perturbed airframes in this process (XML text -> root folder).
+_GENERATED: dict[str, Path] = {}
+
+
 # -- the plant -------------------------------------------------------------------------------------
 class JSBSimPlant:
     """JSBSim plant of one UAV (see the module docstring).
@@ -283,6 +314,7 @@ class JSBSimPlant:
         wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0),
         turbulence: object | None = None,
         seed: int = 0,
+        thrust_factor: float = 1.0,
         **_: object,
     ) -> None:
         if not dt > 0:
@@ -308,7 +340,9 @@ class JSBSimPlant:
             self._turb = (TURB_MILSPEC, float(getattr(turbulence, "wind_speed_at_6m_mps", 0.0)) / FT_M, sev)
         else:
             raise ValueError(f"environment.turbulence.model: unknown model {model!r} (none or dryden)")
-        self.model_file = aircraft_root() / airframe.name / f"{airframe.name}.xml"
+        self.thrust_factor = float(thrust_factor)  # plant uncertainty: thrust per newton commanded
+        self._root = _model_root(airframe)
+        self.model_file = self._root / "aircraft" / airframe.name / f"{airframe.name}.xml"
         m = airframe.mass_kg
         self._force_scale = m / LBF_N  # (m/s^2) -> lbf
         self._J = airframe.inertia
@@ -344,7 +378,7 @@ class JSBSimPlant:
         path = self.model_file
         if not path.is_file():
             raise AircraftError(f"{path}: JSBSim aircraft file not found (python -m flightsim.jsbsim_model makes it)")
-        root = str(aircraft_root().parent)
+        root = str(self._root)
         with _captured() as cap:
             fdm = jsbsim.FGFDMExec(root, None)
             fdm.disable_output()
@@ -537,9 +571,9 @@ class JSBSimPlant:
         s0, s1, s2, s3 = self._set_cmd
         self._applied = applied
         if self.thrust_map is None:
-            s0(applied.thrust)
+            s0(applied.thrust * self.thrust_factor)
         else:
-            self._throttle_hook(applied.thrust, surface)
+            self._throttle_hook(applied.thrust * self.thrust_factor, surface)
         s1(applied.aileron)
         s2(applied.elevator)
         s3(applied.rudder)

@@ -1,0 +1,103 @@
+"""Plant uncertainty (scenario ``uncertainty:``, flightsim.uncertainty): validation, seeded draws,
+and that it changes the plant (both kinds) and never the controllers' nominal model."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import write_scenario
+from flightsim.airframe import load_airframe
+from flightsim.errors import ScenarioError
+from flightsim.log.sink import NullSink
+from flightsim.scenario import LoadedScenario, load_scenario, parse_scenario
+from flightsim.sim import Simulation
+from flightsim.uncertainty import draw, inertia_problem
+
+NOMINAL = load_airframe("aerosonde")
+
+
+def _error(tmp_path, data) -> str:
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(write_scenario(tmp_path, data))
+    return str(e.value)
+
+
+def test_unknown_coefficient_names_the_field(tmp_path, base_scenario):
+    base_scenario["uncertainty"] = {"coefficients": {"C_Lx": 1.1}}
+    assert "uncertainty.coefficients.C_Lx: unknown coefficient; expected a name of airframe.yaml's aero" in _error(
+        tmp_path, base_scenario
+    )
+    base_scenario["uncertainty"] = None
+    base_scenario["uavs"][1]["uncertainty"] = {"coefficients": {"C_mq": 1.1, "Cmq": 0.9}}
+    assert "uavs[1].uncertainty.coefficients.Cmq: unknown coefficient" in _error(tmp_path, base_scenario)
+
+
+def test_unknown_key_and_bad_distribution_are_errors(tmp_path, base_scenario):
+    base_scenario["uncertainty"] = {"masss": 1.1}
+    assert "uncertainty.masss" in _error(tmp_path, base_scenario)
+    base_scenario["uncertainty"] = {"mass": {"uniform": [1.2, 0.8]}}
+    assert "uncertainty.mass.uniform: expected [lo, hi] with lo <= hi" in _error(tmp_path, base_scenario)
+
+
+def test_inertia_checked_physically_valid_after_scaling(tmp_path, base_scenario):
+    # Jxz 0.1204 x 11 = 1.324: Jxz^2 = 1.75 > Jx Jz = 1.45, not positive definite
+    base_scenario["uncertainty"] = {"inertia": {"Jxz": 11.0}}
+    msg = _error(tmp_path, base_scenario)
+    assert "uncertainty: uav 1 (seed 3): inertia: the scaled tensor" in msg and "not positive definite" in msg
+    # Jy x 3 = 3.4 > Jx + Jz principal moments: a tensor no rigid body has
+    base_scenario["uncertainty"] = {"inertia": {"Jy": 3.0}}
+    assert "triangle inequality" in _error(tmp_path, base_scenario)
+    assert inertia_problem(NOMINAL.Jx, NOMINAL.Jy, NOMINAL.Jz, NOMINAL.Jxz) is None
+
+
+def test_draws_are_seeded_per_uav_and_the_uavs_entries_win(base_scenario):
+    base_scenario["uncertainty"] = {
+        "mass": {"uniform": [0.9, 1.1]},
+        "coefficients": {"C_mq": {"normal": {"mean": 1.0, "std": 0.1}}},
+    }
+    base_scenario["uavs"][1]["uncertainty"] = {"mass": 1.3}
+    sc = parse_scenario(base_scenario)
+    d1, d2 = draw(sc, 1), draw(sc, 2)
+    assert d1 == draw(sc, 1) and 0.9 <= d1["mass"] <= 1.1 and d2["mass"] == 1.3
+    assert set(d1) == {"mass", "coefficients.C_mq"} and d1["coefficients.C_mq"] != d2["coefficients.C_mq"]
+    base_scenario["seed"] = 4
+    assert draw(parse_scenario(base_scenario), 1) != d1
+
+
+@pytest.mark.parametrize("plant", ["analytic", "jsbsim"])
+def test_uncertainty_changes_the_plant_not_the_nominal(base_scenario, plant):
+    base_scenario["uncertainty"] = {"mass": 1.2, "inertia": {"Jy": 1.2}, "coefficients": {"C_mq": 0.5}, "thrust": 0.9}
+    sc = parse_scenario(base_scenario)
+    sim = Simulation(LoadedScenario(sc, None, ""), NullSink(), plant=plant)
+    try:
+        p = sim.plants[0]
+        assert p.airframe.mass_kg == pytest.approx(1.2 * NOMINAL.mass_kg)
+        assert p.airframe.Jy == pytest.approx(1.2 * NOMINAL.Jy) and p.airframe.Jx == NOMINAL.Jx
+        assert p.airframe.aero.C_mq == pytest.approx(0.5 * NOMINAL.aero.C_mq)
+        assert p.thrust_factor == 0.9
+        # the controllers' model is the shipped airframe, untouched
+        assert sim.airframe is NOMINAL and sim.controllers[0].ctx.airframe is NOMINAL
+        meta = json.loads(sim.run_metadata()["uncertainty"])
+        assert meta["uav1"] == {"coefficients.C_mq": 0.5, "inertia.Jy": 1.2, "mass": 1.2, "thrust": 0.9}
+        if plant == "jsbsim":  # the JSBSim model generated from the perturbed airframe
+            slug = 14.593902937206
+            p.reset(sim.ics[0])
+            assert p.read_property("inertia/mass-slugs") * slug == pytest.approx(1.2 * NOMINAL.mass_kg, rel=1e-6)
+            assert p.read_property("inertia/iyy-slugs_ft2") * 1.3558179483314 == pytest.approx(1.2 * NOMINAL.Jy)
+            assert "flightsim-jsbsim-" in str(p.model_file)
+    finally:
+        for q in sim.plants:
+            q.close()
+
+
+def test_no_uncertainty_flies_the_shipped_model(base_scenario):
+    base_scenario["plant"] = "jsbsim"
+    sim = Simulation(LoadedScenario(parse_scenario(base_scenario), None, ""), NullSink())
+    try:
+        assert sim.plants[0].airframe is NOMINAL and "flightsim-jsbsim-" not in str(sim.plants[0].model_file)
+        assert sim.run_metadata()["uncertainty"] == "{}"
+    finally:
+        for q in sim.plants:
+            q.close()
