@@ -104,7 +104,10 @@ class Uncertainty(Strict):
     from the scenario seed (flightsim.uncertainty); the drawn values go in the run metadata."""
 
     mass: Factor | None = None
-    inertia: InertiaFactors = InertiaFactors()
+    #: per entry, or one factor on the whole tensor (which keeps it a rigid body's)
+    inertia: Annotated[InertiaFactors | Finite | UniformFactor | NormalFactor, Field(union_mode="left_to_right")] = (
+        InertiaFactors()
+    )
     coefficients: dict[str, Factor] = Field(default_factory=dict)
     thrust: Factor | None = None
 

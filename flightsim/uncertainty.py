@@ -21,16 +21,20 @@ AERO_NAMES = frozenset(f.name for f in dataclasses.fields(Aero))
 
 
 def _flatten(block: Any) -> dict[str, Any]:
-    """The block's factors by name: ``mass``, ``inertia.Jx``, ``coefficients.C_La``, ``thrust``."""
+    """The block's factors by name: ``mass``, ``inertia`` (the whole tensor) or ``inertia.Jx`` ...,
+    ``coefficients.C_La``, ``thrust``."""
     if block is None:
         return {}
     out: dict[str, Any] = {}
     if block.mass is not None:
         out["mass"] = block.mass
-    for k in ("Jx", "Jy", "Jz", "Jxz"):
-        v = getattr(block.inertia, k)
-        if v is not None:
-            out[f"inertia.{k}"] = v
+    if not hasattr(block.inertia, "Jx"):  # one factor on the whole tensor
+        out["inertia"] = block.inertia
+    else:
+        for k in ("Jx", "Jy", "Jz", "Jxz"):
+            v = getattr(block.inertia, k)
+            if v is not None:
+                out[f"inertia.{k}"] = v
     for k, v in block.coefficients.items():
         out[f"coefficients.{k}"] = v
     if block.thrust is not None:
@@ -77,7 +81,7 @@ def apply(af: Airframe, factors: dict[str, float]) -> Airframe:
     mass = af.mass_kg * f("mass", 1.0)
     if not mass > 0:
         raise ValueError(f"mass: factor {f('mass')!r} gives mass {mass:.4g} kg, expected > 0")
-    J = {k: getattr(af, k) * f(f"inertia.{k}", 1.0) for k in ("Jx", "Jy", "Jz", "Jxz")}
+    J = {k: getattr(af, k) * f("inertia", 1.0) * f(f"inertia.{k}", 1.0) for k in ("Jx", "Jy", "Jz", "Jxz")}
     why = inertia_problem(J["Jx"], J["Jy"], J["Jz"], J["Jxz"])
     if why:
         drawn = ", ".join(f"{k} {v:.4g}" for k, v in J.items())

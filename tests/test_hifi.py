@@ -149,3 +149,57 @@ def test_published_propulsion_cannot_fly_the_papers_speeds():
     mavsim's propeller gives no thrust beyond about 38 m/s (C_T(J) = 0 at J = 0.69)."""
     assert MOTOR.thrust_torque(1.0, 36.0, 1.225)[0] > 0.0 > MOTOR.thrust_torque(1.0, 40.0, 1.225)[0]
     assert isinstance(MOTOR, PropellerMotor)
+
+
+# -- compare-plants: the high-fidelity plant against the nominal ----------------------------------
+def _slow_scenario() -> dict:
+    """Two UAVs at 25 m/s (a speed the published propulsion reaches), a speed and roll step at 1 s."""
+    import copy
+
+    from conftest import BASE
+
+    d = copy.deepcopy(BASE)
+    for u in d["uavs"]:
+        u["initial"]["speed_mps"] = 25.0
+        u["initial"]["attitude_deg"] = {"theta": 5.0}
+    d["reference"] = {
+        "segments": [
+            {"start_s": 0.0, "speed_mps": 25.0, "attitude_deg": {"theta": 5.0}},
+            {"start_s": 1.0, "speed_mps": 27.0, "attitude_deg": {"theta": 5.0, "phi": 10.0}},
+        ]
+    }
+    d["duration_s"] = 3.0
+    d["constraints"] = {"speed_mps": {"min": 15.0, "max": 40.0}}
+    return d
+
+
+def test_compare_plants_on_hifi_differs_beyond_the_consistency_of_the_two_plants():
+    """JSBSim on aerosonde-hifi against the analytic plant on the nominal differs far more than JSBSim
+    and the analytic plant on the same model (the consistency test of the two implementations): the
+    plant now has its own Delta F, Delta M."""
+    from flightsim.analysis.compare import fly, plant_differences
+    from flightsim.analysis.metrics import metrics_of
+    from flightsim.scenario import LoadedScenario, parse_scenario
+
+    L = LoadedScenario(parse_scenario(_slow_scenario()), None, "")
+    runs = {
+        "analytic": fly(L, "analytic", "pid"),
+        "jsbsim": fly(L, "jsbsim", "pid"),
+        "hifi": fly(L, "jsbsim", "pid", aircraft="aerosonde-hifi"),
+    }
+    assert all(r.ok for r, _ in runs.values())
+    meta = runs["hifi"][1].metadata["run"]
+    assert (meta["aircraft"], meta["nominal_aircraft"]) == ("aerosonde-hifi", "aerosonde")
+    # the propeller's record on /uav{i}/actuator: throttle, rotor speed, motor torque and current
+    act = runs["hifi"][1].uav(1).actuator
+    assert act["propeller_speed_radps"].min() > 300.0 and 0.0 < act["throttle"].max() <= 1.0
+    m = {k: metrics_of(log) for k, (_, log) in runs.items()}
+    same = plant_differences(m["jsbsim"], m["analytic"])
+    hifi = plant_differences(m["hifi"], m["analytic"])
+    for i in ("1", "2"):
+        for k, floor in (("phi.rmse", 8.7e-4), ("theta.rmse", 8.7e-4), ("margins.min", 0.01)):
+            d_same, d_hifi = abs(same[i][k]["difference"]), abs(hifi[i][k]["difference"])
+            assert d_same < floor  # the consistency tolerance (the bands' difference floors)
+            assert d_hifi > 3.0 * floor and d_hifi > 20.0 * d_same, (i, k, d_same, d_hifi)
+        rel = abs(hifi[i]["effort.thrust"]["difference"]) / hifi[i]["effort.thrust"]["analytic"]
+        assert rel > 0.05 > abs(same[i]["effort.thrust"]["difference"]) / same[i]["effort.thrust"]["analytic"]

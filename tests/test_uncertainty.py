@@ -50,6 +50,10 @@ def test_inertia_checked_physically_valid_after_scaling(tmp_path, base_scenario)
     base_scenario["uncertainty"] = {"inertia": {"Jy": 3.0}}
     assert "triangle inequality" in _error(tmp_path, base_scenario)
     assert inertia_problem(NOMINAL.Jx, NOMINAL.Jy, NOMINAL.Jz, NOMINAL.Jxz) is None
+    # one factor on the whole tensor keeps it valid
+    base_scenario["uncertainty"] = {"inertia": {"uniform": [0.5, 2.0]}}
+    sc = load_scenario(write_scenario(tmp_path, base_scenario)).model
+    assert set(draw(sc, 1)) == {"inertia"} and 0.5 <= draw(sc, 1)["inertia"] <= 2.0
 
 
 def test_draws_are_seeded_per_uav_and_the_uavs_entries_win(base_scenario):
