@@ -509,10 +509,12 @@ class JSBSimPlant:
             V0 = math.sqrt(ic.u * ic.u + ic.v * ic.v + ic.w * ic.w)
             self._throttle_cmd = self.thrust_map.throttle(act.thrust, V0, self._get_rho() * SLUGFT3_KGM3).throttle
             self._set_cmd[0](self._throttle_cmd)
+            set_("atmosphere/turb-type", TURB_NONE)  # no turbulence (nor its random draws) while spinning up
             for t_spin in SPIN_UP_S:
                 run_ic()
                 for _ in range(int(round(t_spin / self.dt))):
                     fdm.run()
+            set_("atmosphere/turb-type", kind)
         run_ic()
         self._check_start(ic)
         self._k = 0
