@@ -110,6 +110,9 @@ class Uncertainty(Strict):
     )
     coefficients: dict[str, Factor] = Field(default_factory=dict)
     thrust: Factor | None = None
+    #: shorthand for a sweep over one number: the mass, the inertia tensor (one factor) and every
+    #: aerodynamic derivative not given above each drawn from {uniform: [1 - level, 1 + level]}
+    level: Annotated[float, Field(ge=0, lt=1)] | None = None
 
 
 class UAV(Strict):

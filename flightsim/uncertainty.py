@@ -18,6 +18,14 @@ from typing import Any
 from flightsim.airframe import Aero, Airframe
 
 AERO_NAMES = frozenset(f.name for f in dataclasses.fields(Aero))
+#: The aerodynamic derivatives ``level`` draws (the shape parameters of the polar and the stall
+#: blend, oswald_e, stall_M, stall_alpha0_rad, are left alone).
+DERIVATIVES = tuple(sorted(AERO_NAMES - {"oswald_e", "stall_M", "stall_alpha0_rad"}))
+
+
+@dataclasses.dataclass(frozen=True)
+class _Uniform:
+    uniform: tuple[float, float]
 
 
 def _flatten(block: Any) -> dict[str, Any]:
@@ -39,6 +47,13 @@ def _flatten(block: Any) -> dict[str, Any]:
         out[f"coefficients.{k}"] = v
     if block.thrust is not None:
         out["thrust"] = block.thrust
+    if block.level:  # the defaults for every parameter the block does not name
+        u = _Uniform((1.0 - block.level, 1.0 + block.level))
+        out.setdefault("mass", u)
+        if not any(k.startswith("inertia") for k in out):
+            out["inertia"] = u
+        for name in DERIVATIVES:
+            out.setdefault(f"coefficients.{name}", u)
     return out
 
 

@@ -70,6 +70,16 @@ def test_draws_are_seeded_per_uav_and_the_uavs_entries_win(base_scenario):
     assert draw(parse_scenario(base_scenario), 1) != d1
 
 
+def test_level_draws_mass_inertia_and_every_derivative(base_scenario):
+    base_scenario["uncertainty"] = {"level": 0.2, "coefficients": {"C_La": 1.5}}
+    d = draw(parse_scenario(base_scenario), 1)
+    assert d["coefficients.C_La"] == 1.5 and "coefficients.oswald_e" not in d and "inertia" in d
+    others = [v for k, v in d.items() if k != "coefficients.C_La"]
+    assert len(others) == 2 + 28 and all(0.8 <= v <= 1.2 for v in others) and len(set(others)) == len(others)
+    base_scenario["uncertainty"] = {"level": 0.0}
+    assert draw(parse_scenario(base_scenario), 1) == {}
+
+
 @pytest.mark.parametrize("plant", ["analytic", "jsbsim"])
 def test_uncertainty_changes_the_plant_not_the_nominal(base_scenario, plant):
     base_scenario["uncertainty"] = {"mass": 1.2, "inertia": {"Jy": 1.2}, "coefficients": {"C_mq": 0.5}, "thrust": 0.9}
