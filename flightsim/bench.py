@@ -44,23 +44,29 @@ from flightsim.resources import shipped_dir
 DEFAULT_SCENARIO = shipped_dir("scenarios") / "paper_task1_penetration.yaml"
 
 
-def _trimmed_plant(dt: float = 0.002, V: float = 40.0, height: float = 150.0) -> Any:
+def _trimmed_plant(dt: float = 0.002, V: float = 40.0, height: float = 150.0, aircraft: str = "aerosonde") -> Any:
+    """A JSBSim plant of ``aircraft`` trimmed in straight flight at V (m/s) and ``height`` (m); a
+    propeller aircraft at 25 m/s and 5.7 deg pitch instead (its propulsion cannot hold 40 m/s:
+    docs/airframe.md)."""
     from flightsim.airframe import load_airframe
     from flightsim.atmosphere import isa_density
     from flightsim.plants.base import Command, InitialCondition
     from flightsim.plants.jsbsim_plant import JSBSimPlant
     from flightsim.trim import trim
 
-    af = load_airframe("aerosonde")
-    tp = trim(af, V, isa_density(height))
+    af = load_airframe(aircraft)
+    theta = 0.0
+    if af.propulsion is not None:
+        V, theta = 25.0, 0.1
+    tp = trim(af, V, isa_density(height), theta=theta)
     plant = JSBSimPlant(af, dt, origin_latitude_deg=34.25, origin_longitude_deg=108.95)
     act = Command(tp.thrust, 0.0, tp.elevator, 0.0)
     plant.reset(InitialCondition(0.0, 0.0, -height, tp.u, 0.0, tp.w, 0.0, tp.theta, 0.0, 0.0, 0.0, 0.0, act))
     return plant
 
 
-def bench_bare_jsbsim(n_steps: int = 100_000, repeats: int = 3) -> dict[str, float]:
-    """Bare JSBSim steps per second for the shipped aircraft: ``run()`` only.
+def bench_bare_jsbsim(n_steps: int = 100_000, repeats: int = 3, aircraft: str = "aerosonde") -> dict[str, float]:
+    """Bare JSBSim steps per second for a shipped aircraft: ``run()`` only.
 
     The best of ``repeats`` timings of ``n_steps`` frames at dt = 2 ms (each repeat on a fresh,
     trimmed FGFDMExec). Also times :meth:`JSBSimPlant.step` (commands, run, state read-back).
@@ -72,14 +78,14 @@ def bench_bare_jsbsim(n_steps: int = 100_000, repeats: int = 3) -> dict[str, flo
     best = math.inf
     best_plant = math.inf
     for _ in range(max(1, repeats)):
-        plant = _trimmed_plant()
+        plant = _trimmed_plant(aircraft=aircraft)
         run = plant.fdm.run
         t0 = time.perf_counter()
         for _ in range(n_steps):
             run()
         best = min(best, time.perf_counter() - t0)
         plant.close()
-        plant = _trimmed_plant()
+        plant = _trimmed_plant(aircraft=aircraft)
         cmd = plant.actuator
         step = plant.step
         t0 = time.perf_counter()
@@ -222,16 +228,16 @@ def _load(
     return loaded
 
 
-def _make_sim(loaded: Any, sink: Any, plant: str, controller: str) -> Any:
+def _make_sim(loaded: Any, sink: Any, plant: str, controller: str, aircraft: str | None = None) -> Any:
     from flightsim.sim import Simulation
 
-    return Simulation(loaded, sink, plant=plant, controller=controller)
+    return Simulation(loaded, sink, plant=plant, controller=controller, aircraft=aircraft)
 
 
-def bare_plant_seconds(n_uavs: int, ticks: int) -> float:
+def bare_plant_seconds(n_uavs: int, ticks: int, aircraft: str = "aerosonde") -> float:
     """Wall time (s) of stepping ``n_uavs`` trimmed JSBSim aircraft ``ticks`` frames each with
     ``FGFDMExec.run()`` alone, in the same lockstep order as the loop."""
-    plants = [_trimmed_plant() for _ in range(n_uavs)]
+    plants = [_trimmed_plant(aircraft=aircraft) for _ in range(n_uavs)]
     runs = [p.fdm.run for p in plants]
     try:
         t0 = time.perf_counter()
@@ -254,6 +260,7 @@ def bench_closed_loop(
     graph: str = "ring",
     log: str = "all",
     writer: str = "process",
+    aircraft: str | None = None,
 ) -> dict[str, Any]:
     """Fly ``scenario_path`` (optionally shortened to ``duration_s``, or scaled to ``uavs`` UAVs on a
     ``graph``) three ways (module docstring) and step the same number of bare JSBSim aircraft; return
@@ -275,19 +282,20 @@ def bench_closed_loop(
         sc = loaded.model
         # 0. warm-up, not timed: one-time costs (imports, numba's cache, JSBSim's first model load)
         warm = _load(scenario_path, 4 * sc.dt_s, True, uavs, graph)
-        _make_sim(warm, NullSink(), plant, controller).run()
+        _make_sim(warm, NullSink(), plant, controller, aircraft).run()
         # 1. uninstrumented, with the MCAP log
-        sim = _make_sim(loaded, open_log(Path(tmp) / "wall.mcap", sc, writer), plant, controller)
+        sim = _make_sim(loaded, open_log(Path(tmp) / "wall.mcap", sc, writer), plant, controller, aircraft)
         wall, res = run(sim)
         n_uav, ticks = sim.n, res.ticks
         log_bytes = (Path(tmp) / "wall.mcap").stat().st_size
         # 2. uninstrumented, nothing logged
-        sim = _make_sim(_load(scenario_path, duration_s, True, uavs, graph), NullSink(), plant, controller)
+        sim = _make_sim(_load(scenario_path, duration_s, True, uavs, graph), NullSink(), plant, controller, aircraft)
         wall_nolog, _ = run(sim)
         # 3. instrumented, with the MCAP log
         buckets = {k: _Timer() for k in ("plant", "controller", "faults_network", "sink")}
         sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc, writer), ("write", "write_row"), buckets["sink"])
-        sim = _make_sim(loaded, sink, plant, controller)
+        sim = _make_sim(loaded, sink, plant, controller, aircraft)
+        flown = sim.plant_aircraft
         sim.plants = [_Proxy(p, ("step",), buckets["plant"]) for p in sim.plants]
         sim.controllers = [_Proxy(c, ("update", "broadcast"), buckets["controller"]) for c in sim.controllers]
         sim.faults = [_Proxy(f, ("effects",), buckets["faults_network"]) for f in sim.faults]
@@ -295,7 +303,7 @@ def bench_closed_loop(
         wall_timed, _ = run(sim)
     # the bare plant three times, the fastest kept: its noise (10.5-12.5 us per step from run to run
     # here) would otherwise flatter the ratio whenever bare JSBSim happens to run slow
-    bare_runs = [bare_plant_seconds(n_uav, ticks) for _ in range(BARE_REPEATS)]
+    bare_runs = [bare_plant_seconds(n_uav, ticks, flown) for _ in range(BARE_REPEATS)]
     bare = min(bare_runs)
     # cost of one timed call of an empty function (the instrumentation's own overhead; reported)
     probe = _Timer()
@@ -315,6 +323,7 @@ def bench_closed_loop(
     return {
         "scenario": str(scenario_path),
         "plant": plant,
+        "aircraft": flown,
         "controller": controller,
         "log": log,
         "writer": writer,
@@ -419,6 +428,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         graph=args.graph,
         log=args.log,
         writer=args.writer,
+        aircraft=args.aircraft,
     )
     out: dict[str, Any] = {
         "machine": _machine(),
@@ -426,7 +436,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
         "closed_loop": c,
     }
     if args.steps:
-        out["bare_jsbsim"] = bench_bare_jsbsim(args.steps)
+        out["bare_jsbsim"] = bench_bare_jsbsim(args.steps, aircraft=c["aircraft"])
+    if args.beside:  # a second aircraft measured the same way, reported beside the first
+        c2 = bench_closed_loop(scenario, args.plant, args.controller, duration_s=args.duration, uavs=args.uavs,
+                               graph=args.graph, log=args.log, writer=args.writer, aircraft=args.beside)  # fmt: skip
+        out["beside"] = {"closed_loop": c2}
+        if args.steps:
+            out["beside"]["bare_jsbsim"] = bench_bare_jsbsim(args.steps, aircraft=c2["aircraft"])
     if args.memory:
         d1, d2 = args.memory
         rss = {f"{d:g}s": peak_rss_mb(scenario, d, args.plant, args.controller) for d in (float(d1), float(d2))}
@@ -436,9 +452,24 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(json.dumps(out, indent=2))
         return 0
     print(f"machine: {out['machine']}")
+    _print_costs(c, out.get("bare_jsbsim"))
+    if "beside" in out:
+        _print_costs(out["beside"]["closed_loop"], out["beside"].get("bare_jsbsim"))
+    if "peak_rss_mb" in out:
+        w = out["writer_peak_rss_mb"]
+        print(
+            "peak RSS: "
+            + ", ".join(f"{k} flight {v:.1f} MB (log writer {w[k]:.1f} MB)" for k, v in out["peak_rss_mb"].items())
+        )
+    return 0
+
+
+def _print_costs(c: dict[str, Any], b: dict[str, float] | None) -> None:
+    """The closed-loop (and bare JSBSim) cost lines of one aircraft."""
     p, s = c["per_uav_step_us"], c["instrumented_per_uav_step_us"]
     print(
-        f"closed loop {c['scenario']} ({c['plant']}, {c['controller']}, {c['uavs']} UAVs, graph {c['graph']}, "
+        f"closed loop {c['scenario']} ({c['plant']}, aircraft {c['aircraft']}, {c['controller']}, {c['uavs']} UAVs, "
+        f"graph {c['graph']}, "
         f"{c['sim_time_s']:g} s, log {c['log']}, {c['end']}): wall {c['wall_s']:.2f} s "
         f"({c['realtime_factor']:.2f}x real time), without logging {c['wall_no_log_s']:.2f} s"
     )
@@ -456,19 +487,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
         f"({c['instrumented_calls_per_uav_step']:.1f} timed calls per UAV-step, "
         f"~{c['instrumentation_overhead_us_per_call']:.2f} us each)"
     )
-    b = out.get("bare_jsbsim")
     if b:
         print(
-            f"bare JSBSim ({int(b['n_steps'])} steps): {b['steps_per_s']:,.0f} steps/s ({b['us_per_step']:.2f} us/step,"
-            f" {b['realtime_factor']:,.0f}x real time); JSBSimPlant.step {b['plant_step_us']:.2f} us"
+            f"bare JSBSim ({int(b['n_steps'])} steps, {c['aircraft']}): {b['steps_per_s']:,.0f} steps/s "
+            f"({b['us_per_step']:.2f} us/step, {b['realtime_factor']:,.0f}x real time); "
+            f"JSBSimPlant.step {b['plant_step_us']:.2f} us"
         )
-    if "peak_rss_mb" in out:
-        w = out["writer_peak_rss_mb"]
-        print(
-            "peak RSS: "
-            + ", ".join(f"{k} flight {v:.1f} MB (log writer {w[k]:.1f} MB)" for k, v in out["peak_rss_mb"].items())
-        )
-    return 0
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -478,6 +502,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     b.add_argument("--scenario", help=f"scenario of the closed-loop run (default {DEFAULT_SCENARIO.name})")
     b.add_argument("--plant", choices=("jsbsim", "analytic"), default="jsbsim", help="plant of the closed loop")
     b.add_argument("--controller", default="fixed-time-ftc", help="controller (default fixed-time-ftc)")
+    b.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's)")
+    b.add_argument("--beside", metavar="AIRCRAFT", help="also measure this aircraft, reported beside the first")
     b.add_argument("--duration", type=float, help="shorten the closed-loop run to this many seconds")
     b.add_argument("--uavs", type=int, help="scale the scenario to N UAVs (cycling its initial states)")
     b.add_argument("--graph", choices=("ring", "random"), default="ring", help="graph of the scaled run")
