@@ -193,6 +193,15 @@ def _location(x: _Xml, name: str | None = None) -> None:
     x.close("location")
 
 
+def _direction_x(x: _Xml) -> None:
+    """A ``<direction>`` along body x (1, 0, 0)."""
+    x.open("direction")
+    x.leaf("x", "1.0")
+    x.leaf("y", "0.0")
+    x.leaf("z", "0.0")
+    x.close("direction")
+
+
 def _product(x: _Xml, name: str, description: str, factors: list[tuple[str, str]]) -> None:
     """A named function: the product of ``factors`` (("property", name) or ("value", number))."""
     x.open("function", name=name)
@@ -330,28 +339,16 @@ def generate_xml(airframe: Airframe) -> str:
             [("property", SURF["thrust"]), ("value", _f(1.0 / LBF_N))],
         )
         _location(x)
-        x.open("direction")
-        x.leaf("x", "1.0")
-        x.leaf("y", "0.0")
-        x.leaf("z", "0.0")
-        x.close("direction")
+        _direction_x(x)
         x.close("force")
     x.comment("disturbance force m d_v (body axes): the plant sets magnitude = 1 and x, y, z in lbf")
     x.open("force", name=DIST_FORCE, frame="BODY")
     _location(x)
-    x.open("direction")
-    x.leaf("x", "1.0")
-    x.leaf("y", "0.0")
-    x.leaf("z", "0.0")
-    x.close("direction")
+    _direction_x(x)
     x.close("force")
     x.comment("disturbance moment J d_w (body axes): the plant sets magnitude-lbsft = 1 and l, m, n in lbf ft")
     x.open("moment", name=DIST_MOMENT, frame="BODY")
-    x.open("direction")
-    x.leaf("x", "1.0")
-    x.leaf("y", "0.0")
-    x.leaf("z", "0.0")
-    x.close("direction")
+    _direction_x(x)
     x.close("moment")
     x.close("external_reactions")
 
