@@ -203,3 +203,18 @@ def test_compare_plants_on_hifi_differs_beyond_the_consistency_of_the_two_plants
             assert d_hifi > 3.0 * floor and d_hifi > 20.0 * d_same, (i, k, d_same, d_hifi)
         rel = abs(hifi[i]["effort.thrust"]["difference"]) / hifi[i]["effort.thrust"]["analytic"]
         assert rel > 0.05 > abs(same[i]["effort.thrust"]["difference"]) / same[i]["effort.thrust"]["analytic"]
+
+
+def test_paper_task_on_hifi_breaches_at_once_as_documented():
+    """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches a rate bound within 0.16 s with
+    the shipped controller (full throttle gives -8 N at 40 m/s; the 2012 set's weak damping)."""
+    from conftest import SCENARIOS
+    from flightsim.analysis.compare import fly
+    from flightsim.scenario import load_scenario
+
+    loaded = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
+    res, log = fly(loaded, "jsbsim", "fixed-time-ftc", aircraft="aerosonde-hifi")
+    assert res.reason.value == "constraint_breached" and res.t_end < 0.16
+    assert "uav2: constraint on p" in res.message
+    act = log.uav(1).actuator
+    assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0
