@@ -115,3 +115,26 @@ def test_no_uncertainty_flies_the_shipped_model(base_scenario):
     finally:
         for q in sim.plants:
             q.close()
+
+
+def test_sweep_plot_groups_by_uncertainty_level(tmp_path):
+    """flightsim sweep-plot's vs_uncertainty figure: per level the share of ok runs and the worst UAV's
+    RMSE (deg for angles) and smallest margin of each run."""
+    import math
+
+    from flightsim.campaigns.plots import by_uncertainty, plot_uncertainty
+
+    def row(level, ok, phi_rmse_rad, margins):
+        r = {"param.uncertainty.level": level, "ok": ok, "uavs": 2}
+        for i, m in enumerate(margins, 1):
+            r.update({f"uav{i}.V.rmse": 0.1 * i, f"uav{i}.phi.rmse": phi_rmse_rad * i, f"uav{i}.margin.min": m})
+            r.update({f"uav{i}.theta.rmse": None, f"uav{i}.psi.rmse": 0.0})
+        return r
+
+    rows = [row(0.0, True, 0.01, [0.5, 0.4]), row(0.1, True, 0.02, [0.3, 0.2]), row(0.1, False, 0.03, [0.1, -0.1])]
+    g = by_uncertainty(rows)
+    assert list(g) == [0.0, 0.1] and g[0.1]["runs"] == 2 and g[0.1]["share_ok"] == 0.5
+    assert g[0.1]["values"]["phi.rmse"] == pytest.approx([math.degrees(0.04), math.degrees(0.06)])
+    assert g[0.1]["values"]["margin.min"] == [0.2, -0.1] and g[0.0]["values"]["theta.rmse"] == [None]
+    assert plot_uncertainty(rows, tmp_path).is_file()
+    assert plot_uncertainty([{"ok": True}], tmp_path) is None

@@ -10,6 +10,10 @@
   against fault severity (1 - rho of the most severe fault), one line per faulted channel, each
   point annotated with its number of runs (severities binned to tenths when there are more than 12
   distinct values).
+- ``vs_uncertainty.png``: against the plant's uncertainty level (``uncertainty.level`` varied by the
+  sweep): the share of runs finished inside the constraints, the tracking RMSE (worst UAV of each
+  run; mean over the runs at a level, bars from the smallest to the largest) of V and of the angles,
+  and the smallest normalised margin to the constraints.
 """
 
 from __future__ import annotations
@@ -173,6 +177,81 @@ def plot_success(rows: list[dict[str, Any]], out: Path) -> Path | None:
     return path
 
 
+UNCERTAINTY_PARAM = "param.uncertainty.level"
+
+
+def by_uncertainty(rows: list[dict[str, Any]]) -> dict[float, dict[str, Any]]:
+    """Per uncertainty level: runs, share ok, and per metric (``V.rmse`` m/s, ``phi.rmse`` ... deg,
+    ``margin.min``) the worst-UAV value of every run (None where undefined)."""
+    out: dict[float, dict[str, Any]] = {}
+    for r in rows:
+        if r.get(UNCERTAINTY_PARAM) in (None, ""):
+            continue
+        g = out.setdefault(float(r[UNCERTAINTY_PARAM]), {"runs": 0, "ok": 0, "values": {}})
+        g["runs"] += 1
+        g["ok"] += bool(r.get("ok"))
+        for ch in CHANNELS:
+            vals = [r.get(f"uav{i}.{ch}.rmse") for i in _uav_ids([r])]
+            vals = [float(v) for v in vals if v not in (None, "")]
+            scale = 1.0 if ch == "V" else 180.0 / math.pi
+            g["values"].setdefault(f"{ch}.rmse", []).append(max(vals) * scale if vals else None)
+        ms = [r.get(f"uav{i}.margin.min") for i in _uav_ids([r])]
+        ms = [float(v) for v in ms if v not in (None, "")]
+        g["values"].setdefault("margin.min", []).append(min(ms) if ms else None)
+    for g in out.values():
+        g["share_ok"] = g["ok"] / g["runs"]
+    return dict(sorted(out.items()))
+
+
+def plot_uncertainty(rows: list[dict[str, Any]], out: Path) -> Path | None:
+    """Success, RMSE and margins against the uncertainty level; None when the sweep does not vary it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = by_uncertainty(rows)
+    if not data:
+        return None
+    levels = [100.0 * lv for lv in data]
+    fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.5))
+
+    def band(ax: Any, key: str, label: str) -> None:
+        mean, lo, hi = [], [], []
+        for g in data.values():
+            v = [x for x in g["values"][key] if x is not None]
+            mean.append(sum(v) / len(v) if v else math.nan)
+            lo.append(min(v) if v else math.nan)
+            hi.append(max(v) if v else math.nan)
+        yerr = [[max(0.0, m - a) for m, a in zip(mean, lo)], [max(0.0, b - m) for m, b in zip(mean, hi)]]
+        ax.errorbar(levels, mean, yerr=yerr, fmt="o-", capsize=3, label=label)
+
+    ax = axes[0][0]
+    ax.plot(levels, [100.0 * g["share_ok"] for g in data.values()], "o-")
+    for x, g in zip(levels, data.values()):
+        ax.annotate(str(g["runs"]), (x, 100.0 * g["share_ok"]), textcoords="offset points", xytext=(0, 5), fontsize=6)
+    ax.set_ylim(-5, 110)
+    ax.set_ylabel("runs finished inside the constraints (%)")
+    band(axes[0][1], "V.rmse", "V")
+    axes[0][1].set_ylabel("V RMSE, worst UAV (m/s)")
+    for ch in ("phi", "theta", "psi"):
+        band(axes[1][0], f"{ch}.rmse", ch)
+    axes[1][0].set_ylabel("RMSE, worst UAV (deg)")
+    axes[1][0].legend(fontsize=8)
+    band(axes[1][1], "margin.min", "min")
+    axes[1][1].axhline(0.0, color="r", lw=0.8)
+    axes[1][1].set_ylabel("smallest normalised margin (0: bound)")
+    for a in (x for row in axes for x in row):
+        a.set_xlabel("plant uncertainty level (%)")
+        a.grid(alpha=0.3)
+    fig.suptitle("against the plant's uncertainty (mean over runs; bars: smallest to largest)")
+    fig.tight_layout()
+    path = out / "vs_uncertainty.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def plot_results(results: str | Path, out: str | Path | None = None) -> list[Path]:
     """Every figure the results allow, into ``out`` (default: ``figures/`` beside the results)."""
     rows = load_rows(results)
@@ -181,5 +260,5 @@ def plot_results(results: str | Path, out: str | Path | None = None) -> list[Pat
     p = Path(results)
     folder = Path(out) if out is not None else (p if p.is_dir() else p.parent) / "figures"
     folder.mkdir(parents=True, exist_ok=True)
-    made = [plot_settling(rows, folder), plot_success(rows, folder)]
+    made = [plot_settling(rows, folder), plot_success(rows, folder), plot_uncertainty(rows, folder)]
     return [m for m in made if m is not None]
