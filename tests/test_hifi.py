@@ -218,3 +218,41 @@ def test_paper_task_on_hifi_breaches_at_once_as_documented():
     assert "uav2: constraint on p" in res.message
     act = log.uav(1).actuator
     assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0
+
+
+def test_hifi_log_actuator_record_validates_with_one_type_per_field(tmp_path):
+    """The propeller fields on /uav{i}/actuator: documented, one JSON type each (Foxglove's parser
+    takes no type lists), every message valid against its schema; the run metadata names both models."""
+    import json
+
+    import jsonschema
+    from mcap.reader import make_reader
+
+    from conftest import write_scenario
+    from flightsim.log.foxglove import open_log
+    from flightsim.plants.thrust import PROPULSION_FIELDS
+    from flightsim.scenario import load_scenario
+    from flightsim.sim import Simulation
+
+    data = _slow_scenario()
+    data.update(
+        duration_s=0.2,
+        plant="jsbsim",
+        aircraft="aerosonde-hifi",
+        controller={"name": "pid", "nominal_aircraft": "aerosonde"},
+    )
+    loaded = load_scenario(write_scenario(tmp_path, data))
+    out = tmp_path / "h.mcap"
+    assert Simulation(loaded, open_log(out, loaded.model)).run().ok
+    with out.open("rb") as f:
+        reader = make_reader(f)
+        meta = {m.name: m.metadata for m in reader.iter_metadata()}
+        seen = 0
+        for schema, _, message in reader.iter_messages(topics=["/uav1/actuator"]):
+            s = json.loads(schema.data)
+            for k in PROPULSION_FIELDS:
+                assert s["properties"][k]["type"] == "number" and s["properties"][k]["description"]
+            jsonschema.Draft7Validator(s).validate(json.loads(message.data))
+            seen += 1
+    assert seen == 100  # one per step
+    assert (meta["run"]["aircraft"], meta["run"]["nominal_aircraft"]) == ("aerosonde-hifi", "aerosonde")
