@@ -138,3 +138,20 @@ def test_sweep_plot_groups_by_uncertainty_level(tmp_path):
     assert g[0.1]["values"]["margin.min"] == [0.2, -0.1] and g[0.0]["values"]["theta.rmse"] == [None]
     assert plot_uncertainty(rows, tmp_path).is_file()
     assert plot_uncertainty([{"ok": True}], tmp_path) is None
+
+
+def test_analytic_plant_on_an_aircraft_without_airframe_yaml_flies_the_nominal(base_scenario, tmp_path, monkeypatch):
+    """An aircraft folder with only a JSBSim model (issue 21's kind) has no airframe.yaml for the
+    analytic plant: it flies the nominal and says so in the run metadata."""
+    import flightsim.sim as S
+
+    (tmp_path / "c172p").mkdir()
+    (tmp_path / "aerosonde").mkdir()
+    (tmp_path / "aerosonde" / "airframe.yaml").write_text("")
+    monkeypatch.setattr(S, "aircraft_root", lambda: tmp_path)
+    sim = Simulation(LoadedScenario(parse_scenario(base_scenario), None, ""), NullSink(), aircraft="c172p")
+    meta = sim.run_metadata()
+    assert sim.plant_airframe is NOMINAL and meta["aircraft"] == "aerosonde"
+    assert "'c172p' has none, so it flies the nominal aircraft 'aerosonde'" in meta["plant_note"]
+    sim2 = Simulation(LoadedScenario(parse_scenario(base_scenario), None, ""), NullSink(), aircraft="aerosonde")
+    assert sim2.run_metadata()["plant_note"] == ""
