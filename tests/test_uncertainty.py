@@ -100,7 +100,7 @@ def test_uncertainty_changes_the_plant_not_the_nominal(base_scenario, plant):
             p.reset(sim.ics[0])
             assert p.read_property("inertia/mass-slugs") * slug == pytest.approx(1.2 * NOMINAL.mass_kg, rel=1e-6)
             assert p.read_property("inertia/iyy-slugs_ft2") * 1.3558179483314 == pytest.approx(1.2 * NOMINAL.Jy)
-            assert "flightsim-jsbsim-" in str(p.model_file)
+            assert p.generated_xml is not None
     finally:
         for q in sim.plants:
             q.close()
@@ -110,7 +110,7 @@ def test_no_uncertainty_flies_the_shipped_model(base_scenario):
     base_scenario["plant"] = "jsbsim"
     sim = Simulation(LoadedScenario(parse_scenario(base_scenario), None, ""), NullSink())
     try:
-        assert sim.plants[0].airframe is NOMINAL and "flightsim-jsbsim-" not in str(sim.plants[0].model_file)
+        assert sim.plants[0].airframe is NOMINAL and sim.plants[0].generated_xml is None
         assert sim.run_metadata()["uncertainty"] == "{}"
     finally:
         for q in sim.plants:
