@@ -37,6 +37,7 @@ Integrators: :data:`INTEGRATORS` (see docs/jsbsim.md for the measured choice).
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 import tempfile
@@ -360,9 +361,10 @@ class JSBSimPlant:
         path = self.model_file
         if self.generated_xml is None and not path.is_file():
             raise AircraftError(f"{path}: JSBSim aircraft file not found (python -m flightsim.jsbsim_model makes it)")
-        with tempfile.TemporaryDirectory(prefix="flightsim-jsbsim-") as tmp, _captured() as cap:
+        with contextlib.ExitStack() as stack, _captured() as cap:
             root = str(aircraft_root().parent)
             if self.generated_xml is not None:  # JSBSim reads the file only while loading
+                tmp = stack.enter_context(tempfile.TemporaryDirectory(prefix="flightsim-jsbsim-"))
                 d = Path(tmp) / "aircraft" / self.airframe.name
                 d.mkdir(parents=True)
                 (d / path.name).write_text(self.generated_xml)
