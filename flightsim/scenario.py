@@ -121,9 +121,60 @@ class Initial(Strict):
     trim: bool = True
 
 
+class UniformFactor(Strict):
+    """A factor drawn uniformly from [lo, hi] (seeded: flightsim.uncertainty)."""
+
+    uniform: list[Finite] = Field(min_length=2, max_length=2)
+
+
+class NormalSpec(Strict):
+    mean: Finite
+    std: NonNeg
+
+
+class NormalFactor(Strict):
+    """A factor drawn from a normal distribution (seeded: flightsim.uncertainty)."""
+
+    normal: NormalSpec
+
+
+#: A multiplicative factor on a plant parameter: a number, ``{uniform: [lo, hi]}`` or
+#: ``{normal: {mean: m, std: s}}``.
+Factor = Annotated[Finite | UniformFactor | NormalFactor, Field(union_mode="left_to_right")]
+
+
+class InertiaFactors(Strict):
+    """Factors on the inertia tensor's entries of (5) (J13 = -Jxz scales with Jxz)."""
+
+    Jx: Factor | None = None
+    Jy: Factor | None = None
+    Jz: Factor | None = None
+    Jxz: Factor | None = None
+
+
+class Uncertainty(Strict):
+    """Parametric uncertainty of the plant (never of the controllers' nominal model): factors on the
+    mass, the inertia, any aerodynamic coefficient of airframe.yaml's ``aero`` (by its name) and the
+    thrust (the thrust command reaching the plant's actuator is multiplied by it). Drawn per UAV
+    from the scenario seed (flightsim.uncertainty); the drawn values go in the run metadata."""
+
+    mass: Factor | None = None
+    #: per entry, or one factor on the whole tensor (which keeps it a rigid body's)
+    inertia: Annotated[InertiaFactors | Finite | UniformFactor | NormalFactor, Field(union_mode="left_to_right")] = (
+        InertiaFactors()
+    )
+    coefficients: dict[str, Factor] = Field(default_factory=dict)
+    thrust: Factor | None = None
+    #: shorthand for a sweep over one number: the mass, the inertia tensor (one factor) and every
+    #: aerodynamic derivative not given above each drawn from {uniform: [1 - level, 1 + level]}
+    level: Annotated[float, Field(ge=0, lt=1)] | None = None
+
+
 class UAV(Strict):
     name: str | None = None
     initial: Initial
+    #: this UAV's plant uncertainty; its entries replace those of the scenario's ``uncertainty``
+    uncertainty: Uncertainty | None = None
 
 
 class Graph(Strict):
@@ -203,9 +254,12 @@ class Constraints(Strict):
 
 
 class ControllerSpec(Strict):
-    """Controller by registered name, and gains per controller name (each checked by its schema)."""
+    """Controller by registered name, and gains per controller name (each checked by its schema).
+    ``nominal_aircraft``: the aircraft whose airframe.yaml the controllers are given as their model
+    (default: the scenario's ``aircraft``, the plant's)."""
 
     name: str = "pid"
+    nominal_aircraft: str | None = None
     gains: dict[str, dict[str, Any]] = Field(default_factory=dict)
 
 
@@ -328,6 +382,7 @@ class Scenario(Strict):
     disturbances: list[DisturbanceSpec] = Field(default_factory=list)
     network: NetworkSpec = NetworkSpec()
     log: LogSpec = LogSpec()
+    uncertainty: Uncertainty | None = None
 
 
 class LoadedScenario:
@@ -425,6 +480,11 @@ def _check(sc: Scenario, src: str) -> list[str]:
         aircraft_dir(sc.aircraft)
     except AircraftError as e:
         bad("aircraft", str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
+    if sc.controller.nominal_aircraft is not None:  # the controllers' model needs an airframe.yaml
+        try:
+            aircraft_dir(sc.controller.nominal_aircraft)
+        except AircraftError as e:
+            bad("controller.nominal_aircraft", str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
     if sc.duration_s < sc.dt_s:
         bad("duration_s", f"expected at least one step of dt_s = {sc.dt_s} s")
     if sc.dt_s > 0.05:
@@ -576,6 +636,10 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
     if tb.model == "dryden" and sc.plant == "analytic":
         bad("environment.turbulence.model", "dryden needs plant jsbsim (the analytic plant has no turbulence model)")
+    # plant uncertainty: names, distributions, the drawn values (a physically valid plant)
+    from flightsim.uncertainty import check_uncertainty
+
+    check_uncertainty(sc, bad)
     # network
     _check_network(sc, bad)
     # log

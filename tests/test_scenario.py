@@ -189,3 +189,8 @@ def test_unknown_aircraft(tmp_path, base_scenario):
     msg = error_of(tmp_path, base_scenario)
     assert "aircraft: expected one of [" in msg  # every folder of aircraft/ with an airframe.yaml
     assert "'aerosonde'" in msg and "'c172p'" in msg
+
+
+def test_unknown_nominal_aircraft(tmp_path, base_scenario):
+    base_scenario["controller"] = {"name": "pid", "nominal_aircraft": "cessna"}
+    assert "controller.nominal_aircraft: expected one of [" in error_of(tmp_path, base_scenario)
