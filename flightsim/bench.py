@@ -482,8 +482,8 @@ def _print_costs(c: dict[str, Any], b: dict[str, float] | None) -> None:
     p, s = c["per_uav_step_us"], c["instrumented_per_uav_step_us"]
     print(
         f"closed loop {c['scenario']} ({c['plant']}, aircraft {c['aircraft']}, {c['controller']}, {c['uavs']} UAVs, "
-        f"graph {c['graph']}, {c['sim_time_s']:g} s, log {c['log']}, writer {c['writer']}{', live' if c['live'] else ''}, "
-        f"{c['end']}): wall {c['wall_s']:.2f} s "
+        f"graph {c['graph']}, {c['sim_time_s']:g} s, log {c['log']}, writer {c['writer']}"
+        f"{', live' if c['live'] else ''}, {c['end']}): wall {c['wall_s']:.2f} s "
         f"({c['realtime_factor']:.2f}x real time), without logging {c['wall_no_log_s']:.2f} s"
     )
     print(

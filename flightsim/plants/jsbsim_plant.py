@@ -470,7 +470,7 @@ class JSBSimPlant:
                 run_ic()
                 for _ in range(int(round(t_spin / self.dt))):
                     fdm.run()
-            set_("atmosphere/turb-type", kind)
+            set_("atmosphere/turb-type", self._turb[0])
         run_ic()
         self._check_start(ic)
         self._k = 0
