@@ -1,7 +1,12 @@
-"""The paper's controller: distributed adaptive fixed-time fault-tolerant control (``fixed-time-ftc``).
+"""Distributed adaptive fixed-time fault-tolerant control (``fixed-time-ftc``): the paper's law and ours.
 
-Zhang et al., IEEE Systems Journal 16(3), 2022, Section III, per UAV i. Every printed term is
-implemented; where the print is wrong or ambiguous the reading is listed in docs/paper-errata.md.
+Zhang et al., IEEE Systems Journal 16(3), 2022, Section III, per UAV i. Two laws (gain ``law``):
+``printed`` is every printed term below and nothing else (where the print is wrong or ambiguous the
+reading is listed in docs/paper-errata.md); ``extended`` adds the project's additions (``ADDITIONS``:
+trim and sideslip feedforward, input weighting W, the rate-command cap, the moment estimate D^, the
+trim start), which are not the paper's and which its proof does not cover as coded
+(docs/controller.md). The shipped paper-task scenarios fly ``extended``; the ``*_printed_law``
+scenarios fly ``printed``. Results are credited to the law that produced them.
 
 Speed loop (output thrust T_x0):
     V~ = V - V_r, -F_v1 < V~ < F_v2 with F_v1 = V_r - V_min, F_v2 = V_max - V_r       (E13)
@@ -178,9 +183,32 @@ class FixedTimeGains(Gains):
     # (this module), "numba" (controllers/_ftc_kernel.py; an error if numba is not installed) or
     # "auto" (numba when it can be imported, else python)
     implementation: Literal["auto", "python", "numba"] = "auto"
+    # Which law flies (docs/controller.md, "The two laws"): "printed" is the paper's (30), (34),
+    # (54), (55) with its own choices only, every addition below off (an error if one is set);
+    # "extended" is the printed law plus the additions set above (at least one). None (the
+    # default) names the law from the gains: printed when no addition is set, else extended.
+    law: Literal["printed", "extended"] | None = None
+
+    def additions(self) -> tuple[str, ...]:
+        """The project's additions to the printed law that these gains turn on, by name (ADDITIONS)."""
+        return tuple(name for name, (_, on) in ADDITIONS.items() if on(self))
+
+    def law_in_force(self) -> str:
+        """``printed`` or ``extended``: the ``law`` given, or the one the additions imply."""
+        return self.law or ("extended" if self.additions() else "printed")
+
+    def law_info(self) -> tuple[str, tuple[str, ...]]:
+        """(law, additions) for the run's metadata (flightsim.sim)."""
+        return self.law_in_force(), self.additions()
 
     @model_validator(mode="after")
     def _check(self) -> FixedTimeGains:
+        on = self.additions()
+        if self.law == "printed" and on:
+            fields = ", ".join(f"{ADDITIONS[a][0]} ({a})" for a in on)
+            raise ValueError(f"law printed: expected every addition off, got {fields}; remove them or set law extended")
+        if self.law == "extended" and not on:
+            raise ValueError(f"law extended: expected at least one addition ({', '.join(ADDITIONS)}), got none")
         for name in ("rbf_centres_v", "rbf_centres_w"):
             for k, c in enumerate(getattr(self, name)):
                 if len(c) != 12:
@@ -189,6 +217,19 @@ class FixedTimeGains(Gains):
             if not w.end_s > w.start_s:
                 raise ValueError(f"schedule[{k}]: expected end_s > start_s")
         return self
+
+
+#: The project's additions to the printed law: name -> (the gain that turns it on, whether it is on).
+#: Everything else in FixedTimeGains is the paper's (its equations, its gain schedule, and the
+#: choices it leaves open: the split N0 of (18) as ``aero`` or ``none``, centres, filter time constant).
+ADDITIONS = {
+    "trim_feedforward": ("nominal_moment: cancel_trim", lambda g: g.nominal_moment == "cancel_trim"),
+    "sideslip_feedforward": ("sideslip_cancel_fraction > 0", lambda g: g.sideslip_cancel_fraction > 0.0),
+    "input_weighting": ("input_weighting != none", lambda g: g.input_weighting != "none"),
+    "rate_command_cap": ("rate_command_fraction", lambda g: g.rate_command_fraction is not None),
+    "moment_estimate": ("moment_estimate_gain > 0", lambda g: g.moment_estimate_gain > 0.0),
+    "trim_start": ("start: trim", lambda g: g.start == "trim"),
+}
 
 
 def default_centres(V_trim: float) -> list[list[float]]:
@@ -358,6 +399,8 @@ class FixedTimeFTC(Controller):
         self.cv = gains.rbf_centres_v or default_centres(ctx.trim.V)
         self.cw = gains.rbf_centres_w or default_centres(ctx.trim.V)
         self.tmax = settling_bound(gains)
+        #: a list to append the per-term split of each command to (:meth:`_terms`; Python law only), or None
+        self.term_log: list[dict[str, list[float]]] | None = None
         self._tel: dict[str, float] = {}
         self._tel_pending = False
         self.reset_estimates()
@@ -378,7 +421,7 @@ class FixedTimeFTC(Controller):
         else:
             self.W = [1.0, 1.0, 1.0]
         BWBt = [[sum(B[i][k] * self.W[k] * B[j][k] for k in range(3)) for j in range(3)] for i in range(3)]
-        self.beta_w = g.beta_w0 if g.beta_w0 is not None else 1.0 / _lambda_min_sym(BWBt)
+        self.beta_w = self._beta_w0 = g.beta_w0 if g.beta_w0 is not None else 1.0 / _lambda_min_sym(BWBt)
         self.xi_wd: list[float] | None = None
         self.delta_f = [0.0, self.ctx.trim.elevator, 0.0]
         self.last_delta = [0.0, self.ctx.trim.elevator, 0.0]
@@ -687,6 +730,14 @@ class FixedTimeFTC(Controller):
         else:
             xi_wd = self.xi_wd = self._initial_filter_state(xi_w, xi_wc, B, eta_w, control, d_ff)
         y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0 = control(xi_wd)
+        if self.term_log is not None:  # what does the work (flightsim.studies.claims): off in normal runs
+            parts_v = {"fixed_time": g.c_v1 / eta * sig(xi, 2 * g.p_v - 1) + g.c_v2 / eta * sig(xi, 2 * g.q_v - 1),
+                       "rbf": Phi_v * vXi / (2 * g.h_v1**2 * V2), "nominal": known,
+                       "young": xi * eta * (u * u + v * v + w * w) / (2 * g.h_v2**2 * V2),
+                       "reference": -ref.V_dot, "mu": mu / eta}  # fmt: skip
+            d_D = [0.0] * 3 if g.moment_estimate_gain <= 0.0 else [-x for x in matvec(inv3(B), D_hat)]
+            zparts = (K4, K5, K1, cross, gyro, aero, mu_w, eta_w, Phi_w, Xi_w, e_w, xi_wd_dot, zeta_w)
+            self.term_log.append(self._terms(g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D))
         # adaptive laws (35), (36)
         gw1, gw2 = g.gamma_w
         sw1, sw2 = g.sigma_w
@@ -726,6 +777,49 @@ class FixedTimeFTC(Controller):
         X[8:11] = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]
         X[11:14] = delta0
         return Command(T0, delta0[0], delta0[1], delta0[2])
+
+    def _terms(self, g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D) -> dict[str, list[float]]:
+        """The command split by the term of (30) and (34) that produced it (``term_log``).
+
+        (34): delta_0 = -W B' eta^-1 e g(|zeta|^2) + d_ff, and |zeta|^2 = sum_j zeta . zeta_j over the terms
+        zeta_j of zeta_w, so the feedback deflection splits exactly into delta_fb (zeta . zeta_j) / |zeta|^2;
+        d_ff splits into the trim/sideslip feedforward and the moment estimate's -B^-1 D^. (30): T_x0's
+        first term is linear in its factor alpha_v up to the tanh, split by alpha_j / alpha; the second is
+        the bias estimate g^_v's. ``beta_*_effect`` (not part of the sums) is the command less the command
+        with the efficiency estimate at its initial value. Deflections in rad, thrust in N."""
+        K4, K5, K1, cross, gyro, aero, mu_w, eta_w, Phi_w, Xi_w, e_w, xi_wd_dot, zeta_w = zparts
+        r1, r2 = 2 * g.p_phi - 2, 2 * g.q_phi - 2
+        n_e = norm(e_w)
+        t4, t5 = powvec(e_w, n_e, r1), powvec(e_w, n_e, r2)
+        zj = {
+            "fixed_time": [K4[k] * t4[k] + K5[k] * t5[k] for k in range(3)],
+            "coupling": [self.lam * K1[k] * cross[k] for k in range(3)],
+            "nominal": [eta_w[k] * (gyro[k] + aero[k]) for k in range(3)],
+            "mu": list(mu_w),
+            "rbf": [Phi_w * eta_w[k] * Xi_w[k] / (2 * g.h_w1**2) for k in range(3)],
+            "young": [eta_w[k] * eta_w[k] * e_w[k] / (2 * g.h_w2**2) for k in range(3)],
+            "filter": [-x for x in xi_wd_dot],
+        }
+        zz = sum(x * x for x in zeta_w)
+        fb = [delta0[k] - d_ff[k] for k in range(3)]
+        out: dict[str, list[float]] = {}
+        for name, z in zj.items():
+            share = sum(zeta_w[k] * z[k] for k in range(3)) / zz if zz > 0.0 else 0.0
+            out[f"w.{name}"] = [fb[k] * share for k in range(3)]
+        out["w.feedforward"] = [d_ff[k] - d_D[k] for k in range(3)]
+        out["w.moment_estimate"] = list(d_D)
+        b0 = self._beta_w0
+        scale_b = 1.0 - (b0 * b0 / math.sqrt(b0 * b0 * n_e * n_e * zz + g.eps_w)) / (
+            beta_w**2 / math.sqrt(beta_w**2 * n_e * n_e * zz + g.eps_w)
+        )
+        out["w.beta_effect"] = [fb[k] * scale_b for k in range(3)]
+        first = T0 + g_v * math.tanh(xe * g_v * zeta / g.eps_v)
+        for name, a in parts_v.items():
+            out[f"v.{name}"] = [first * a / alpha if alpha != 0.0 else 0.0]
+        out["v.bias_estimate"] = [T0 - first]
+        bv0 = g.beta_v0
+        out["v.beta_effect"] = [first - (-(alpha * bv0 / zeta) * math.tanh(xe * alpha * bv0 / g.eps_v))]
+        return out
 
     def telemetry_row(self, t: float) -> tuple[tuple[str, ...], list[float]] | None:
         """``{"t": t, **telemetry()}`` as (fields, values) after a kernel update (flightsim.control:

@@ -72,7 +72,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         res = sim.run(progress=progress)
     finally:
         bar.close()
-    line = f"{loaded.name}: {res.reason.value}: {res.message}; log {out}"
+    law = ""
+    if sim.law_info is not None:  # which law flew, and the additions in force
+        name, adds = sim.law_info
+        law = f" ({name} law{': ' + ', '.join(adds) if adds else ''})"
+    line = f"{loaded.name}: {ctrl}{law}: {res.reason.value}: {res.message}; log {out}"
     print(line if res.ok else line, file=sys.stdout if res.ok else sys.stderr)
     if res.reason is EndReason.INTERRUPTED:
         return 130

@@ -132,6 +132,11 @@ class Gains(BaseModel):
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
 
+    def law_info(self) -> tuple[str, tuple[str, ...]] | None:
+        """(law, additions in force) for a controller that flies a published law with or without the
+        project's additions (fixed-time-ftc: ``printed`` or ``extended``); None for the others."""
+        return None
+
 
 def euler_rates(state: State) -> tuple[float, float, float]:
     """dEuler/dt = R2^-1 omega (3) from the state's attitude and body rates (rad/s)."""

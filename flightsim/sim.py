@@ -325,6 +325,7 @@ class Simulation:
         self.network: Network = network or build_network(sc, nbrs)
         cls = controllers.get(self.controller_name)
         gains = cls.GainsModel.model_validate(sc.controller.gains.get(self.controller_name, {}))
+        self.law_info = gains.law_info()  # (law, additions) or None: recorded in the run metadata
         self.plants: list[Plant] = []
         self.controllers: list[Controller] = []
         self.faults: list[FaultModel] = []
@@ -384,12 +385,16 @@ class Simulation:
         except ImportError:  # pragma: no cover
             jv = "not installed"
         lp = self.loaded
+        law = {}
+        if self.law_info is not None:  # which law flew: "printed" or "extended", and its additions
+            law = {"law": self.law_info[0], "additions": ",".join(self.law_info[1])}
         return {
             "scenario_path": str(lp.path) if lp.path else "",
             "scenario_sha256": lp.sha256,
             "scenario_name": lp.name,
             "plant": self.plant_kind,
             "controller": self.controller_name,
+            **law,
             "seed": str(self.sc.seed),
             "dt_s": repr(self.dt),
             "duration_s": repr(self.sc.duration_s),

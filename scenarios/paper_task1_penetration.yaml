@@ -57,6 +57,9 @@ controller:
   gains:
     # Tuned for this airframe on both paper tasks and both plants; how: docs/controller.md.
     fixed-time-ftc:
+      # the extended law: the printed one plus the project's additions below (docs/controller.md);
+      # the printed law on the same task: paper_task*_printed_law.yaml
+      law: extended
       c_v1: 300
       c_v2: 0.05
       eps_v: 1.0e-6

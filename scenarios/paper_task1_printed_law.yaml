@@ -1,0 +1,92 @@
+# The paper's printed law (fixed-time-ftc, law: printed: no addition of the project) on the same
+# task as paper_task1_penetration.yaml (same UAVs, references, constraints, disturbance): what the
+# printed law does on this airframe is measured in docs/claims.md.
+# Task 1 of Zhang et al. (IEEE Syst. J. 2022), Sec. IV: low-altitude penetration, 3 UAVs, 0-18 s.
+# Initial states, references, constraints and the disturbance on UAV 3 as printed in the paper.
+# The topology (Fig. 3 survives only as a caption, erratum E14): leader -> UAV1, UAV1-UAV2, UAV2-UAV3.
+name: paper_task1_printed_law
+description: "Printed law, paper Task 1: accelerate 40 -> 60 m/s, pitch -10 deg on [5, 12] s; d_v on UAV 3 on (6, 15] s"
+aircraft: aerosonde
+plant: jsbsim
+duration_s: 18.0
+dt_s: 0.002
+seed: 1
+
+uavs:
+  - name: uav1
+    initial:
+      position_m: {north: 20.0, east: 0.0, height: 150.0}
+      speed_mps: 40.0
+      attitude_deg: {phi: 1.0, theta: 0.0, psi: 0.0}
+  - name: uav2
+    initial:
+      position_m: {north: 0.0, east: 20.0, height: 150.0}
+      speed_mps: 40.0
+  - name: uav3
+    initial:
+      position_m: {north: 0.0, east: -20.0, height: 150.0}
+      speed_mps: 39.5
+
+graph:
+  adjacency:
+    - [0, 1, 0]
+    - [1, 0, 1]
+    - [0, 1, 0]
+  leader: [1, 0, 0]
+
+reference:
+  # The paper steps V_r to 60 m/s at t = 0; the prefilter starts at the UAVs' 40 m/s.
+  initial: {speed_mps: 40.0}
+  # Steps are ramped (3 m/s^2, 4.5 deg/s) then smoothed by a critically damped 2nd-order filter
+  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s.
+  prefilter:
+    speed_natural_frequency_radps: 2.0
+    speed_max_rate_mps2: 3.0
+    attitude_natural_frequency_radps: 5.0
+    attitude_max_rate_degps: 4.5
+  segments:
+    - {start_s: 0.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
+    - {start_s: 5.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: -10, psi: 0}}
+    - {start_s: 12.0, speed_mps: 60.0, attitude_deg: {phi: 0, theta: 0, psi: 0}}
+
+constraints:
+  speed_mps: {min: 0.0, max: 100.0}
+  attitude_deg: {phi: 60.0, theta: 60.0, psi: 180.0}
+  rates_degps: {p: 10.0, q: 10.0, r: 5.0}
+  on_breach: stop
+
+controller:
+  name: fixed-time-ftc
+  gains:
+    fixed-time-ftc:
+      # the printed law: (30)-(36), (54), (55) with the paper's choices only (every addition off).
+      # The extended law's gains with two choices the paper leaves open (docs/controller.md, "The
+      # printed law"): N0 of (18) = 0 (with N0 = the aerodynamic moment, (34) acts as a relay whose
+      # gain grows with V^4), and gamma_w2 small enough that beta_w^ of (36) stays put (at 1e-7
+      # e'zeta > 0 drives it up 3x in 5 s, and the loop gain with its square, until roll diverges).
+      # Checked on single-UAV manoeuvres that are not the tasks (docs/controller.md).
+      law: printed
+      c_v1: 300
+      c_v2: 0.05
+      eps_v: 1.0e-6
+      gamma_v: [1, 1, 1.0e+6]
+      sigma_v: [0.001, 0.001, 1.0e-8]
+      lambda1: 1.0
+      lambda2: 0.5
+      K2: [0.65, 0.65, 0.65]
+      K3: [1.8, 1.8, 1.8]
+      K4: [33, 33, 33]
+      K5: [44, 44, 44]
+      kappa_filter: 6.0
+      eps_w: 400
+      h_w1: 1000
+      h_w2: 30
+      gamma_w: [1.0e-6, 1.0e-10]
+      sigma_w: [0.001, 0.001]
+      nominal_moment: none
+
+disturbances:
+  - uav: 3
+    start_s: 6.0
+    end_s: 15.0
+    dv_mps2: ["0.5*sin(3*t)", "0.3*cos(2*t)", "0.6*sin(2*t)"]
