@@ -146,6 +146,7 @@ P_NAMES = (
     "gw1", "gw2", "sw1", "sw2", "a_lp", "substeps",
     "nominal_moment", "weighting", "rate_fraction",  # codes below; rate_fraction <= 0: None
     "sideslip_k", "shaping", "euler_cap", "gD", "sD", "Dmax",
+    "D_lyapunov", "GD_p", "GD_q", "GD_r",  # the moment estimate's weighting: 1.0 Gamma_k eta_w e_w, else K1 e_w
 )  # fmt: skip
 (
     P_M,
@@ -195,6 +196,10 @@ P_NAMES = (
     P_GD,
     P_SD,
     P_DMAX,
+    P_D_LYAPUNOV,
+    P_GD_P,
+    P_GD_Q,
+    P_GD_R,
 ) = range(len(P_NAMES))
 NM_AERO, NM_NONE, NM_CANCEL_TRIM = 0, 1, 2
 W_NONE, W_EQUALISE, W_SCHEDULED = 0, 1, 2
@@ -715,7 +720,11 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         Dm, sD = P_[P_DMAX], P_[P_SD]
         for k in range(3):
             Dk = X[X_D + k]
-            rate = gD * (om[k] - K1[k] * X[X_XI_WD + k]) - gD * sD * Dk
+            if P_[P_D_LYAPUNOV] != 0.0:  # Gamma_k eta_w e_w, the proof's weighting
+                Gk = P_[P_GD_P + k]
+                rate = Gk * eta_w[k] * e_w[k] - Gk * sD * Dk
+            else:  # gamma_D K1 e_w, the rate error
+                rate = gD * (om[k] - K1[k] * X[X_XI_WD + k]) - gD * sD * Dk
             x = Dk + dt * rate
             if -Dm > x:
                 x = -Dm

@@ -168,6 +168,12 @@ class FixedTimeGains(Gains):
     moment_estimate_gain: float = Field(0.0, ge=0)
     moment_estimate_leakage: float = Field(0.0, ge=0)
     moment_estimate_max_radps2: float = Field(10.0, gt=0)
+    # The weighting of the moment estimate's law: "rate_error" is the law above, gamma_D K1 e_w (the rate
+    # error in rad/s); "lyapunov" is D^' = Gamma_k eta_w,k e_w,k - Gamma_k sigma_D D^_k, the weighting
+    # that cancels the e_w' eta_w (D - D^) term in the Lyapunov function (docs/controller.md), with
+    # Gamma_k = gamma_D F_k(0)^4 (F_k the rate bound at t = 0, held constant) so that both laws agree
+    # at w = 0, where K1 / eta_w = F^4.
+    moment_estimate_weighting: Literal["rate_error", "lyapunov"] = "rate_error"
     # Initial filter state of (55): "filter_at_virtual_control" (y = 0) or "trim" (bumpless: (34)
     # starts at the trim deflections of the UAV's initial condition; see _initial_filter_state).
     start: Literal["filter_at_virtual_control", "trim"] = "filter_at_virtual_control"
@@ -399,6 +405,8 @@ class FixedTimeFTC(Controller):
         self.cv = gains.rbf_centres_v or default_centres(ctx.trim.V)
         self.cw = gains.rbf_centres_w or default_centres(ctx.trim.V)
         self.tmax = settling_bound(gains)
+        b0 = ctx.bounds_at(0.0)[0]  # Gamma_k of the "lyapunov" moment estimate: gamma_D F_k(0)^4
+        self._GD = [gains.moment_estimate_gain * F**4 for F in (b0.p_max, b0.q_max, b0.r_max)]
         #: a list to append the per-term split of each command to (:meth:`_terms`; Python law only), or None
         self.term_log: list[dict[str, list[float]]] | None = None
         self._tel: dict[str, float] = {}
@@ -478,6 +486,8 @@ class FixedTimeFTC(Controller):
             "euler": K.SH_EULER}[g.rate_command_shaping], "euler_cap": g.euler_rate_cap,
             "gD": g.moment_estimate_gain,
             "sD": g.moment_estimate_leakage, "Dmax": g.moment_estimate_max_radps2,
+            "D_lyapunov": 1.0 if g.moment_estimate_weighting == "lyapunov" else 0.0,
+            "GD_p": self._GD[0], "GD_q": self._GD[1], "GD_r": self._GD[2],
         }  # fmt: skip
         P = np.array([consts[k] for k in K.P_NAMES], dtype=np.float64)
         J0, J0inv = np.array(self.J0, dtype=np.float64), np.array(self.J0inv, dtype=np.float64)
@@ -771,7 +781,11 @@ class FixedTimeFTC(Controller):
         if gD > 0.0:
             Dm = g.moment_estimate_max_radps2
             for k in range(3):
-                dD = gD * (om[k] - K1[k] * xi_wd[k]) - gD * g.moment_estimate_leakage * D_hat[k]
+                if g.moment_estimate_weighting == "lyapunov":  # Gamma eta_w e_w: the proof's weighting
+                    Gk = self._GD[k]
+                    dD = Gk * eta_w[k] * e_w[k] - Gk * g.moment_estimate_leakage * D_hat[k]
+                else:  # gamma_D K1 e_w: the rate error
+                    dD = gD * (om[k] - K1[k] * xi_wd[k]) - gD * g.moment_estimate_leakage * D_hat[k]
                 X[17 + k] = min(max(D_hat[k] + dt * dD, -Dm), Dm)
         a = dt / (g.delta_filter_tau_s + dt)  # Remark 2: low-pass on delta_0 for the RBF input
         X[8:11] = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]

@@ -54,5 +54,6 @@ controller:
       rate_command_fraction: 0.7
       rate_command_shaping: euler
       moment_estimate_gain: 150
+      moment_estimate_weighting: lyapunov
       moment_estimate_max_radps2: 100
       start: trim
