@@ -7,8 +7,9 @@ Task 2: every attitude error <= 1 deg on [8, 15] and [18, 24] s (UAV 2's elevato
 (15, 18] s). Both: no state constraint breached by any UAV at any time; attitude spread across
 UAVs below 0.5 deg once settled.
 
-Both tasks meet the issue's bounds (Task 2's worst: psi 0.80 deg on [8, 15] s; see
-docs/controller.md).
+These are the controller issue's acceptance bounds (1 deg, 1 m/s), flown with the shipped
+(extended) law; the errors the docs quote, far inside them, are held to their quoted precision by
+tests/test_claims.py (docs/claims.md).
 """
 
 import math

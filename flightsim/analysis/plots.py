@@ -8,6 +8,8 @@
 - ``commands.png``: per UAV (columns) and channel (rows) the commanded and the applied (after
   faults) thrust and surface deflections, fault windows shaded;
 - ``adaptive.png``: the adaptive estimates the controller logs (:data:`ADAPTIVE_FIELDS`), when any;
+- ``command_split.png``: fixed-time-ftc's surface commands split into the feedback of (34), the
+  feedforward and the moment estimate (:func:`command_split`), when logged;
 - ``margins.png``: the smallest normalised constraint margin of each UAV.
 
 Fault windows come from ``/uav{i}/fault`` when the log has it (every numeric field whose name
@@ -247,6 +249,76 @@ def plot_adaptive(log: Any, out: Path) -> list[Path]:
     return [p]
 
 
+def command_split(log: Any, i: int) -> dict[str, dict[str, np.ndarray]] | None:
+    """fixed-time-ftc's surface command of UAV i split by what produced it (rad, on the controller's
+    time base): ``feedback`` of (34) (delta0 - delta_ff), ``moment_estimate`` -(J0^-1 C0)^-1 D^ (C0 of
+    (10) at the logged airspeed and the UAV's initial-height density, as the law computes it) and
+    ``feedforward`` (trim and sideslip: the rest of delta_ff). None without that telemetry."""
+    u = log.uav(i)
+    if not (u.has("controller") and "delta_ff_aileron" in u.controller and "D_hat_p" in u.controller):
+        return None
+    from flightsim.aero import control_effectiveness
+    from flightsim.airframe import load_airframe
+    from flightsim.atmosphere import isa_density
+
+    sc = log.scenario_model()
+    if sc is None:
+        return None
+    af = load_airframe(sc.aircraft)
+    rho = isa_density(sc.origin.altitude_m + sc.uavs[i - 1].initial.position_m.height)
+    ct = u.controller
+    V = np.interp(ct.t, u.state.t, u.state.V)
+    D = np.stack([ct["D_hat_p"], ct["D_hat_q"], ct["D_hat_r"]], axis=1)
+    J0 = np.array(af.inertia)
+    d_D = np.array(
+        [-np.linalg.solve(np.array(control_effectiveness(af, 0.5 * rho * v * v)), J0 @ d) for v, d in zip(V, D)]
+    )
+    out = {}
+    for k, ch in enumerate(("aileron", "elevator", "rudder")):
+        ff = ct[f"delta_ff_{ch}"]
+        out[ch] = {"command": ct[f"delta0_{ch}"], "feedback": ct[f"delta0_{ch}"] - ff, "feedforward": ff - d_D[:, k],
+                   "moment_estimate": d_D[:, k]}  # fmt: skip
+    return out
+
+
+def plot_command_split(log: Any, out: Path) -> list[Path]:
+    """Per UAV and surface, the command and what produced it (:func:`command_split`): the feedback of
+    (34) (the printed law's share), the feedforward and the moment estimate (the extended law's
+    additions), so a figure shows which law does the work."""
+    plt = _pyplot()
+    splits = {i: command_split(log, i) for i in log.uav_ids()}
+    ids = [i for i, sp in splits.items() if sp is not None]
+    if not ids:
+        return []
+    styles = {
+        "command": ("k", "-"),
+        "feedback": ("C0", "-"),
+        "feedforward": ("C1", "--"),
+        "moment_estimate": ("C2", ":"),
+    }
+    with plt.rc_context(_STYLE):
+        fig, axes = plt.subplots(3, len(ids), figsize=(2.6 * len(ids) + 1.0, 5.2), sharex=True, squeeze=False)
+        for col, i in enumerate(ids):
+            t = log.uav(i).controller.t
+            for row, ch in enumerate(("aileron", "elevator", "rudder")):
+                ax = axes[row][col]
+                for name, (c, ls) in styles.items():
+                    ax.plot(t, np.degrees(splits[i][ch][name]), color=c, ls=ls, lw=0.9, label=name.replace("_", " "))
+                if row == 0:
+                    ax.set_title(f"UAV{i}")
+                if col == 0:
+                    ax.set_ylabel(f"{ch} (deg)")
+                if row == 2:
+                    ax.set_xlabel("t (s)")
+        axes[0][-1].legend(loc="best")
+        law = log.run.get("law")
+        fig.suptitle(_title(log) + (f", {law} law" if law else "") + ": what the command is made of", fontsize=9)
+        p = out / "command_split.png"
+        fig.savefig(p)
+        plt.close(fig)
+    return [p]
+
+
 def plot_margins(log: Any, out: Path) -> list[Path]:
     """The smallest normalised constraint margin of each UAV (1 at the centre, 0 at a bound)."""
     plt = _pyplot()
@@ -276,5 +348,6 @@ def plot_log(log: Any, out_dir: str | Path) -> list[Path]:
     files = plot_states(log, out)
     files += plot_commands(log, out)
     files += plot_adaptive(log, out)
+    files += plot_command_split(log, out)
     files += plot_margins(log, out)
     return files

@@ -79,4 +79,28 @@ def format_report(m: dict[str, Any]) -> str:
             )
         if u["T_max_s"]:
             lines.append("  T_max (Lemma 1): " + ", ".join(f"{k} {_num(v)} s" for k, v in u["T_max_s"].items()))
+            lines.append("    " + _tmax_note(u["T_max_s"], _duration(run)))
     return "\n".join(lines)
+
+
+def _duration(run: dict[str, Any]) -> float | None:
+    try:
+        return float(run["duration_s"])
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def _tmax_note(T: dict[str, float | None], duration_s: float | None) -> str:
+    """What the T_max numbers bound, from which gains, and which are vacuous for this run."""
+    note = (
+        "bounds on the time for the transformed errors (xi_v; e_w with the attitude errors) to reach a "
+        "neighbourhood of 0, whatever the initial state: T = 1/(chi1 phi (p-1)) + 1/(chi2 phi (1-q)) with "
+        "chi1 = min(c_v1 2^p_v, sigma_v) for V, min(2^p_phi min(K2, K4, kappa), sigma_w) for the attitude "
+        "(chi2 likewise with c_v2, K3, K5, q); T_max_v/T_max_w count the adaptive estimation errors, so the "
+        "leakage gains sigma enter the min; *_error: the tracking errors alone (estimation errors 0)"
+    )
+    if duration_s is not None:
+        vac = [k for k, v in T.items() if v is not None and v > duration_s]
+        if vac:
+            note += f"; vacuous for this {duration_s:g} s run (longer than it): {', '.join(vac)}"
+    return note

@@ -1,0 +1,367 @@
+"""One source for the numbers the documentation quotes about the paper's tasks.
+
+Flies both paper tasks with both laws of ``fixed-time-ftc`` (``extended``: the shipped
+``paper_task*.yaml``; ``printed``: ``paper_task*_printed_law.yaml``) on each plant, measures what
+docs/controller.md, docs/comparison.md and README.md quote, and writes ``docs/claims.md`` (tables)
+and ``flightsim/data/claims.json`` (every number with the decimals it is quoted with).
+tests/test_claims.py flies the same runs and holds each number to its quoted precision.
+
+    python -m flightsim.studies.claims [--plants jsbsim,analytic] [--aircraft NAME] [--no-write]
+
+``--aircraft`` flies the same scenarios on another aircraft of aircraft/ (for example a
+high-fidelity model once it exists), with the scenarios' gains unchanged; the claims are then those
+of that aircraft and are written only where ``--md``/``--json`` say (not over the shipped files).
+
+Measured per run (law, task, plant):
+- how it ended (``finished`` or the breach: time, UAV, state), the smallest normalised margin;
+- the errors of tests/test_paper_tasks.py's windows against the unsmoothed step (worst UAV, deg or m/s);
+- along the run, the quadratic form of (34): the feedback term of e_w' e_w' is -g e' M e with
+  M = eta_w B rho W B' eta_w^-1 (B = J0^-1 C0, W the input weighting, rho the fault's efficiency):
+  the smallest eigenvalue of M's symmetric part (the proof needs it > 0) and the sign of e' M e,
+  and the largest |r| / F_r;
+- what does the work: per channel, the rms of each term's share of the command (flightsim's
+  FixedTimeFTC._terms: the terms of zeta_w in (34), the feedforward, the moment estimate; the terms
+  of alpha_v in (30) and the bias estimate), flown with the Python law (the same numbers as numba).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from flightsim.aero import control_effectiveness
+from flightsim.airframe import load_airframe
+from flightsim.atmosphere import isa_density
+from flightsim.resources import shipped_dir
+
+SCENARIOS = shipped_dir("scenarios")
+ROOT = Path(__file__).resolve().parents[2]
+CLAIMS_JSON = Path(__file__).resolve().parents[1] / "data" / "claims.json"
+CLAIMS_MD = ROOT / "docs" / "claims.md"
+
+#: (law, task) -> scenario file
+RUNS = {
+    ("extended", "task1"): "paper_task1_penetration.yaml",
+    ("extended", "task2"): "paper_task2_turn_climb.yaml",
+    ("printed", "task1"): "paper_task1_printed_law.yaml",
+    ("printed", "task2"): "paper_task2_printed_law.yaml",
+}
+#: runs beyond the tasks: name -> (law, the task's scenario, its faults replaced by these, plant). A
+#: surface locked in place is case 4 of (12) (rho = 0), which the paper claims and its proof, which
+#: divides by rho, does not cover (docs/paper-errata.md, E18): UAV 2's aileron held from 6 s, mid-manoeuvre.
+EXTRA = {
+    "extended.task2_stuck_aileron.analytic": ("extended", "task2", [{"uav": 2, "channel": "aileron",
+                                               "kind": "lock_in_place", "start_s": 6.0, "end_s": 18.0}], "analytic"),
+}  # fmt: skip
+#: the error windows of tests/test_paper_tasks.py: (channel, start s, end s)
+WINDOWS = {
+    "task1": [("theta", 9, 12), ("theta", 16, 18), ("phi", 3, 18), ("psi", 3, 18), ("V", 10, 18)],
+    "task2": [("phi", 8, 15), ("theta", 8, 15), ("psi", 8, 15), ("phi", 18, 24), ("theta", 18, 24), ("psi", 18, 24)],
+}
+DEG = 180.0 / math.pi
+#: the topics the claims do not read, off (the controller's telemetry stays at every tick)
+DECIMATION = {f"/uav{{i}}/{n}": 10**9 for n in ("applied", "actuator", "network")}
+
+
+def _round(x: float, decimals: int) -> float:
+    return float(round(x, decimals))
+
+
+def window_errors(log: Any, task: str) -> dict[str, float]:
+    """Worst |error| over the UAVs in each window of ``task`` against the unsmoothed step (deg; V m/s).
+    A window the run did not reach is left out."""
+    out = {}
+    ids = log.uav_ids()
+    t = log.uav(ids[0]).state.t
+    for ch, lo, hi in WINDOWS[task]:
+        worst = None
+        for i in ids:
+            x, r = log.uav(i).state[ch], log.uav(i).reference[ch + "_step"]
+            n = min(len(x), len(r))
+            e = x[:n] - r[:n]
+            if ch != "V":
+                e = np.degrees((e + math.pi) % (2 * math.pi) - math.pi)
+            m = (t[:n] >= lo) & (t[:n] <= hi)
+            if m.any():
+                worst = max(worst or 0.0, float(np.max(np.abs(e[m]))))
+        if worst is not None and t[-1] >= hi:
+            out[f"{ch}_{lo}_{hi}"] = worst
+    return out
+
+
+def quadratic_form(log: Any, airframe: Any, rho_air: dict[int, float], weighting: str) -> dict[str, float]:
+    """Along the run, over every UAV and tick: the smallest eigenvalue of the symmetric part of
+    M = eta B W B' eta^-1 normalised by lambda_min(B W B') (so 1 means no loss, < 0 indefinite), the
+    first time it is < 0, the share of ticks with e' M e < 0, and the largest |r| / F_r."""
+    lam_min, first_neg, n_neg, n_all, r_max = math.inf, math.inf, 0, 0, 0.0
+    for i in log.uav_ids():
+        c, s = log.uav(i).controller, log.uav(i).state
+        n = min(len(c.t), len(s.t))
+        F_r = float(log.scenario_model().constraints.rates_degps.r) / DEG
+        for k in range(0, n, 5):
+            V = float(s.V[k])
+            C0 = np.array(control_effectiveness(airframe, 0.5 * rho_air[i] * V * V))
+            B = np.linalg.inv(np.array(airframe.inertia)) @ C0
+            W = np.diag(1.0 / (B**2).sum(0)) if weighting != "none" else np.eye(3)
+            eta = np.array([c[f"eta_w_{a}"][k] for a in "pqr"])
+            M = np.diag(eta) @ B @ W @ B.T @ np.diag(1.0 / eta)
+            ref = np.linalg.eigvalsh(B @ W @ B.T)[0]
+            lm = float(np.linalg.eigvalsh(0.5 * (M + M.T))[0]) / ref
+            e = np.array([c[f"e_w_{a}"][k] for a in "pqr"])
+            lam_min = min(lam_min, lm)
+            if lm < 0.0:
+                first_neg = min(first_neg, float(c.t[k]))
+            n_neg += int(e @ M @ e < 0.0)
+            n_all += 1
+            r_max = max(r_max, abs(float(s.r[k])) / F_r)
+    return {"lambda_min_rel": lam_min, "first_indefinite_s": first_neg, "share_negative": n_neg / max(n_all, 1),
+            "r_over_F_max": r_max}  # fmt: skip
+
+
+def fly_with_terms(loaded: Any, plant: str) -> tuple[Any, Any, dict[int, list]]:
+    """Fly ``loaded`` with the Python law recording every command's split (FixedTimeFTC.term_log)."""
+    from flightsim.log.reader import RunLogSink
+    from flightsim.scenario import LoadedScenario
+    from flightsim.sim import Simulation
+
+    sc = loaded.model
+    gains = dict(sc.controller.gains["fixed-time-ftc"], implementation="python")
+    ctl = sc.controller.model_copy(update={"gains": {**sc.controller.gains, "fixed-time-ftc": gains}})
+    spec = sc.log.model_copy(update={"decimation": {**sc.log.decimation, **DECIMATION}})
+    sc = sc.model_copy(update={"controller": ctl, "log": spec})
+    mem = RunLogSink(path=f"<{loaded.name}-{plant}>")
+    sim = Simulation(LoadedScenario(sc, loaded.path, loaded.text), mem, plant=plant, controller="fixed-time-ftc")
+    terms = {}
+    for i, c in zip(sim.ids, sim.controllers):
+        c.term_log = terms[i] = []
+    res = sim.run()
+    return res, mem.log(), terms
+
+
+def estimates(log: Any) -> dict[str, float]:
+    """How far the adaptive estimates moved over the run, every UAV: the largest |Phi_w^|, |Phi_v^|,
+    |g_v^| and |D^| (rad/s^2), and beta^ at the end over beta^ at the start (largest over the UAVs)."""
+    out = {"Phi_w_max": 0.0, "Phi_v_max": 0.0, "g_v_max": 0.0, "D_hat_max": 0.0, "beta_w_ratio": 0.0,
+           "beta_v_ratio": 0.0}  # fmt: skip
+    for i in log.uav_ids():
+        c = log.uav(i).controller
+        for k in ("Phi_w", "Phi_v", "g_v"):
+            out[f"{k}_max"] = max(out[f"{k}_max"], float(np.max(np.abs(c[k]))))
+        out["D_hat_max"] = max([out["D_hat_max"]] + [float(np.max(np.abs(c[f"D_hat_{a}"]))) for a in "pqr"])
+        for k in ("beta_w", "beta_v"):
+            out[f"{k}_ratio"] = max(out[f"{k}_ratio"], float(c[k][-1] / c[k][0]))
+    return out
+
+
+CHANNELS = {"w": ("aileron", "elevator", "rudder"), "v": ("thrust",)}
+
+
+#: a run that ends early is measured up to this long before its end (s): the last ticks before a
+#: breach, where eta_w -> infinity, would otherwise decide every rms
+CUT_BEFORE_END_S = 0.5
+
+
+def term_rms(terms: dict[int, list], dt: float, t_end: float | None = None) -> dict[str, dict[str, float]]:
+    """rms over every UAV and tick of each term's share, per channel: {channel: {term: rms}}
+    (deflections in deg, thrust in N); up to ``t_end`` - CUT_BEFORE_END_S when ``t_end`` is given."""
+    out: dict[str, dict[str, float]] = {}
+    n = None if t_end is None else max(int((t_end - CUT_BEFORE_END_S) / dt), 1)
+    rows = [r for log in terms.values() for r in log[:n]]
+    if not rows:
+        return out
+    for key in rows[0]:
+        loop, name = key.split(".")
+        arr = np.array([r[key] for r in rows])
+        for k, ch in enumerate(CHANNELS[loop]):
+            scale = DEG if loop == "w" else 1.0
+            out.setdefault(ch, {})[name] = float(np.sqrt(np.mean(arr[:, k] ** 2))) * scale
+    return out
+
+
+def measure(
+    law: str, task: str, plant: str, aircraft: str | None = None, terms: bool = True, faults: list | None = None
+) -> dict[str, Any]:
+    """Every claim of one run (law, task, plant), unrounded (SI except angles in deg); ``faults``
+    (scenario entries) replace the task's faults when given."""
+    import yaml
+
+    from flightsim.analysis.compare import fly
+    from flightsim.scenario import LoadedScenario, load_scenario, parse_scenario
+
+    loaded = load_scenario(SCENARIOS / RUNS[(law, task)])
+    if faults is not None:
+        data = yaml.safe_load(loaded.text)
+        data["faults"] = faults
+        loaded = LoadedScenario(parse_scenario(data, str(loaded.path)), loaded.path, yaml.safe_dump(data))
+    if aircraft is not None:
+        loaded = LoadedScenario(loaded.model.model_copy(update={"aircraft": aircraft}), loaded.path, loaded.text)
+    if terms:
+        res, log, tl = fly_with_terms(loaded, plant)
+    else:
+        res, log = fly(loaded, plant, "fixed-time-ftc", decimation=DECIMATION)
+        tl = {}
+    sc = loaded.model
+    af = load_airframe(sc.aircraft)
+    rho_air = {i: isa_density(sc.origin.altitude_m + u.initial.position_m.height) for i, u in enumerate(sc.uavs, 1)}
+    g = sc.controller.gains["fixed-time-ftc"]
+    out: dict[str, Any] = {
+        "scenario": RUNS[(law, task)],
+        "law": log.run.get("law"),
+        "additions": log.run.get("additions"),
+        "end": res.reason.value,
+        "t_end_s": res.t_end,
+        "message": res.message,
+        "min_margin": min(res.min_margin.values()),
+        "errors": window_errors(log, task),
+        "quadratic_form": quadratic_form(log, af, rho_air, g.get("input_weighting", "none")),
+    }
+    out["estimates"] = estimates(log)
+    if tl:
+        out["terms_rms"] = term_rms(tl, sc.dt_s, None if res.ok else res.t_end)
+    return out
+
+
+def study(plants: tuple[str, ...] = ("jsbsim", "analytic"), aircraft: str | None = None) -> dict[str, Any]:
+    """Every run's claims: {"runs": {"<law>.<task>.<plant>": measure(...)}}."""
+    runs = {}
+    for law, task in RUNS:
+        for plant in plants:
+            # the term split needs the Python law: once per (law, task), on the first plant
+            runs[f"{law}.{task}.{plant}"] = measure(law, task, plant, aircraft, terms=plant == plants[0])
+    for key, (law, task, faults, plant) in EXTRA.items():
+        if plant in plants:
+            runs[key] = measure(law, task, plant, aircraft, terms=False, faults=faults)
+    return {"aircraft": aircraft or "as in the scenarios", "plants": list(plants), "runs": runs}
+
+
+#: how many decimals each quantity is quoted with (docs/claims.md); the test enforces +-1 unit of the
+#: last one (0.02 quoted: within [0.01, 0.03])
+DECIMALS = {"errors": 2, "min_margin": 2, "t_end_s": 2, "terms_rms": 3, "lambda_min_rel": 2, "share_negative": 2,
+            "r_over_F_max": 2, "first_indefinite_s": 2}  # fmt: skip
+
+
+#: quantities quoted with significant digits instead (the estimates span many decades); the test
+#: enforces +-1 unit of the last one
+SIGNIFICANT = {"estimates": 3}
+
+
+def sig_round(x: float, digits: int) -> float:
+    return float(f"{x:.{digits}g}")
+
+
+def rounded(claims: dict[str, Any]) -> dict[str, Any]:
+    """The claims as quoted: every number rounded to its DECIMALS (or SIGNIFICANT digits)."""
+
+    def rnd(key: str, v: Any) -> Any:
+        if isinstance(v, dict):
+            return {k: rnd(key if key in ("errors", "terms_rms", "estimates") else k, x) for k, x in v.items()}
+        if isinstance(v, (float, int)) and not isinstance(v, bool):
+            v = float(v)
+            if not math.isfinite(v):
+                return None
+            if key in SIGNIFICANT:
+                return sig_round(v, SIGNIFICANT[key])
+            return _round(v, DECIMALS.get(key, 3))
+        return v
+
+    return {**claims, "runs": {k: {f: rnd(f, x) for f, x in r.items()} for k, r in claims["runs"].items()}}
+
+
+def _fmt(x: Any, d: int = 2) -> str:
+    return "-" if x is None else f"{x:.{d}f}"
+
+
+def render(claims: dict[str, Any]) -> str:
+    """docs/claims.md from the rounded claims."""
+    runs = claims["runs"]
+    plants = claims["plants"]
+    L = ["# The numbers the docs quote (generated)", "",
+         "Written by `python -m flightsim.studies.claims` (do not edit by hand); the same numbers in",
+         "`flightsim/data/claims.json`; `tests/test_claims.py` flies the runs and holds each number to +-1 unit",
+         f"of its last quoted digit. Aircraft: {claims['aircraft']}. `extended` = the shipped `paper_task*.yaml`",
+         "(the printed law plus the additions listed); `printed` = `paper_task*_printed_law.yaml` (no addition).",
+         "Errors against the unsmoothed step, worst of the three UAVs (deg; V in m/s).", ""]  # fmt: skip
+    L += ["## How each run ends", "", "| law | task | plant | additions | end | t (s) | min margin |",
+          "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for key, r in runs.items():
+        law, task, plant = key.split(".")
+        end = r["end"] if r["end"] == "finished" else f"{r['end']}: {r['message']}"
+        L.append(f"| {law} | {task} | {plant} | {r['additions'] or 'none'} | {end} | {_fmt(r['t_end_s'])} "
+                 f"| {_fmt(r['min_margin'])} |")  # fmt: skip
+    for task in ("task1", "task2"):
+        keys = [f"{law}.{task}.{p}" for law in ("extended", "printed") for p in plants]
+        cols = [w for w in runs[keys[0]]["errors"]]
+        L += ["", f"## {task}: errors in the windows of tests/test_paper_tasks.py", "",
+              "| law, plant | " + " | ".join(c.replace("_", " ", 1).replace("_", "-") + " s" for c in cols) + " |",
+              "|---|" + "---|" * len(cols)]  # fmt: skip
+        for k in keys:
+            e = runs[k]["errors"]
+            L.append(f"| {k.split('.')[0]}, {k.split('.')[2]} | " + " | ".join(_fmt(e.get(c)) for c in cols) + " |")
+    L += ["", "## The quadratic form of (34) along each run", "",
+          "lambda = the smallest eigenvalue of sym(eta_w B W B' eta_w^-1) over lambda_min(B W B') (1: no loss;",
+          "< 0: the feedback term of the e_w subsystem can inject energy, the barrier proof's step fails);",
+          "first t it is < 0; share of ticks (every 5th) with e' M e < 0; largest |r| / F_r.", "",
+          "| law | task | plant | min lambda | first t < 0 (s) | share e'Me < 0 | max abs(r) / F_r |",
+          "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for key, r in runs.items():
+        q = r["quadratic_form"]
+        L.append(f"| {' | '.join(key.split('.'))} | {_fmt(q['lambda_min_rel'])} | {_fmt(q['first_indefinite_s'])} "
+                 f"| {_fmt(q['share_negative'])} | {_fmt(q['r_over_F_max'])} |")  # fmt: skip
+    L += ["", "## How far the adaptive estimates moved", "",
+          "Largest |Phi_w^| (35), |Phi_v^| (31), |g_v^| (32), |D^| (rad/s^2) over every UAV and tick; beta^ at the",
+          "end of the run over its initial value (largest over the UAVs; 1: it did not move).", "",
+          "| law | task | plant | Phi_w max | Phi_v max | g_v max | D^ max | beta_w end/start | beta_v end/start |",
+          "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for key, r in runs.items():
+        e = r["estimates"]
+        L.append(f"| {' | '.join(key.split('.'))} | " + " | ".join(f"{e[k]:.3g}" for k in ("Phi_w_max", "Phi_v_max",
+                 "g_v_max", "D_hat_max", "beta_w_ratio", "beta_v_ratio")) + " |")  # fmt: skip
+    L += ["", "## What does the work: rms of each term's share of the command", "",
+          "Per channel, over every UAV and tick of the run (flown on the first plant): the feedback deflection",
+          "of (34) split by each term's share of |zeta_w|^2 (fixed_time = K4, K5 terms; coupling = lambda K1",
+          "(R2^-1)' eta_phi xi_phi; nominal = eta_w J0^-1 (gyro + N0); mu; rbf = the Phi_w term (35); young =",
+          "the h_w2 term; filter = -xi_wd'), the feedforward (trim and sideslip) and the moment estimate",
+          "-B^-1 D^; the sum of these is the command. beta_effect (not in the sum): command less the command",
+          "with beta_w^ at its initial value. Thrust (30): alpha_v's terms, the bias estimate g^_v. deg; N.",
+          f"A run that breaches is measured up to {CUT_BEFORE_END_S:g} s before the breach (eta_w grows without",
+          "bound there and its last ticks would decide every rms).", ""]  # fmt: skip
+    for key, r in runs.items():
+        if "terms_rms" not in r:
+            continue
+        tr = r["terms_rms"]
+        names = list(tr["aileron"])
+        L += [f"{key}:", "", "| channel | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+        for ch in ("aileron", "elevator", "rudder"):
+            L.append(f"| {ch} | " + " | ".join(_fmt(tr[ch][n], 3) for n in names) + " |")
+        vn = list(tr["thrust"])
+        L += ["", "| thrust | " + " | ".join(vn) + " |", "|---|" + "---|" * len(vn),
+              "| N | " + " | ".join(_fmt(tr["thrust"][n], 3) for n in vn) + " |", ""]  # fmt: skip
+    return "\n".join(L) + "\n"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--plants", default="jsbsim,analytic")
+    ap.add_argument("--aircraft", default=None, help="fly the scenarios on this aircraft instead of theirs")
+    ap.add_argument("--md", default=None, help=f"output Markdown (default {CLAIMS_MD}, or none with --aircraft)")
+    ap.add_argument("--json", default=None, help=f"output JSON (default {CLAIMS_JSON}, or none with --aircraft)")
+    a = ap.parse_args()
+    claims = rounded(study(tuple(p.strip() for p in a.plants.split(",") if p.strip()), a.aircraft))
+    text = json.dumps(claims, indent=1, sort_keys=True) + "\n"
+    md = render(json.loads(text))  # from the JSON as written, so that the two agree (tests/test_claims.py)
+    md_path = a.md or (None if a.aircraft else CLAIMS_MD)
+    js_path = a.json or (None if a.aircraft else CLAIMS_JSON)
+    if md_path:
+        Path(md_path).write_text(md)
+    if js_path:
+        Path(js_path).write_text(text)
+    print(md)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,196 @@
+"""The two laws of fixed-time-ftc named apart, and the numbers docs/claims.md quotes held to their
+quoted precision.
+
+- ``law``: ``printed`` refuses any addition (one message naming the gain), ``extended`` needs one,
+  unset it is named from the additions; the run metadata and ``flightsim run`` say which law flew.
+- The command split of FixedTimeFTC._terms sums to the command the law gave (so the "what does the
+  work" table adds up to what flew).
+- docs/claims.md is flightsim/data/claims.json rendered; every run of the claims study flown again
+  gives each quoted number within one unit of its last quoted digit (0.02 quoted: 0.01-0.03; the
+  estimates, quoted with 3 significant digits, within one unit of the third).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+from pydantic import ValidationError
+
+from controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
+from flightsim.studies import claims as C
+from flightsim.studies.common import paper_gains
+
+
+def test_printed_law_refuses_additions():
+    with pytest.raises(ValidationError, match=r"law printed: expected every addition off, got moment_estimate_gain"):
+        FixedTimeGains(law="printed", moment_estimate_gain=150.0)
+    with pytest.raises(ValidationError, match="law extended: expected at least one addition"):
+        FixedTimeGains(law="extended")
+    assert FixedTimeGains().law_info() == ("printed", ())
+    assert FixedTimeGains(start="trim").law_info() == ("extended", ("trim_start",))
+
+
+def test_shipped_tasks_name_their_additions():
+    g = FixedTimeGains.model_validate(paper_gains())
+    assert g.law_info() == ("extended", tuple(ADDITIONS))  # every addition is on in the shipped tasks
+
+
+def test_run_metadata_and_cli_name_the_law(tmp_path, capsys):
+    from flightsim.analysis.compare import fly, with_duration
+    from flightsim.cli import main
+    from flightsim.scenario import load_scenario
+
+    for law, adds in (("printed", ""), ("extended", ",".join(ADDITIONS))):
+        loaded = with_duration(load_scenario(C.SCENARIOS / C.RUNS[(law, "task1")]), 0.02)
+        _, log = fly(loaded, "analytic", "fixed-time-ftc")
+        assert (log.run["law"], log.run["additions"]) == (law, adds)
+    _, log = fly(with_duration(load_scenario(C.SCENARIOS / C.RUNS[("printed", "task1")]), 0.02), "analytic", "pid")
+    assert "law" not in log.run  # a controller without a printed/extended law
+    out = tmp_path / "x.mcap"
+    src = (C.SCENARIOS / C.RUNS[("printed", "task1")]).read_text().replace("duration_s: 18.0", "duration_s: 0.02")
+    (tmp_path / "s.yaml").write_text(src)
+    assert main(["run", str(tmp_path / "s.yaml"), "--plant", "analytic", "-o", str(out), "-q"]) == 0
+    assert "fixed-time-ftc (printed law): finished" in capsys.readouterr().out
+
+
+def test_term_split_sums_to_the_command():
+    from flightsim.analysis.compare import with_duration
+    from flightsim.scenario import load_scenario
+
+    for law in ("extended", "printed"):
+        loaded = with_duration(load_scenario(C.SCENARIOS / C.RUNS[(law, "task2")]), 0.3)
+        res, log, terms = C.fly_with_terms(loaded, "analytic")
+        assert res.ok
+        c = log.uav(2).controller
+        additive = [k for k in terms[2][0] if k.startswith("w.") and k != "w.beta_effect"]
+        for n, row in enumerate(terms[2]):
+            for k, ch in enumerate(("aileron", "elevator", "rudder")):
+                total = sum(row[a][k] for a in additive)
+                assert total == pytest.approx(float(c[f"delta0_{ch}"][n]), rel=1e-9, abs=1e-12)
+            vsum = sum(v[0] for key, v in row.items() if key.startswith("v.") and key != "v.beta_effect")
+            assert vsum == pytest.approx(float(c.T0[n]), rel=1e-9, abs=1e-9)
+
+
+def test_claims_md_is_claims_json_rendered():
+    data = json.loads(C.CLAIMS_JSON.read_text())
+    assert C.render(data) == C.CLAIMS_MD.read_text()
+
+
+def _close(quoted, fresh, decimals: int, where: str) -> None:
+    if quoted is None:  # quoted as "-" (not reached, or never)
+        assert fresh is None or not math.isfinite(fresh), where
+        return
+    assert fresh is not None and abs(fresh - quoted) <= 10.0**-decimals + 1e-12, (where, quoted, fresh)
+
+
+def _check(quoted: dict, fresh: dict, key: str) -> None:
+    assert (fresh["end"], fresh["law"], fresh["additions"]) == (quoted["end"], quoted["law"], quoted["additions"]), key
+    _close(quoted["t_end_s"], fresh["t_end_s"], C.DECIMALS["t_end_s"], key + " t_end")
+    _close(quoted["min_margin"], fresh["min_margin"], C.DECIMALS["min_margin"], key + " margin")
+    assert set(fresh["errors"]) == set(quoted["errors"]), key
+    for w, v in quoted["errors"].items():
+        _close(v, fresh["errors"][w], C.DECIMALS["errors"], f"{key} {w}")
+    for f, v in quoted["quadratic_form"].items():
+        _close(v, fresh["quadratic_form"][f], C.DECIMALS[f], f"{key} {f}")
+    for f, v in quoted["estimates"].items():
+        unit = 10.0 ** (math.floor(math.log10(abs(v))) - C.SIGNIFICANT["estimates"] + 1) if v else 1e-300
+        assert abs(fresh["estimates"][f] - v) <= unit * (1 + 1e-9), (key, f, v, fresh["estimates"][f])
+    for ch, row in quoted.get("terms_rms", {}).items():
+        for name, v in row.items():
+            _close(v, fresh["terms_rms"][ch][name], C.DECIMALS["terms_rms"], f"{key} {ch} {name}")
+
+
+@pytest.mark.parametrize("key", sorted(json.loads(C.CLAIMS_JSON.read_text())["runs"]))
+def test_quoted_numbers_hold(key):
+    quoted = json.loads(C.CLAIMS_JSON.read_text())["runs"][key]
+    if key in C.EXTRA:
+        law, task, faults, plant = C.EXTRA[key]
+        _check(
+            quoted,
+            C.rounded({"runs": {key: C.measure(law, task, plant, terms=False, faults=faults)}})["runs"][key],
+            key,
+        )
+        return
+    law, task, plant = key.split(".")
+    # the term split needs the Python law (slow): checked where the study measured it on the runs that
+    # end early (the printed law's), the rest of each run's claims with the compiled law
+    terms = "terms_rms" in quoted and law == "printed"
+    if not terms:
+        quoted = {k: v for k, v in quoted.items() if k != "terms_rms"}
+    _check(quoted, C.rounded({"runs": {key: C.measure(law, task, plant, terms=terms)}})["runs"][key], key)
+
+
+@pytest.mark.parametrize("weighting", ["lyapunov", "rate_error"])
+def test_moment_estimate_cancels_its_lyapunov_cross_term(weighting):
+    """Along a trajectory (Task 2, extended law, through the yaw ramp where |r| nears 0.7 F_r), the
+    numerical derivative of L_D = sum_k (D_k - D^_k)^2 / (2 Gamma_k) for a constant D must equal
+    -sum_k (D_k - D^_k) eta_w,k e_w,k, the term it has to cancel in the e_w subsystem's Lyapunov
+    function (docs/controller.md). Gamma_k = gamma_D F_k^4. The "lyapunov" weighting satisfies it
+    to the Euler step; the rate-error weighting K1 e_w does not once the rates are away from 0."""
+    import numpy as np
+    import yaml
+
+    from flightsim.analysis.compare import fly
+    from flightsim.scenario import LoadedScenario, parse_scenario
+
+    data = yaml.safe_load((C.SCENARIOS / C.RUNS[("extended", "task2")]).read_text())
+    g = data["controller"]["gains"]["fixed-time-ftc"]
+    g["moment_estimate_weighting"] = weighting
+    data["duration_s"] = 7.5
+    res, log = fly(LoadedScenario(parse_scenario(data, "t"), None, yaml.safe_dump(data)), "analytic", "fixed-time-ftc")
+    assert res.ok
+    c = log.uav(2).controller
+    F = np.radians([10.0, 10.0, 5.0])
+    Gam = g["moment_estimate_gain"] * F**4
+    D = np.array([3.0, -2.0, 1.0])  # any constant moment uncertainty (rad/s^2)
+    Dh = np.stack([c[f"D_hat_{a}"] for a in "pqr"], axis=1)  # the estimate in use at each tick
+    eta = np.stack([c[f"eta_w_{a}"] for a in "pqr"], axis=1)
+    e = np.stack([c[f"e_w_{a}"] for a in "pqr"], axis=1)
+    dt = float(c.t[1] - c.t[0])
+    L = ((D - Dh) ** 2 / (2 * Gam)).sum(1)
+    dL = (L[1:] - L[:-1]) / dt  # over tick n -> n + 1
+    cross = -((D - Dh[:-1]) * eta[:-1] * e[:-1]).sum(1)
+    m = (c.t[:-1] > 5.5) & (np.abs(cross) > 1e-3 * np.abs(cross).max())  # the ramp; |r| up to 0.7 F_r
+    assert np.max(np.abs(np.degrees(log.uav(2).state.r))) > 3.0
+    rel = np.abs(dL[m] - cross[m]) / np.abs(cross[m])
+    if weighting == "lyapunov":
+        assert np.median(rel) < 1e-3 and np.max(rel) < 0.05
+    else:
+        assert np.max(rel) > 0.3  # K1 / eta_w differs from F^4 by (F^2 - w^2)^3 / ((F^2 + w^2) F^4)
+
+
+@pytest.mark.parametrize("case", [4, 6])
+def test_robustness_claim_holds_on_two_small_cases(case):
+    """docs/controller.md, "Scenarios it was not tuned on": every seeded case finishes without a breach,
+    attitude errors <= 0.13 deg and margins >= 0.28 (JSBSim). Held here on the two-UAV cases 4 and 6
+    (the others cost too long for the suite), at the quoted precision (+-0.01)."""
+    import random
+
+    from flightsim.studies import robustness as R
+
+    rng = random.Random(0)  # the study's default seed: cases are drawn in sequence
+    for k in range(case + 1):
+        data = R.random_case(rng, k, {})
+    data["controller"] = {"name": "fixed-time-ftc", "gains": {"fixed-time-ftc": paper_gains()}}
+    assert len(data["uavs"]) == 2
+    out = R.measure(data, "jsbsim")
+    assert out["end"] == "finished", out
+    assert out["min_margin"] >= 0.28 - 0.01, out
+    for c in ("phi", "theta", "psi"):
+        assert out[f"max_err_{c}"] <= 0.13 + 0.01, (c, out)
+
+
+def test_report_explains_t_max_and_flags_the_vacuous_bounds():
+    from flightsim.analysis.compare import fly, with_duration
+    from flightsim.analysis.metrics import metrics_of
+    from flightsim.analysis.report import format_report
+    from flightsim.scenario import load_scenario
+
+    _, log = fly(with_duration(load_scenario(C.SCENARIOS / C.RUNS[("extended", "task1")]), 0.02), "analytic",
+                 "fixed-time-ftc")  # fmt: skip
+    text = format_report(metrics_of(log))
+    assert "chi1 = min(c_v1 2^p_v, sigma_v)" in text
+    # every bound (T_max_w_error 9.9 s the shortest) is longer than this 0.02 s run
+    assert "vacuous for this 0.02 s run (longer than it): T_max_v, T_max_w, T_max_v_error, T_max_w_error" in text
