@@ -139,8 +139,9 @@ def test_plot_verb_and_fault_windows(ftc_log, tmp_path, capsys):
     assert fault_windows(L, 1) == {ch: [] for ch in ("thrust", "aileron", "elevator", "rudder")}
     assert main(["plot", str(ftc_log), "-o", str(tmp_path / "figs")]) == 0
     names = sorted(p.name for p in (tmp_path / "figs").iterdir())
-    assert names == ["adaptive.png", "commands.png", "fig4_errors.png", "fig4_states.png", "margins.png"]
-    assert capsys.readouterr().out.count(".png") == 5
+    assert names == ["adaptive.png", "command_split.png", "commands.png", "fig4_errors.png", "fig4_states.png",
+                     "margins.png"]  # fmt: skip
+    assert capsys.readouterr().out.count(".png") == 6
 
 
 @pytest.mark.parametrize("path", sorted(SCENARIOS.glob("*.yaml")), ids=lambda p: p.stem)

@@ -19,6 +19,7 @@ import pytest
 from pydantic import ValidationError
 
 from controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
+from flightsim.analysis.plots import command_split as plot_split
 from flightsim.studies import claims as C
 from flightsim.studies.common import paper_gains
 
@@ -71,6 +72,13 @@ def test_term_split_sums_to_the_command():
                 assert total == pytest.approx(float(c[f"delta0_{ch}"][n]), rel=1e-9, abs=1e-12)
             vsum = sum(v[0] for key, v in row.items() if key.startswith("v.") and key != "v.beta_effect")
             assert vsum == pytest.approx(float(c.T0[n]), rel=1e-9, abs=1e-9)
+        # flightsim plot's split, computed from the log alone, against the law's own
+        split = plot_split(log, 2)
+        for k, ch in enumerate(("aileron", "elevator", "rudder")):
+            law_D = [row["w.moment_estimate"][k] for row in terms[2]]
+            law_ff = [row["w.feedforward"][k] for row in terms[2]]
+            assert split[ch]["moment_estimate"] == pytest.approx(law_D, rel=1e-9, abs=1e-12)
+            assert split[ch]["feedforward"] == pytest.approx(law_ff, rel=1e-9, abs=1e-12)
 
 
 def test_claims_md_is_claims_json_rendered():
