@@ -51,12 +51,16 @@ RUNS = {
     ("printed", "task1"): "paper_task1_printed_law.yaml",
     ("printed", "task2"): "paper_task2_printed_law.yaml",
 }
-#: runs beyond the tasks: name -> (law, the task's scenario, its faults replaced by these, plant). A
-#: surface locked in place is case 4 of (12) (rho = 0), which the paper claims and its proof, which
-#: divides by rho, does not cover (docs/paper-errata.md, E18): UAV 2's aileron held from 6 s, mid-manoeuvre.
-EXTRA = {
-    "extended.task2_stuck_aileron.analytic": ("extended", "task2", [{"uav": 2, "channel": "aileron",
-                                               "kind": "lock_in_place", "start_s": 6.0, "end_s": 18.0}], "analytic"),
+#: runs beyond the tasks: name -> the law and task flown, the plant, and what is changed: ``faults``
+#: replace the task's, ``gains`` override its gains, ``terms`` measures the command split too.
+#: - a surface locked in place is case 4 of (12) (rho = 0), which the paper claims and its proof,
+#:   which divides by rho, does not cover (docs/paper-errata.md, E18): UAV 2's aileron held from 6 s;
+#: - the RBF network of (34)-(35) made to act (gamma_w1 1 instead of 1e-6, h_w1 30 instead of 1000).
+EXTRA: dict[str, dict[str, Any]] = {
+    "extended.task2_stuck_aileron.analytic": {"law": "extended", "task": "task2", "plant": "analytic", "faults": [
+        {"uav": 2, "channel": "aileron", "kind": "lock_in_place", "start_s": 6.0, "end_s": 18.0}]},
+    "extended.task1_rbf_acting.analytic": {"law": "extended", "task": "task1", "plant": "analytic",
+                                           "gains": {"h_w1": 30.0, "gamma_w": [1.0, 1.0e-7]}, "terms": True},
 }  # fmt: skip
 #: the error windows of tests/test_paper_tasks.py: (channel, start s, end s)
 WINDOWS = {
@@ -184,19 +188,27 @@ def term_rms(terms: dict[int, list], dt: float, t_end: float | None = None) -> d
 
 
 def measure(
-    law: str, task: str, plant: str, aircraft: str | None = None, terms: bool = True, faults: list | None = None
+    law: str,
+    task: str,
+    plant: str,
+    aircraft: str | None = None,
+    terms: bool = True,
+    faults: list | None = None,
+    gains: dict | None = None,
 ) -> dict[str, Any]:
     """Every claim of one run (law, task, plant), unrounded (SI except angles in deg); ``faults``
-    (scenario entries) replace the task's faults when given."""
+    (scenario entries) replace the task's faults, ``gains`` override fixed-time-ftc's, when given."""
     import yaml
 
     from flightsim.analysis.compare import fly
     from flightsim.scenario import LoadedScenario, load_scenario, parse_scenario
 
     loaded = load_scenario(SCENARIOS / RUNS[(law, task)])
-    if faults is not None:
+    if faults is not None or gains is not None:
         data = yaml.safe_load(loaded.text)
-        data["faults"] = faults
+        if faults is not None:
+            data["faults"] = faults
+        data["controller"]["gains"]["fixed-time-ftc"].update(gains or {})
         loaded = LoadedScenario(parse_scenario(data, str(loaded.path)), loaded.path, yaml.safe_dump(data))
     if aircraft is not None:
         loaded = LoadedScenario(loaded.model.model_copy(update={"aircraft": aircraft}), loaded.path, loaded.text)
@@ -233,9 +245,10 @@ def study(plants: tuple[str, ...] = ("jsbsim", "analytic"), aircraft: str | None
         for plant in plants:
             # the term split needs the Python law: once per (law, task), on the first plant
             runs[f"{law}.{task}.{plant}"] = measure(law, task, plant, aircraft, terms=plant == plants[0])
-    for key, (law, task, faults, plant) in EXTRA.items():
-        if plant in plants:
-            runs[key] = measure(law, task, plant, aircraft, terms=False, faults=faults)
+    for key, x in EXTRA.items():
+        if x["plant"] in plants:
+            runs[key] = measure(x["law"], x["task"], x["plant"], aircraft, x.get("terms", False), x.get("faults"),
+                                x.get("gains"))  # fmt: skip
     return {"aircraft": aircraft or "as in the scenarios", "plants": list(plants), "runs": runs}
 
 
