@@ -201,3 +201,16 @@ def test_report_explains_t_max_and_flags_the_vacuous_bounds():
     assert "chi1 = min(c_v1 2^p_v, sigma_v)" in text
     # every bound (T_max_w_error 9.9 s the shortest) is longer than this 0.02 s run
     assert "vacuous for this 0.02 s run (longer than it): T_max_v, T_max_w, T_max_v_error, T_max_w_error" in text
+
+
+def test_positivity_caps_hold():
+    """The per-axis limits of (34)'s positivity condition that docs/claims.md quotes, recomputed."""
+    from flightsim.airframe import load_airframe
+
+    quoted = json.loads(C.CLAIMS_JSON.read_text())["positivity_caps"]
+    F = tuple(math.radians(x) for x in (10.0, 10.0, 5.0))
+    for w, caps in quoted.items():
+        fresh = C.positivity_caps(load_airframe("aerosonde"), w, F)
+        for k, v in caps.items():
+            _close(v, fresh[k], C.DECIMALS["caps"], f"{w} {k}")
+    assert quoted["equalise_scheduled"]["r"] < 0.7  # the shipped cap on r lies beyond it (docs/controller.md)

@@ -127,6 +127,40 @@ def quadratic_form(log: Any, airframe: Any, rho_air: dict[int, float], weighting
             "r_over_F_max": r_max}  # fmt: skip
 
 
+def positivity_caps(
+    airframe: Any, weighting: str, F: tuple[float, float, float], V: float = 40.0, rho: float = 1.225
+) -> dict[str, float | None]:
+    """Per body axis alone, the largest |w_k| / F_k below which the symmetric part of
+    M = eta_w B W B' eta_w^-1 (the feedback term of (34)'s e_w subsystem, rho = I) stays positive
+    definite, with the other rates 0 (bisection to 1e-4); None when it stays so up to the bound. B
+    scales with the dynamic pressure as a whole, and positivity does not depend on a positive scalar,
+    so neither do these (V in m/s and rho in kg/m^3 only fix the shape of B)."""
+    B = np.linalg.inv(np.array(airframe.inertia)) @ np.array(control_effectiveness(airframe, 0.5 * rho * V * V))
+    W = np.diag(1.0 / (B**2).sum(0)) if weighting != "none" else np.eye(3)
+    Fa = np.array(F)
+
+    def lam(k: int, s: float) -> float:
+        w = np.zeros(3)
+        w[k] = s * Fa[k]
+        eta = (Fa**2 + w**2) / (Fa**2 - w**2) ** 2
+        M = np.diag(eta) @ B @ W @ B.T @ np.diag(1.0 / eta)
+        return float(np.linalg.eigvalsh(0.5 * (M + M.T))[0])
+
+    out: dict[str, float | None] = {}
+    for k, name in enumerate("pqr"):
+        grid = np.linspace(0.0, 0.999, 1000)
+        bad = next((x for x in grid if lam(k, x) <= 0.0), None)
+        if bad is None:
+            out[name] = None
+            continue
+        lo, hi = 0.0, float(bad)
+        while hi - lo > 1e-4:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if lam(k, mid) > 0.0 else (lo, mid)
+        out[name] = lo
+    return out
+
+
 def fly_with_terms(loaded: Any, plant: str) -> tuple[Any, Any, dict[int, list]]:
     """Fly ``loaded`` with the Python law recording every command's split (FixedTimeFTC.term_log)."""
     from flightsim.log.reader import RunLogSink
@@ -249,13 +283,21 @@ def study(plants: tuple[str, ...] = ("jsbsim", "analytic"), aircraft: str | None
         if x["plant"] in plants:
             runs[key] = measure(x["law"], x["task"], x["plant"], aircraft, x.get("terms", False), x.get("faults"),
                                 x.get("gains"))  # fmt: skip
-    return {"aircraft": aircraft or "as in the scenarios", "plants": list(plants), "runs": runs}
+    af = load_airframe(aircraft or "aerosonde")
+    F = tuple(math.radians(x) for x in (10.0, 10.0, 5.0))  # the tasks' rate bounds
+    caps = {w: positivity_caps(af, w, F) for w in ("none", "equalise_scheduled")}
+    return {
+        "aircraft": aircraft or "as in the scenarios",
+        "plants": list(plants),
+        "runs": runs,
+        "positivity_caps": caps,
+    }
 
 
 #: how many decimals each quantity is quoted with (docs/claims.md); the test enforces +-1 unit of the
 #: last one (0.02 quoted: within [0.01, 0.03])
-DECIMALS = {"errors": 2, "min_margin": 2, "t_end_s": 2, "terms_rms": 3, "lambda_min_rel": 2, "share_negative": 2,
-            "r_over_F_max": 2, "first_indefinite_s": 2}  # fmt: skip
+DECIMALS = {"caps": 2, "errors": 2, "min_margin": 2, "t_end_s": 2, "terms_rms": 3, "lambda_min_rel": 2,
+            "share_negative": 2, "r_over_F_max": 2, "first_indefinite_s": 2}  # fmt: skip
 
 
 #: quantities quoted with significant digits instead (the estimates span many decades); the test
@@ -282,7 +324,12 @@ def rounded(claims: dict[str, Any]) -> dict[str, Any]:
             return _round(v, DECIMALS.get(key, 3))
         return v
 
-    return {**claims, "runs": {k: {f: rnd(f, x) for f, x in r.items()} for k, r in claims["runs"].items()}}
+    out = {**claims, "runs": {k: {f: rnd(f, x) for f, x in r.items()} for k, r in claims["runs"].items()}}
+    if "positivity_caps" in claims:
+        out["positivity_caps"] = {
+            w: {k: rnd("caps", x) for k, x in c.items()} for w, c in claims["positivity_caps"].items()
+        }
+    return out
 
 
 def _fmt(x: Any, d: int = 2) -> str:
@@ -325,6 +372,14 @@ def render(claims: dict[str, Any]) -> str:
         q = r["quadratic_form"]
         L.append(f"| {' | '.join(key.split('.'))} | {_fmt(q['lambda_min_rel'])} | {_fmt(q['first_indefinite_s'])} "
                  f"| {_fmt(q['share_negative'])} | {_fmt(q['r_over_F_max'])} |")  # fmt: skip
+    caps = claims.get("positivity_caps")
+    if caps:
+        L += ["", "Where the positivity condition ends, per axis alone (`positivity_caps`: the largest |w_k| / F_k",
+              "with sym(M) positive definite, the other rates 0; `-`: up to the bound; rate bounds 10, 10, 5 deg/s;",
+              "the same at any speed and density):", "",
+              "| W | p | q | r |", "|---|---|---|---|"]  # fmt: skip
+        for w, c in caps.items():
+            L.append(f"| {w} | " + " | ".join(_fmt(c[k]) for k in "pqr") + " |")
     L += ["", "## How far the adaptive estimates moved", "",
           "Largest |Phi_w^| (35), |Phi_v^| (31), |g_v^| (32), |D^| (rad/s^2) over every UAV and tick; beta^ at the",
           "end of the run over its initial value (largest over the UAVs; 1: it did not move).", "",
