@@ -151,7 +151,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         where += f" ({out} was written by another run meanwhile)"
     elif mcap.previous is not None:
         where += f" (the earlier log there is now {mcap.previous})"
-    line = f"{loaded.name}: {res.reason.value}: {res.message}; {where}"
+    law = ""
+    if sim.law_info is not None:  # which law flew, and the additions in force
+        name, adds = sim.law_info
+        law = f" ({name} law{': ' + ', '.join(adds) if adds else ''})"
+    line = f"{loaded.name}: {ctrl}{law}: {res.reason.value}: {res.message}; {where}"
     print(line, file=sys.stdout if res.ok else sys.stderr)
     if res.reason is EndReason.INTERRUPTED:
         return 130
