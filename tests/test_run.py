@@ -314,9 +314,14 @@ def test_sigint_to_the_cli_leaves_a_log_that_opens(tmp_path, base_scenario):
     proc = subprocess.Popen([sys.executable, "-m", "flightsim", "run", str(p), "-o", str(out), "-q"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=sigint_as_in_a_terminal)  # fmt: skip
+
+    def written() -> int:  # the log grows in its hidden temp file beside the path until it is renamed
+        return sum(f.stat().st_size for f in tmp_path.glob(f".{out.name}.*.tmp"))
+
     deadline = time.monotonic() + 60
-    while (not out.exists() or out.stat().st_size < 200_000) and time.monotonic() < deadline:
+    while written() < 200_000 and time.monotonic() < deadline:
         time.sleep(0.1)
+    assert not out.exists() and written() >= 200_000, "the run did not write its log where expected"
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
