@@ -13,6 +13,7 @@ the last ``/events`` entry.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import platform
@@ -352,12 +353,16 @@ class Simulation:
         try:
             for i in self.ids:
                 # the plant (with this UAV's drawn uncertainty) starts trimmed on its own airframe;
-                # the controllers get the nominal's trim
+                # the controllers get the nominal's trim point (speed, angle of attack) with the
+                # deflections and thrust the trimmed plant's actuators hold at t = 0 (what an autopilot reads
+                # from its servos when it engages): a bumpless start is bumpless on any plant
                 factors = draw_uncertainty(sc, i)
                 self.uncertainty[i] = factors
                 plant_af = apply_uncertainty(self.plant_airframe, factors)
                 ic, _ = initial_condition(sc, i - 1, plant_af)
                 _, tp = initial_condition(sc, i - 1, self.airframe)
+                if sc.uavs[i - 1].initial.trim:
+                    tp = dataclasses.replace(tp, elevator=ic.actuator.elevator, thrust=ic.actuator.thrust)
                 self.ics.append(ic)
                 plant = make_plant(
                     self.plant_kind,

@@ -205,16 +205,39 @@ def test_compare_plants_on_hifi_differs_beyond_the_consistency_of_the_two_plants
         assert rel > 0.05 > abs(same[i]["effort.thrust"]["difference"]) / same[i]["effort.thrust"]["analytic"]
 
 
+@pytest.mark.parametrize("controller", ["fixed-time-ftc", "pid"])
+def test_bumpless_start_on_a_plant_that_is_not_the_nominal(controller):
+    """The controllers start from the deflections the plant's actuators hold (its own trim), not from
+    the nominal's trim: on aerosonde-hifi at 40 m/s the two trims' elevators differ by 3.8 deg
+    (nominal +1.64, hifi -2.13), which the first command used to step the elevator by; fixed-time-ftc's
+    ``start: trim`` and pid's feedforward now give the plant's trim elevator on the first tick."""
+    from conftest import SCENARIOS
+    from flightsim.analysis.compare import fly, with_duration
+    from flightsim.scenario import load_scenario
+    from flightsim.trim import trim
+
+    loaded = with_duration(load_scenario(SCENARIOS / "paper_task1_penetration.yaml"), 0.004)
+    res, log = fly(loaded, "jsbsim", controller, aircraft="aerosonde-hifi")
+    assert res.ok
+    de_plant = log.uav(2).actuator["elevator"][0]  # UAV 2: level, no initial bank
+    rho = 1.2075  # ISA at 150 m
+    de_nominal = trim(load_airframe("aerosonde"), 40.0, rho, theta=0.0).elevator
+    assert de_plant == pytest.approx(trim(HIFI, 40.0, rho, theta=0.0).elevator, abs=math.radians(0.01))
+    assert abs(de_nominal - de_plant) > math.radians(3.5)
+    assert log.uav(2).command["elevator"][0] == pytest.approx(de_plant, abs=math.radians(0.01))
+
+
 def test_paper_task_on_hifi_breaches_at_once_as_documented():
-    """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches a rate bound within 0.16 s with
-    the shipped controller (full throttle gives -8 N at 40 m/s; the 2012 set's weak damping)."""
+    """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches UAV 2's roll-rate bound at
+    0.186 s with the shipped controller, the elevator started bumpless at the plant's trim (full
+    throttle gives -8 N at 40 m/s; the rudder the nominal allocates rolls the 2012 airframe)."""
     from conftest import SCENARIOS
     from flightsim.analysis.compare import fly
     from flightsim.scenario import load_scenario
 
     loaded = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
     res, log = fly(loaded, "jsbsim", "fixed-time-ftc", aircraft="aerosonde-hifi")
-    assert res.reason.value == "constraint_breached" and res.t_end < 0.16
+    assert res.reason.value == "constraint_breached" and 0.17 < res.t_end < 0.2
     assert "uav2: constraint on p" in res.message
     act = log.uav(1).actuator
     assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0
