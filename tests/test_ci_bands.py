@@ -3,23 +3,30 @@ tests/test_paper_tasks.py, shared through conftest.PaperRuns), stay inside the c
 (flightsim/data/bands.yaml): no run ends early, no constraint is reached, every banded metric is in
 its band on each plant and JSBSim agrees with the analytic plant within the difference band.
 
+The real difference: the entries <task>_uncertain30 fly each task on JSBSim under a fixed, seeded
+plant uncertainty (30 % on the mass, the inertia tensor and every aerodynamic derivative) against
+the analytic plant on the nominal model, and their bands hold that difference (``diff_min``: the
+comparison must see it; the same-model runs fail it).
+
 The comparison report (metric differences and the band check) is written to
 logs/ci/compare-plants-<task>.md (git-ignored) and its path printed (``pytest -s -m ci_bands``).
 The checker itself is tested on synthetic metrics, so a band violation is seen to fail it.
 """
 
 import copy
+import json
 import math
 
 import pytest
 
 from conftest import ROOT
 from flightsim.analysis import bands as B
-from flightsim.analysis.compare import format_plant_differences, plant_differences
+from flightsim.analysis.compare import fly, format_plant_differences, plant_differences
 from flightsim.analysis.metrics import metrics_of
 from flightsim.errors import FlightsimError
 
 TASKS = ["paper_task1_penetration", "paper_task2_turn_climb"]
+DIFFERENCE = [f"{t}_uncertain30" for t in TASKS]
 REPORTS = ROOT / "logs" / "ci"
 
 
@@ -32,16 +39,52 @@ def test_paper_task_stays_in_its_bands_on_both_plants(paper_runs, task):
     ms = {p: metrics_of(log) for p, (_, log) in runs.items()}
     results = {p: res for p, (res, _) in runs.items()}
     verdict = B.check(bands, task, ms["jsbsim"], ms["analytic"], results)
-    md = format_plant_differences(plant_differences(ms["jsbsim"], ms["analytic"]), f"CI: {task}", results)
-    REPORTS.mkdir(parents=True, exist_ok=True)
-    report = REPORTS / f"compare-plants-{task}.md"
-    report.write_text(md + "\n\n" + B.format_check(verdict) + "\n")
-    print(f"\ncomparison report: {report}")
+    report = _report(task, verdict, ms, results)
     # every band of the file was checked on both plants
     assert [r["metric"] for r in verdict["rows"]] == list(bands["tasks"][task]["metrics"])
     assert verdict["ok"], f"{len(verdict['violations'])} violation(s), see {report}:\n" + "\n".join(
         verdict["violations"]
     )
+
+
+def _report(name: str, verdict: dict, ms: dict, results: dict) -> str:
+    md = format_plant_differences(plant_differences(ms["jsbsim"], ms["analytic"]), f"CI: {name}", results)
+    REPORTS.mkdir(parents=True, exist_ok=True)
+    report = REPORTS / f"compare-plants-{name}.md"
+    report.write_text(md + "\n\n" + B.format_check(verdict) + "\n")
+    print(f"\ncomparison report: {report}")
+    return str(report)
+
+
+@pytest.mark.ci_bands
+@pytest.mark.parametrize("entry", DIFFERENCE)
+def test_paper_task_on_an_uncertain_plant_against_the_analytic_nominal(paper_runs, entry):
+    """JSBSim with the entry's seeded plant uncertainty against the analytic plant on the nominal
+    (the paper's model): both finish inside the constraints, every metric in its band, and the
+    difference inside its band and above its diff_min; the same-model runs (JSBSim on the nominal)
+    fail those diff_min bands, so the entry measures the plant's difference, not the implementations'."""
+    bands = B.load_bands()
+    spec = bands["tasks"][entry]
+    name = spec["scenario"]
+    loaded = B.task_scenario(bands, entry)
+    assert loaded.model.uncertainty is not None and spec["controller"] == loaded.model.controller.name
+    res, log = fly(loaded, "jsbsim", spec["controller"], decimation=B.CI_DECIMATION)
+    drawn = json.loads(log.metadata["run"]["uncertainty"])
+    assert sorted(drawn) == ["uav1", "uav2", "uav3"] and all(len(f) > 20 for f in drawn.values())  # every UAV perturbed
+    res_a, log_a = paper_runs.get(f"{name}.yaml", "analytic")
+    assert json.loads(log_a.metadata["run"]["uncertainty"]) == {}  # the baseline is the nominal
+    ms = {"jsbsim": metrics_of(log), "analytic": metrics_of(log_a)}
+    results = {"jsbsim": res, "analytic": res_a}
+    verdict = B.check(bands, entry, ms["jsbsim"], ms["analytic"], results)
+    report = _report(entry, verdict, ms, results)
+    assert [r["metric"] for r in verdict["rows"]] == list(spec["metrics"])
+    assert verdict["ok"], f"{len(verdict['violations'])} violation(s), see {report}:\n" + "\n".join(
+        verdict["violations"]
+    )
+    resolved = [k for k, b in spec["metrics"].items() if "diff_min" in b]
+    assert len(resolved) >= 10, resolved
+    same = B.check(bands, entry, metrics_of(paper_runs.get(f"{name}.yaml", "jsbsim")[1]), ms["analytic"])
+    assert {v.split(":")[0] for v in same["violations"] if "diff_min" in v} == set(resolved)
 
 
 # -- the checker on synthetic metrics -------------------------------------------------------------
@@ -151,3 +194,27 @@ def test_proposed_numbers_read_back_as_floats(x):
     s = B._yaml_num(x)
     v = yaml.safe_load(f"v: {s}")["v"]
     assert isinstance(v, (int, float)) and not isinstance(v, bool) and v == pytest.approx(x, rel=5e-3)
+
+
+def test_diff_min_fails_when_the_plants_do_not_differ_enough(tmp_path):
+    p = tmp_path / "b.yaml"
+    p.write_text(
+        "tasks:\n  t:\n    scenario: paper_task1_penetration\n    uncertainty: {level: 0.3}\n    controller: pid\n"
+        '    metrics:\n      phi.rmse: {max: 1, diff: 0.5, diff_min: 0.1, unit: deg, why: "synthetic"}\n'
+    )
+    b = B.load_bands(p)
+    assert b["tasks"]["t"]["metrics"]["phi.rmse"]["diff_min"] == pytest.approx(math.radians(0.1))
+    assert B.check(b, "t", _metrics(0.45), _metrics(0.30))["ok"]  # differ by 0.15 deg >= 0.1
+    v = B.check(b, "t", _metrics(0.35), _metrics(0.30))  # 0.05 deg < 0.1: the plants look the same
+    assert v["violations"] == [v["violations"][0]] and "< diff_min" in v["violations"][0]
+    assert "largest >= 0.1" in B.format_check(v)
+    loaded = B.task_scenario(b, "t")  # the shipped task with the block appended to its text
+    assert loaded.model.uncertainty.level == 0.3 and 'uncertainty: {"level": 0.3}' in loaded.text
+    text = p.read_text()
+    for bad, field, where in (
+        ("scenario: paper_task1_penetration", "scenario: [x]", "scenario"),
+        ("{level: 0.3}", "3", "uncertainty"),
+    ):
+        p.write_text(text.replace(bad, field))
+        with pytest.raises(FlightsimError, match=rf"tasks\.t\.{where}: expected"):
+            B.load_bands(p)

@@ -13,11 +13,18 @@ The bands are data, ``flightsim/data/bands.yaml`` (:data:`BANDS_FILE`)::
 ``<flat metric>`` is a name of :func:`flightsim.analysis.compare.flat_metrics` (``phi.rmse``,
 ``margins.min``, ``effort.thrust``, ...). On each plant and for every UAV the value must be
 ``<= max`` and/or ``>= min`` (``steady_state_error`` by its magnitude); ``diff`` bounds
-``|JSBSim - analytic|`` per UAV, ``diff_rel`` the same as a fraction of ``|analytic|``. ``unit`` is
+``|JSBSim - analytic|`` per UAV, ``diff_rel`` the same as a fraction of ``|analytic|``; ``diff_min``
+asks the largest ``|JSBSim - analytic|`` over the UAVs to be at least that (a comparison of two
+different plants must see their difference). ``unit`` is
 the display unit of the metric (deg, deg/s, m/s, s, %, ...; checked against the metric's), converted
 to SI when loaded. A value that is undefined (None: a step that never settled, an overshoot of a
 step smaller than its band) fails unless the band says ``none_ok: true``. Beyond the bands, every
 run must have finished and no UAV may have reached a constraint (``breached``).
+
+A task is a shipped scenario (``scenario:``, default the task's own name) flown on both plants. With
+``uncertainty:`` (the scenario's block, flightsim/uncertainty.py) the JSBSim plant flies that seeded
+plant uncertainty while the analytic plant flies the nominal model: the bands then hold the real
+difference of the two plants, not the consistency of two implementations of one model.
 """
 
 from __future__ import annotations
@@ -36,7 +43,7 @@ BANDS_FILE = Path(__file__).resolve().parents[1] / "data" / "bands.yaml"
 #: telemetry (read only for its T_max fields, logged from the first tick) and the topics no metric
 #: reads once; so the CI metrics equal those of a full log (``flightsim compare-plants``).
 CI_DECIMATION = {f"/uav{{i}}/{n}": 10**9 for n in ("controller", "applied", "actuator", "network")}
-_KEYS = {"max", "min", "diff", "diff_rel", "unit", "why", "none_ok"}
+_KEYS = {"max", "min", "diff", "diff_rel", "diff_min", "unit", "why", "none_ok"}
 _TO_SI = {"deg": 1.0 / DEG, "deg/s": 1.0 / DEG}
 
 
@@ -58,6 +65,10 @@ def load_bands(path: str | Path = BANDS_FILE) -> dict[str, Any]:
         where = f"{p}: tasks.{name}"
         if not isinstance(task, dict) or not isinstance(task.get("controller"), str):
             raise FlightsimError(f"{where}.controller: expected a controller name")
+        if not isinstance(task.get("scenario", name), str):
+            raise FlightsimError(f"{where}.scenario: expected the name of a shipped scenario")
+        if not isinstance(task.get("uncertainty", {}), dict):
+            raise FlightsimError(f"{where}.uncertainty: expected the scenario's uncertainty block (a mapping)")
         if not isinstance(task.get("metrics"), dict) or not task["metrics"]:
             raise FlightsimError(f"{where}.metrics: expected a mapping of metric -> band")
         for key, b in task["metrics"].items():
@@ -77,13 +88,37 @@ def load_bands(path: str | Path = BANDS_FILE) -> dict[str, Any]:
             if b.get("unit", display) != display:
                 raise FlightsimError(f"{w}.unit: expected {display!r} (the unit of {key}), got {b['unit']!r}")
             k = _TO_SI.get(display, 1.0)
-            for q in ("max", "min", "diff"):
+            for q in ("max", "min", "diff", "diff_min"):
                 if q in b:
                     if not isinstance(b[q], int | float):
                         raise FlightsimError(f"{w}.{q}: expected a number, got {b[q]!r}")
                     b[q] = float(b[q]) * k
             b["unit"] = display
     return data
+
+
+def task_scenario(bands: Mapping[str, Any], entry: str) -> Any:
+    """The scenario of the bands' task ``entry`` (a flightsim.scenario.LoadedScenario): the shipped
+    scenario it names, with the entry's ``uncertainty`` block appended to the text when it has one
+    (the JSBSim run's attached scenario is then the one flown). The entry's baseline is the analytic
+    plant on the shipped file itself (the nominal model, no uncertainty)."""
+    import json
+
+    from flightsim.resources import shipped_dir
+    from flightsim.scenario import LoadedScenario, ScenarioError, parse_scenario, read_yaml
+
+    task = bands["tasks"][entry]
+    p = shipped_dir("scenarios") / f"{task.get('scenario', entry)}.yaml"
+    text, data = read_yaml(p, ScenarioError)
+    unc = task.get("uncertainty")
+    if unc:
+        if "uncertainty" in data:
+            raise FlightsimError(f"bands: tasks.{entry}.uncertainty: {p} has its own uncertainty block")
+        text += f"\n# CI bands entry {entry}: the JSBSim plant's uncertainty\nuncertainty: {json.dumps(unc)}\n"
+        import yaml
+
+        data = yaml.safe_load(text)
+    return LoadedScenario(parse_scenario(data, f"{p} (bands entry {entry})"), p, text)
 
 
 def _value(key: str, v: float | None) -> float | None:
@@ -153,6 +188,9 @@ def check(
                     f"uav{i}: {key}: |jsbsim - analytic| = {show(d * scale)} > {b['diff_rel']:g} x |analytic| "
                     f"= {show(b['diff_rel'] * abs(y) * scale)}"
                 )
+        if "diff_min" in b and (not diffs or max(diffs) < b["diff_min"]):
+            largest = show(max(diffs) * scale) if diffs else "undefined"
+            bad.append(f"{key}: largest |jsbsim - analytic| = {largest} < diff_min {show(b['diff_min'] * scale)}")
         rows.append({"metric": key, "unit_si": unit_of(key)[0], "band": dict(b), "worst": worst,
                      "max_diff": max(diffs) if diffs else None})  # fmt: skip
     return {"task": task, "ok": not bad, "violations": bad, "rows": rows}
@@ -192,6 +230,7 @@ def format_check(verdict: Mapping[str, Any]) -> str:
             " ".join(
                 ([f"<= {b['diff'] * k:.4g}"] if "diff" in b else [])
                 + ([f"<= {b['diff_rel']:g} x analytic"] if "diff_rel" in b else [])
+                + ([f"largest >= {b['diff_min'] * k:.4g}"] if "diff_min" in b else [])
             )
             or "-"
         )
@@ -235,6 +274,63 @@ def propose(task: str, controller: str, m_jsbsim: Mapping[str, Any], m_analytic:
         else:
             b["diff"] = _round_up(max(3.0 * d * scale, floor))
             why.append(f"diff measured {d * scale:.3g}, band max(3 x, {floor:g})")
+        if none:
+            b["none_ok"] = True
+            why.append("undefined on some UAV (" + _none_reason(key) + ")")
+        body = ", ".join(f"{k}: {'true' if v is True else _yaml_num(v)}" for k, v in b.items())
+        lines.append(f'      {key}: {{{body}, unit: "{unit}", why: "{"; ".join(why)}"}}')
+    return "\n".join(lines)
+
+
+def propose_difference(
+    entry: str,
+    scenario: str,
+    controller: str,
+    uncertainty: Mapping[str, Any],
+    m_plant: Mapping[str, Any],
+    m_nominal: Mapping[str, Any],
+    m_same: Mapping[str, Any],
+) -> str:
+    """YAML lines of a real-difference entry: ``scenario`` flown on JSBSim with the plant
+    ``uncertainty`` (metrics ``m_plant``) against the analytic plant on the nominal (``m_nominal``);
+    ``m_same`` is JSBSim on the nominal, the consistency run. Rule: value bands as :func:`propose`;
+    ``diff`` (or ``diff_rel``) the measured largest difference + max(25 %, the floor); ``diff_min``
+    half the measured largest difference where it is at least 10 times the same-model difference
+    (the metrics on which the comparison resolves the plant's difference)."""
+    fp, fa, fs = flat_metrics(m_plant), flat_metrics(m_nominal), flat_metrics(m_same)
+    unc = ", ".join(f"{k}: {v}" for k, v in uncertainty.items())
+    lines = [f"  {entry}:", f"    scenario: {scenario}", f"    uncertainty: {{{unc}}}", f"    controller: {controller}",
+             "    metrics:"]  # fmt: skip
+    for key in [k for k in next(iter(fp.values())) if _banded(k)]:
+        _, unit, scale = unit_of(key)
+        col = {n: [_value(key, r[key]) for r in f.values()] for n, f in (("p", fp), ("a", fa), ("s", fs))}
+        allv = [v for n in ("p", "a") for v in col[n] if v is not None]
+        none = any(v is None for n in ("p", "a") for v in col[n])
+        pairs = [(x, y) for x, y in zip(col["p"], col["a"]) if x is not None and y is not None]
+        d = max((abs(x - y) for x, y in pairs), default=0.0)
+        d_same = max((abs(x - y) for x, y in zip(col["s"], col["a"]) if x is not None and y is not None), default=0.0)
+        floor = _FLOOR.get(unit, 0.0)
+        b: dict[str, Any] = {}
+        why = []
+        if key == "margins.min":
+            lo = min(allv)
+            b["min"] = _round_down(0.75 * lo)
+            why.append(f"paper: > 0 (no breach); band: measured {lo:.4g} - 25 %")
+        elif allv:
+            hi = max(allv) * scale
+            b["max"] = _round_up(max(1.25 * hi, hi + floor))
+            why.append(f"measured {hi:.4g} + max(25 %, {floor:g})")
+        if key.startswith("effort."):
+            rel = max((abs(x - y) / abs(y) for x, y in pairs if y), default=0.0)
+            b["diff_rel"] = _round_up(max(1.25 * rel, rel + 0.01))
+            why.append(f"diff measured {100 * rel:.3g} % of analytic, band max(+25 %, +1 %-point)")
+        else:
+            b["diff"] = _round_up(max(1.25 * d * scale, d * scale + floor))
+            why.append(f"diff measured {d * scale:.3g}, band max(+25 %, +{floor:g})")
+        if d > 0.0 and d >= 10.0 * d_same:
+            b["diff_min"] = _round_down(0.5 * d * scale)
+            ratio = d / d_same if d_same else math.inf
+            why.append(f"{ratio:.3g} x the same-model diff {d_same * scale:.2g}: diff_min half")
         if none:
             b["none_ok"] = True
             why.append("undefined on some UAV (" + _none_reason(key) + ")")

@@ -1,5 +1,8 @@
 """Propose the CI bands (flightsim/data/bands.yaml) from fresh runs of the paper's two tasks with
-their shipped controller on both plants, by the rule of :func:`flightsim.analysis.bands.propose`.
+their shipped controller on both plants, by the rule of :func:`flightsim.analysis.bands.propose`
+(the same-model entries, the consistency of the two plants), then the real-difference entries
+(:data:`DIFFERENCE`: JSBSim with a seeded plant uncertainty against the analytic nominal, the rule of
+:func:`flightsim.analysis.bands.propose_difference`).
 
     python -m flightsim.studies.bands > flightsim/data/bands.yaml
 
@@ -8,12 +11,16 @@ Run it only after a change that is meant to move the metrics, and say why in the
 
 from __future__ import annotations
 
-from flightsim.analysis.bands import CI_DECIMATION, propose
+from flightsim.analysis.bands import CI_DECIMATION, propose, propose_difference, task_scenario
 from flightsim.analysis.compare import fly, metrics_of
 from flightsim.scenario import load_scenario
 from flightsim.studies.common import SCENARIOS
 
 TASKS = ("paper_task1_penetration", "paper_task2_turn_climb")
+#: The real-difference entries: name -> (shipped scenario, the JSBSim plant's uncertainty block). 30 %
+#: on the mass, the inertia tensor and every aerodynamic derivative: the largest level of
+#: sweeps/model_uncertainty*.yaml, where every run still flew (docs/campaigns.md).
+DIFFERENCE = {f"{t}_uncertain30": (t, {"level": 0.3}) for t in TASKS}
 
 HEADER = """\
 # CI bands: tests/test_ci_bands.py flies each task with its shipped controller on both plants and
@@ -27,12 +34,17 @@ HEADER = """\
 # - diff (the cross-check, |JSBSim - analytic| per UAV): max(3 x the measured largest, the floor);
 #   effort: diff_rel, max(3 x the measured relative difference, 1 %);
 # - none_ok: the metric is undefined on some UAV in the measured runs (why given).
+# Entries <task>_uncertain30 (scenario: the task, uncertainty: the JSBSim plant's block) hold the real
+# difference: JSBSim with that seeded plant uncertainty against the analytic plant on the nominal;
+# diff: the measured + max(25 %, the floor); diff_min: half the measured where it is >= 10 x the
+# same-model difference (the comparison must keep seeing the plant's difference).
 # Measured on the committed code (2-core machine, deterministic runs, so the numbers do not depend on it).
 tasks:"""
 
 
 def main() -> None:
     print(HEADER)
+    flown: dict[str, dict] = {}
     for name in TASKS:
         loaded = load_scenario(SCENARIOS / f"{name}.yaml")
         ctrl = loaded.model.controller.name
@@ -43,6 +55,16 @@ def main() -> None:
                 raise SystemExit(f"{name} on {plant}: {res.reason.value}: {res.message}")
             ms[plant] = metrics_of(log)
         print(propose(name, ctrl, ms["jsbsim"], ms["analytic"]))
+        flown[name] = ms
+    for entry, (name, unc) in DIFFERENCE.items():
+        bands = {"tasks": {entry: {"scenario": name, "uncertainty": unc}}}
+        loaded = task_scenario(bands, entry)
+        ctrl = loaded.model.controller.name
+        res, log = fly(loaded, "jsbsim", ctrl, decimation=CI_DECIMATION)
+        if not res.ok:
+            raise SystemExit(f"{entry} on jsbsim: {res.reason.value}: {res.message}")
+        ms = flown[name]
+        print(propose_difference(entry, name, ctrl, unc, metrics_of(log), ms["analytic"], ms["jsbsim"]))
 
 
 if __name__ == "__main__":
