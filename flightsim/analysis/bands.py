@@ -243,6 +243,31 @@ def format_check(verdict: Mapping[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _value_band(key: str, allv: list[float], scale: float, floor: float) -> tuple[dict[str, Any], list[str]]:
+    """The value band of the bands rule (margins.min: measured - 25 %; else the worst measured +
+    max(25 %, the floor)) and its reason, from the measured values ``allv`` (SI)."""
+    b: dict[str, Any] = {}
+    why: list[str] = []
+    if key == "margins.min":
+        lo = min(allv)
+        b["min"] = _round_down(0.75 * lo)
+        why.append(f"paper: > 0 (no breach); band: measured {lo:.4g} - 25 %")
+    elif allv:
+        hi = max(allv) * scale
+        b["max"] = _round_up(max(1.25 * hi, hi + floor))
+        why.append(f"measured {hi:.4g} + max(25 %, {floor:g})")
+    return b, why
+
+
+def _band_line(key: str, unit: str, b: dict[str, Any], why: list[str], none: bool) -> str:
+    """One metric's YAML line of a proposed bands entry (``none``: undefined on some UAV)."""
+    if none:
+        b["none_ok"] = True
+        why.append("undefined on some UAV (" + _none_reason(key) + ")")
+    body = ", ".join(f"{k}: {'true' if v is True else _yaml_num(v)}" for k, v in b.items())
+    return f'      {key}: {{{body}, unit: "{unit}", why: "{"; ".join(why)}"}}'
+
+
 def propose(task: str, controller: str, m_jsbsim: Mapping[str, Any], m_analytic: Mapping[str, Any]) -> str:
     """YAML lines of bands for ``task`` from measured metrics, by the rule of the bands file's
     header (used by ``python -m flightsim.studies.bands`` to regenerate it after an intended change)."""
@@ -257,16 +282,7 @@ def propose(task: str, controller: str, m_jsbsim: Mapping[str, Any], m_analytic:
         diffs = [abs(x - y) for x, y in zip(vals["jsbsim"], vals["analytic"]) if x is not None and y is not None]
         d = max(diffs) if diffs else 0.0
         floor = _FLOOR.get(unit, 0.0)
-        b: dict[str, Any] = {}
-        why = []
-        if key == "margins.min":
-            lo = min(allv)
-            b["min"] = _round_down(0.75 * lo)
-            why.append(f"paper: > 0 (no breach); band: measured {lo:.4g} - 25 %")
-        elif allv:
-            hi = max(allv) * scale
-            b["max"] = _round_up(max(1.25 * hi, hi + floor))
-            why.append(f"measured {hi:.4g} + max(25 %, {floor:g})")
+        b, why = _value_band(key, allv, scale, floor)
         if key.startswith("effort."):
             rel = max((abs(x - y) / abs(y) for x, y in zip(vals["jsbsim"], vals["analytic"]) if x and y), default=0.0)
             b["diff_rel"] = _round_up(max(3.0 * rel, 0.01))
@@ -274,11 +290,7 @@ def propose(task: str, controller: str, m_jsbsim: Mapping[str, Any], m_analytic:
         else:
             b["diff"] = _round_up(max(3.0 * d * scale, floor))
             why.append(f"diff measured {d * scale:.3g}, band max(3 x, {floor:g})")
-        if none:
-            b["none_ok"] = True
-            why.append("undefined on some UAV (" + _none_reason(key) + ")")
-        body = ", ".join(f"{k}: {'true' if v is True else _yaml_num(v)}" for k, v in b.items())
-        lines.append(f'      {key}: {{{body}, unit: "{unit}", why: "{"; ".join(why)}"}}')
+        lines.append(_band_line(key, unit, b, why, none))
     return "\n".join(lines)
 
 
@@ -310,16 +322,7 @@ def propose_difference(
         d = max((abs(x - y) for x, y in pairs), default=0.0)
         d_same = max((abs(x - y) for x, y in zip(col["s"], col["a"]) if x is not None and y is not None), default=0.0)
         floor = _FLOOR.get(unit, 0.0)
-        b: dict[str, Any] = {}
-        why = []
-        if key == "margins.min":
-            lo = min(allv)
-            b["min"] = _round_down(0.75 * lo)
-            why.append(f"paper: > 0 (no breach); band: measured {lo:.4g} - 25 %")
-        elif allv:
-            hi = max(allv) * scale
-            b["max"] = _round_up(max(1.25 * hi, hi + floor))
-            why.append(f"measured {hi:.4g} + max(25 %, {floor:g})")
+        b, why = _value_band(key, allv, scale, floor)
         if key.startswith("effort."):
             rel = max((abs(x - y) / abs(y) for x, y in pairs if y), default=0.0)
             b["diff_rel"] = _round_up(max(1.25 * rel, rel + 0.01))
@@ -331,11 +334,7 @@ def propose_difference(
             b["diff_min"] = _round_down(0.5 * d * scale)
             ratio = d / d_same if d_same else math.inf
             why.append(f"{ratio:.3g} x the same-model diff {d_same * scale:.2g}: diff_min half")
-        if none:
-            b["none_ok"] = True
-            why.append("undefined on some UAV (" + _none_reason(key) + ")")
-        body = ", ".join(f"{k}: {'true' if v is True else _yaml_num(v)}" for k, v in b.items())
-        lines.append(f'      {key}: {{{body}, unit: "{unit}", why: "{"; ".join(why)}"}}')
+        lines.append(_band_line(key, unit, b, why, none))
     return "\n".join(lines)
 
 
