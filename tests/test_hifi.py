@@ -243,6 +243,27 @@ def test_paper_task_on_hifi_breaches_at_once_as_documented():
     assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0
 
 
+def test_cruise_breach_of_the_shipped_controller_starts_at_its_throttle_cut():
+    """docs/airframe.md, measured: on scenarios/hifi_cruise.yaml (25 m/s, the plant trimmed at 10.4 N)
+    the paper's speed law (30) commands T_x0 = 0 at zero speed error, so the throttle drops from 0.77,
+    the motor brakes the rotor (torque from -0.07 to below -2.5 N m within 10 ms) and its reaction
+    rolls the airframe (JSBSim's l_prop = -sense Q): p grows before any aileron has moved much. pid,
+    whose first thrust command is the trim's, has no such swing."""
+    from conftest import SCENARIOS
+    from flightsim.analysis.compare import fly, with_duration
+    from flightsim.scenario import load_scenario
+
+    loaded = with_duration(load_scenario(SCENARIOS / "hifi_cruise.yaml"), 0.02)
+    _, log = fly(loaded, "jsbsim", "fixed-time-ftc")
+    cmd, act, st = log.uav(1).command, log.uav(1).actuator, log.uav(1).state
+    assert cmd["thrust"][0] == pytest.approx(0.0, abs=1e-9) and act["throttle"][0] == pytest.approx(0.77, abs=0.01)
+    assert act["motor_torque_nm"][5] < -2.5 < act["motor_torque_nm"][0]
+    assert math.degrees(st["p"][5]) > 0.5 and abs(math.degrees(act["aileron"][5])) < 0.2
+    _, log = fly(loaded, "jsbsim", "pid")
+    assert log.uav(1).command["thrust"][0] == pytest.approx(log.uav(1).actuator["thrust"][0], rel=0.05)
+    assert log.uav(1).actuator["motor_torque_nm"].min() > -1.0
+
+
 def test_hifi_log_actuator_record_validates_with_one_type_per_field(tmp_path):
     """The propeller fields on /uav{i}/actuator: documented, one JSON type each (Foxglove's parser
     takes no type lists), every message valid against its schema; the run metadata names both models."""
