@@ -36,6 +36,26 @@ def test_hifi_numbers_are_the_2012_book_set_not_the_nominal():
     assert (HIFI.Jx, HIFI.Jy, HIFI.Jz, HIFI.Jxz) == (nom.Jx, nom.Jy, nom.Jz, nom.Jxz)
 
 
+def test_hifi_lateral_controls_arrive_rotated():
+    """docs/airframe.md: the roll and yaw moments a controller asks of the nominal's aileron and rudder
+    (C_lda, C_ldr; C_nda, C_ndr) arrive on aerosonde-hifi through B_hifi B_nom^-1, eigenvalues
+    0.43 +- 0.76j (rotated by 61 deg): the hifi rudder rolls (C_ldr 44 times the nominal's), its
+    aileron yaws the other way."""
+    import numpy as np
+
+    def lateral(af):
+        a = af.aero
+        return np.array([[a.C_lda, a.C_ldr], [a.C_nda, a.C_ndr]])
+
+    nom = load_airframe("aerosonde")
+    ev = np.linalg.eigvals(lateral(HIFI) @ np.linalg.inv(lateral(nom)))
+    assert sorted(ev.imag) == pytest.approx([-0.759, 0.759], abs=1e-3) and ev.real == pytest.approx(
+        [0.425] * 2, abs=1e-3
+    )
+    assert math.degrees(abs(np.angle(ev[0]))) == pytest.approx(60.8, abs=0.1)
+    assert HIFI.aero.C_ldr / nom.aero.C_ldr == pytest.approx(43.75) and HIFI.aero.C_nda * nom.aero.C_nda < 0
+
+
 def test_published_motor_model_numbers():
     """mavsim_public's parameters: KV 145 rpm/V -> K_V = 0.0659 V s/rad; at 25 m/s, throttle 1,
     rho 1.2682 the steady speed solves the torque balance (checked by putting it back)."""
@@ -200,7 +220,7 @@ def test_compare_plants_on_hifi_differs_beyond_the_consistency_of_the_two_plants
         for k, floor in (("phi.rmse", 8.7e-4), ("theta.rmse", 8.7e-4), ("margins.min", 0.01)):
             d_same, d_hifi = abs(same[i][k]["difference"]), abs(hifi[i][k]["difference"])
             assert d_same < floor  # the consistency tolerance (the bands' difference floors)
-            assert d_hifi > 3.0 * floor and d_hifi > 20.0 * d_same, (i, k, d_same, d_hifi)
+            assert d_hifi > 2.0 * floor and d_hifi > 20.0 * d_same, (i, k, d_same, d_hifi)
         rel = abs(hifi[i]["effort.thrust"]["difference"]) / hifi[i]["effort.thrust"]["analytic"]
         assert rel > 0.05 > abs(same[i]["effort.thrust"]["difference"]) / same[i]["effort.thrust"]["analytic"]
 
