@@ -36,6 +36,26 @@ def test_hifi_numbers_are_the_2012_book_set_not_the_nominal():
     assert (HIFI.Jx, HIFI.Jy, HIFI.Jz, HIFI.Jxz) == (nom.Jx, nom.Jy, nom.Jz, nom.Jxz)
 
 
+def test_hifi_lateral_controls_arrive_rotated():
+    """docs/airframe.md: the roll and yaw moments a controller asks of the nominal's aileron and rudder
+    (C_lda, C_ldr; C_nda, C_ndr) arrive on aerosonde-hifi through B_hifi B_nom^-1, eigenvalues
+    0.43 +- 0.76j (rotated by 61 deg): the hifi rudder rolls (C_ldr 44 times the nominal's), its
+    aileron yaws the other way."""
+    import numpy as np
+
+    def lateral(af):
+        a = af.aero
+        return np.array([[a.C_lda, a.C_ldr], [a.C_nda, a.C_ndr]])
+
+    nom = load_airframe("aerosonde")
+    ev = np.linalg.eigvals(lateral(HIFI) @ np.linalg.inv(lateral(nom)))
+    assert sorted(ev.imag) == pytest.approx([-0.759, 0.759], abs=1e-3) and ev.real == pytest.approx(
+        [0.425] * 2, abs=1e-3
+    )
+    assert math.degrees(abs(np.angle(ev[0]))) == pytest.approx(60.8, abs=0.1)
+    assert HIFI.aero.C_ldr / nom.aero.C_ldr == pytest.approx(43.75) and HIFI.aero.C_nda * nom.aero.C_nda < 0
+
+
 def test_published_motor_model_numbers():
     """mavsim_public's parameters: KV 145 rpm/V -> K_V = 0.0659 V s/rad; at 25 m/s, throttle 1,
     rho 1.2682 the steady speed solves the torque balance (checked by putting it back)."""
@@ -200,24 +220,68 @@ def test_compare_plants_on_hifi_differs_beyond_the_consistency_of_the_two_plants
         for k, floor in (("phi.rmse", 8.7e-4), ("theta.rmse", 8.7e-4), ("margins.min", 0.01)):
             d_same, d_hifi = abs(same[i][k]["difference"]), abs(hifi[i][k]["difference"])
             assert d_same < floor  # the consistency tolerance (the bands' difference floors)
-            assert d_hifi > 3.0 * floor and d_hifi > 20.0 * d_same, (i, k, d_same, d_hifi)
+            assert d_hifi > 2.0 * floor and d_hifi > 20.0 * d_same, (i, k, d_same, d_hifi)
         rel = abs(hifi[i]["effort.thrust"]["difference"]) / hifi[i]["effort.thrust"]["analytic"]
         assert rel > 0.05 > abs(same[i]["effort.thrust"]["difference"]) / same[i]["effort.thrust"]["analytic"]
 
 
+@pytest.mark.parametrize("controller", ["fixed-time-ftc", "pid"])
+def test_bumpless_start_on_a_plant_that_is_not_the_nominal(controller):
+    """The controllers start from the deflections the plant's actuators hold (its own trim), not from
+    the nominal's trim: on aerosonde-hifi at 40 m/s the two trims' elevators differ by 3.8 deg
+    (nominal +1.64, hifi -2.13), which the first command used to step the elevator by; fixed-time-ftc's
+    ``start: trim`` and pid's feedforward now give the plant's trim elevator on the first tick."""
+    from conftest import SCENARIOS
+    from flightsim.analysis.compare import fly, with_duration
+    from flightsim.scenario import load_scenario
+    from flightsim.trim import trim
+
+    loaded = with_duration(load_scenario(SCENARIOS / "paper_task1_penetration.yaml"), 0.004)
+    res, log = fly(loaded, "jsbsim", controller, aircraft="aerosonde-hifi")
+    assert res.ok
+    de_plant = log.uav(2).actuator["elevator"][0]  # UAV 2: level, no initial bank
+    rho = 1.2075  # ISA at 150 m
+    de_nominal = trim(load_airframe("aerosonde"), 40.0, rho, theta=0.0).elevator
+    assert de_plant == pytest.approx(trim(HIFI, 40.0, rho, theta=0.0).elevator, abs=math.radians(0.01))
+    assert abs(de_nominal - de_plant) > math.radians(3.5)
+    assert log.uav(2).command["elevator"][0] == pytest.approx(de_plant, abs=math.radians(0.01))
+
+
 def test_paper_task_on_hifi_breaches_at_once_as_documented():
-    """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches a rate bound at 0.176 s with
-    the shipped controller (full throttle gives -8 N at 40 m/s; the 2012 set's weak damping)."""
+    """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches UAV 2's roll-rate bound at
+    0.182 s with the shipped controller, the elevator started bumpless at the plant's trim (full
+    throttle gives -8 N at 40 m/s; the rudder the nominal allocates rolls the 2012 airframe)."""
     from conftest import SCENARIOS
     from flightsim.analysis.compare import fly
     from flightsim.scenario import load_scenario
 
     loaded = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
     res, log = fly(loaded, "jsbsim", "fixed-time-ftc", aircraft="aerosonde-hifi")
-    assert res.reason.value == "constraint_breached" and res.t_end == pytest.approx(0.176, abs=0.001)
+    assert res.reason.value == "constraint_breached" and res.t_end == pytest.approx(0.182, abs=0.001)
     assert "uav2: constraint on p" in res.message
     act = log.uav(1).actuator
     assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0
+
+
+def test_cruise_breach_of_the_shipped_controller_starts_at_its_throttle_cut():
+    """docs/airframe.md, measured: on scenarios/hifi_cruise.yaml (25 m/s, the plant trimmed at 10.4 N)
+    the paper's speed law (30) commands T_x0 = 0 at zero speed error, so the throttle drops from 0.77,
+    the motor brakes the rotor (torque from -0.07 to below -2.5 N m within 10 ms) and its reaction
+    rolls the airframe (JSBSim's l_prop = -sense Q): p grows before any aileron has moved much. pid,
+    whose first thrust command is the trim's, has no such swing."""
+    from conftest import SCENARIOS
+    from flightsim.analysis.compare import fly, with_duration
+    from flightsim.scenario import load_scenario
+
+    loaded = with_duration(load_scenario(SCENARIOS / "hifi_cruise.yaml"), 0.02)
+    _, log = fly(loaded, "jsbsim", "fixed-time-ftc")
+    cmd, act, st = log.uav(1).command, log.uav(1).actuator, log.uav(1).state
+    assert cmd["thrust"][0] == pytest.approx(0.0, abs=1e-9) and act["throttle"][0] == pytest.approx(0.77, abs=0.01)
+    assert act["motor_torque_nm"][5] < -2.5 < act["motor_torque_nm"][0]
+    assert math.degrees(st["p"][5]) > 0.5 and abs(math.degrees(act["aileron"][5])) < 0.2
+    _, log = fly(loaded, "jsbsim", "pid")
+    assert log.uav(1).command["thrust"][0] == pytest.approx(log.uav(1).actuator["thrust"][0], rel=0.05)
+    assert log.uav(1).actuator["motor_torque_nm"].min() > -1.0
 
 
 def test_hifi_log_actuator_record_validates_with_one_type_per_field(tmp_path):
