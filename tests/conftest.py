@@ -120,3 +120,24 @@ def sigint_as_in_a_terminal() -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def margins_by_definition(s, b) -> dict[str, float]:
+    """The margins record of state ``s`` under bounds ``b`` (flightsim.control.Bounds), computed from
+    docs/scenarios.md's definition with numpy, independently of flightsim.sim: each constrained
+    quantity's distance to its bound (V to both ends, the others |x| to x_max), then the smallest
+    normalised one (V's by half the speed range, the others by their bound). With a NaN among them the
+    minimum is taken in the record's order, an item replacing it only when smaller (Python's min)."""
+    import numpy as np
+
+    x = np.array([s.V, s.V, abs(s.phi), abs(s.theta), abs(s.psi), abs(s.p), abs(s.q), abs(s.r)])
+    top = np.array([b.V_min, b.V_max, b.phi_max, b.theta_max, b.psi_max, b.p_max, b.q_max, b.r_max])
+    sign = np.array([-1.0] + [1.0] * 7)  # V - V_min; bound - |x| for the rest
+    half_v = 0.5 * (b.V_max - b.V_min)
+    scale = np.array([half_v, half_v, *top[2:]])
+    with np.errstate(all="ignore"):  # infinite states give infinite margins, as the plain floats do
+        dist = sign * (top - x)
+        norm = dist / scale
+    low = float("nan") if np.isnan(norm[0]) else float(np.nanmin(norm))
+    names = ("V_min", "V_max", "phi", "theta", "psi", "p", "q", "r")
+    return {**{k: float(v) for k, v in zip(names, dist, strict=True)}, "min": low}

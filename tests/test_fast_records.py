@@ -6,6 +6,7 @@ import random
 
 import pytest
 
+from conftest import margins_by_definition
 from flightsim.control import Bounds, Message
 from flightsim.network import LinkNetwork, LinkSpec
 from flightsim.plants.base import STATE_FIELDS, State
@@ -39,7 +40,7 @@ def test_record_literals_have_the_fields_in_order():
 
 
 @pytest.mark.parametrize("seed", range(5))
-def test_min_margin_is_the_margins_min_bit_for_bit(seed):
+def test_min_margin_is_the_definitions_minimum_bit_for_bit(seed):
     rng = random.Random(seed)
     b = Bounds(25.0, 55.0, 0.8, 0.6, 3.0, 2.0, 2.0, 1.5)
     for k in range(300):
@@ -47,8 +48,9 @@ def test_min_margin_is_the_margins_min_bit_for_bit(seed):
         if k % 50 == 0:
             over = {rng.choice(["V", "phi", "p", "r"]): rng.choice([math.nan, math.inf, -math.inf, 1e300])}
         s = _state(rng, **over)
-        a, m = min_margin_of(s, b), margins(s, b)["min"]
-        assert a == m or (math.isnan(a) and math.isnan(m))
+        a, m, want = min_margin_of(s, b), margins(s, b)["min"], margins_by_definition(s, b)["min"]
+        assert a == want or (math.isnan(a) and math.isnan(want))
+        assert m == want or (math.isnan(m) and math.isnan(want))
 
 
 @pytest.mark.parametrize("seed", range(5))

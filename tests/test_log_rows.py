@@ -11,7 +11,7 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
-from conftest import SCENARIOS, AtCall, write_scenario
+from conftest import SCENARIOS, AtCall, margins_by_definition, write_scenario
 from flightsim.control import Bounds
 from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
@@ -144,7 +144,7 @@ def test_sinks_without_write_row_get_the_dict():
 
 
 @pytest.mark.parametrize("seed", range(3))
-def test_margins_row_is_the_margins_dict(seed):
+def test_margins_row_is_the_definition(seed):
     rng = random.Random(seed)
     b = Bounds(25.0, 55.0, 0.8, 0.6, 3.0, 2.0, 2.0, 1.5)
     for k in range(200):
@@ -153,9 +153,9 @@ def test_margins_row_is_the_margins_dict(seed):
         if k % 20 == 0:
             vals[rng.choice(["V", "phi", "q"])] = rng.choice(SPECIAL)
         s = State(**vals)
-        row, want = margins_row(k * 0.002, s, b), {"t": k * 0.002, **margins(s, b)}
+        row, want = margins_row(k * 0.002, s, b), {"t": k * 0.002, **margins_by_definition(s, b)}
         assert tuple(want) == MARGIN_RECORD_FIELDS
-        assert all(a == w or (math.isnan(a) and math.isnan(w)) for a, w in zip(row, want.values()))
+        assert all(a == w or (math.isnan(a) and math.isnan(w)) for a, w in zip(row, want.values(), strict=True))
 
 
 def _references() -> list[PiecewiseReference]:
