@@ -20,7 +20,7 @@ from flightsim.log.sink import MemorySink, TeeSink, row_writer
 from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, State
 from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference
 from flightsim.scenario import load_scenario
-from flightsim.sim import MARGIN_RECORD_FIELDS, Simulation, build_reference, margins, margins_row
+from flightsim.sim import MARGIN_RECORD_FIELDS, Simulation, build_reference, margins_row
 
 SPECIAL = (math.nan, math.inf, -math.inf, -0.0, 0.0, 1e-300, 5e-324, 1.7976931348623157e308, 1 / 3)
 
