@@ -93,7 +93,7 @@ class Interface:
 
     def xml(self) -> Path:
         """The model's XML file (resolved like ``flightsim identify`` does, relative to this file)."""
-        from flightsim.identify import resolve_model
+        from flightsim.jsbsim_files import resolve_model
 
         return resolve_model(self.model, base=self.path.parent)
 

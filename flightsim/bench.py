@@ -200,8 +200,8 @@ def _load(
 ) -> Any:
     import yaml
 
+    from flightsim.log.contract import UAV_TOPICS
     from flightsim.scenario import LoadedScenario, LogSpec, load_scenario, parse_scenario
-    from flightsim.sim import UAV_TOPICS
 
     loaded = load_scenario(scenario_path)
     if uavs is not None:

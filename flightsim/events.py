@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import yaml
 
+from flightsim.log.clock import log_time_ns, stamp
 from flightsim.scenario import Fault, Scenario
 
 #: foxglove.Log levels.
@@ -27,9 +28,8 @@ TOPIC = "/events"
 
 def log_entry(t0_ns: int, t: float, level: int, message: str, name: str, file: str = "", line: int = 0) -> dict:
     """A foxglove.Log payload at sim time ``t`` (s) for a log epoch ``t0_ns`` (ns since 1970)."""
-    ns = t0_ns + int(round(t * 1e9))
     return {
-        "timestamp": {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000},
+        "timestamp": stamp(log_time_ns(t0_ns, t)),
         "level": level,
         "message": message,
         "name": name,

@@ -49,6 +49,7 @@ from flightsim.aero import lift_coefficient_alpha
 from flightsim.airframe import SURFACES, Aero
 from flightsim.atmosphere import isa_density
 from flightsim.errors import AircraftError, FlightsimError
+from flightsim.jsbsim_files import jsbsim_root, packaged_aircraft, resolve_model  # noqa: F401 (importable here)
 from flightsim.jsbsim_model import FT_M, LBF_N, SLUG_KG, SLUGFT2_KGM2
 
 DEG = math.pi / 180.0
@@ -59,39 +60,6 @@ class TrimFailure(FlightsimError, ValueError):
 
 
 # -- finding and loading a model ------------------------------------------------------------------
-def jsbsim_root() -> Path:
-    """The jsbsim package's data folder (its ``aircraft/``, ``engine/``, ``systems/``)."""
-    return Path(jsbsim.get_default_root_dir())
-
-
-def packaged_aircraft() -> list[str]:
-    """Names of the aircraft shipped in the jsbsim package."""
-    d = jsbsim_root() / "aircraft"
-    return sorted(p.name for p in d.iterdir() if (p / f"{p.name}.xml").is_file())
-
-
-def resolve_model(model: str | Path, base: Path | None = None) -> Path:
-    """The XML file of ``model``: a path to a JSBSim aircraft file (relative paths against ``base``,
-    else the working directory, as a user types them) or the name of an aircraft in the jsbsim
-    package. Raises :class:`AircraftError` saying which it tried."""
-    s = str(model)
-    p = Path(s)
-    if not p.is_absolute() and base is not None:
-        p = base / p
-    if s.endswith(".xml") or p.is_file() or "/" in s or "\\" in s:
-        if not p.is_file():
-            raise AircraftError(f"{p}: no such JSBSim aircraft file")
-        return p.resolve()
-    cand = jsbsim_root() / "aircraft" / s / f"{s}.xml"
-    if cand.is_file():
-        return cand
-    known = packaged_aircraft()
-    raise AircraftError(
-        f"no such model {s!r}: not a file, and not an aircraft of the jsbsim package ({jsbsim_root() / 'aircraft'}); "
-        f"known: {', '.join(known)}"
-    )
-
-
 def load_fdm(xml: Path, dt: float) -> jsbsim.FGFDMExec:
     """An FGFDMExec with aircraft file ``xml`` loaded from where it is (no copy): the aircraft path is
     its folder; engines and systems are looked for in the jsbsim package's folders and the aircraft's

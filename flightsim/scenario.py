@@ -658,8 +658,8 @@ def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:
 def _check_decimation(sc: Scenario, bad: Any) -> None:
     """Each ``log.decimation`` key is a topic the loop writes: ``/uav{i}/<name>`` (every UAV) or
     ``/uav<k>/<name>`` for a UAV of the scenario, or a Foxglove topic."""
+    from flightsim.log.contract import UAV_TOPICS
     from flightsim.log.foxglove import DEFAULT_RATES_HZ
-    from flightsim.sim import UAV_TOPICS
 
     n = len(sc.uavs)
     names = sorted({*UAV_TOPICS, *(x for x in DEFAULT_RATES_HZ if x != "scene")})
@@ -771,7 +771,7 @@ def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
     """The body rates the prefiltered reference itself needs, omega_r = R2(phi_r, theta_r) Euler_r'
     (paper (3)), must stay inside the rate bounds, or no controller can track it without breaching
     them. Sampled every 10 ms over the run."""
-    from flightsim.sim import build_reference  # the loop's own reference, not a copy
+    from flightsim.reference import build_reference  # the loop's own reference, not a copy
 
     ref = build_reference(sc)
     c = sc.constraints.rates_degps

@@ -106,14 +106,14 @@ def test_flies_the_paper_tasks(task, name):
 def ideal_actuators(monkeypatch):
     """The analytic plant with ideal servos (bandwidth 2/dt: the Tustin lag becomes a half-step
     average; no rate limit), so that a test sees the law and not the actuator dynamics."""
-    import flightsim.sim
+    import flightsim.assembly
 
     def load(name):
         af = load_airframe(name)
         acts = {k: dataclasses.replace(a, bandwidth_radps=2 / 0.002, rate_limit=1e9) for k, a in af.actuators.items()}
         return dataclasses.replace(af, actuators=acts)
 
-    monkeypatch.setattr(flightsim.sim, "load_airframe", load)
+    monkeypatch.setattr(flightsim.assembly, "load_airframe", load)
 
 
 @pytest.mark.parametrize("axis", ["phi", "theta"])

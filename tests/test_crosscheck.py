@@ -25,6 +25,7 @@ import pytest
 from conftest import SCENARIOS
 from flightsim.aero import drag_coefficient_alpha, forces_moments, lift_coefficient_alpha
 from flightsim.airframe import load_airframe
+from flightsim.assembly import initial_condition
 from flightsim.atmosphere import G0, isa_density
 from flightsim.frames import R3
 from flightsim.jsbsim_model import FT_M, LBF_N, LBFFT_NM, SLUG_KG
@@ -33,7 +34,7 @@ from flightsim.plants.analytic import AnalyticPlant
 from flightsim.plants.base import STATE_FIELDS, ZERO_DISTURBANCE, Command, InitialCondition
 from flightsim.plants.jsbsim_plant import JSBSimPlant
 from flightsim.scenario import LoadedScenario, LogSpec, load_scenario
-from flightsim.sim import Simulation, initial_condition
+from flightsim.sim import Simulation
 from flightsim.trim import trim
 
 AF = load_airframe("aerosonde")

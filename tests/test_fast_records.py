@@ -8,18 +8,11 @@ import pytest
 
 from conftest import margins_by_definition
 from flightsim.control import Bounds, Message
+from flightsim.margins import margin_check, margins, min_margin_of
 from flightsim.network import LinkNetwork, LinkSpec
+from flightsim.outcome import DIVERGED_RATE_RADPS, DIVERGED_SPEED_MPS, EndReason, check_state
 from flightsim.plants.base import STATE_FIELDS, State
 from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, Reference
-from flightsim.sim import (
-    DIVERGED_RATE_RADPS,
-    DIVERGED_SPEED_MPS,
-    EndReason,
-    _check_state,
-    margin_check,
-    margins,
-    min_margin_of,
-)
 
 
 def _state(rng: random.Random, **over: float) -> State:
@@ -72,7 +65,7 @@ def test_margin_check_is_min_margin_of_or_none_when_the_state_check_fails(seed):
             over.update(phi=rng.choice([0.0, -0.0, 0.8, -0.8]), theta=rng.choice([0.0, 0.6, -0.6]))
         s = _state(rng, **over)
         got = check(s)
-        why = _check_state(s)
+        why = check_state(s)
         if got is None:  # the loop then asks _check_state and min_margin_of
             n_none += 1
             all_finite = all(math.isfinite(getattr(s, f)) for f in STATE_FIELDS)
@@ -88,12 +81,12 @@ def test_margin_check_is_min_margin_of_or_none_when_the_state_check_fails(seed):
 
 def test_state_check_catches_what_the_term_wise_check_catches():
     rng = random.Random(2)
-    assert _check_state(_state(rng)) is None
+    assert check_state(_state(rng)) is None
     for f in ("north", "u", "phi", "r"):
         for bad in (math.nan, math.inf, -math.inf):
-            assert _check_state(_state(rng, **{f: bad}))[0] is EndReason.NON_FINITE
+            assert check_state(_state(rng, **{f: bad}))[0] is EndReason.NON_FINITE
     # finite terms whose sum overflows are finite: not NON_FINITE (the slow look decides)
-    why = _check_state(_state(rng, north=1.7e308, east=1.7e308))
+    why = check_state(_state(rng, north=1.7e308, east=1.7e308))
     assert why is None or why[0] is not EndReason.NON_FINITE
 
 

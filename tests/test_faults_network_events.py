@@ -13,6 +13,7 @@ from mcap.reader import make_reader
 
 from conftest import BASE, SCENARIOS, write_scenario
 from flightsim.airframe import load_airframe
+from flightsim.assembly import initial_condition
 from flightsim.control import Message
 from flightsim.errors import ScenarioError
 from flightsim.events import first_tick_after
@@ -26,7 +27,7 @@ from flightsim.plants.analytic import AnalyticPlant
 from flightsim.plants.base import IDENTITY_EFFECTS, ZERO_DISTURBANCE, Command, State
 from flightsim.plants.jsbsim_plant import JSBSimPlant
 from flightsim.scenario import LoadedScenario, load_scenario, parse_scenario
-from flightsim.sim import Simulation, initial_condition
+from flightsim.sim import Simulation
 
 LIMITS = {"thrust": (0.0, 120.0), "aileron": (-0.5, 0.5), "elevator": (-0.5, 0.5), "rudder": (-0.5, 0.5)}
 STATE = State(0, 0, 0, -100, 100, 40, 1.0, 2.0, 40.06, 0.05, 0.025, 0, 0, 0, 0, 0, 0)

@@ -394,12 +394,12 @@ def test_empty_foreign_and_messageless_logs_are_errors_naming_the_file(tmp_path,
 def test_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario, monkeypatch, capsys):
     """KeyboardInterrupt while the plants are being made (before the first tick): exit 130, a line
     saying so, and no file (nor temporary file) at the log's place."""
-    import flightsim.sim as sim_mod
+    import flightsim.assembly as assembly
 
     def interrupted(*a, **k):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(sim_mod, "make_plant", interrupted)
+    monkeypatch.setattr(assembly, "make_plant", interrupted)
     p = write_scenario(tmp_path, base_scenario)
     out = tmp_path / "logs" / "x.mcap"
     assert main(["run", str(p), "-o", str(out), "-q"]) == 130

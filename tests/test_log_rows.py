@@ -17,10 +17,11 @@ from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
 from flightsim.log.reader import read_log
 from flightsim.log.sink import MemorySink, TeeSink, row_writer
+from flightsim.margins import MARGIN_RECORD_FIELDS, margins_row
 from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, State
-from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference
+from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, build_reference
 from flightsim.scenario import load_scenario
-from flightsim.sim import MARGIN_RECORD_FIELDS, Simulation, build_reference, margins_row
+from flightsim.sim import Simulation
 
 SPECIAL = (math.nan, math.inf, -math.inf, -0.0, 0.0, 1e-300, 5e-324, 1.7976931348623157e308, 1 / 3)
 

@@ -95,7 +95,7 @@ def fly(
     ``log_path`` (written too when given, with the Foxglove topics) would give. ``decimation``
     overrides the scenario's ``log.decimation`` (topic -> every k-th tick); ``aircraft`` the plant's
     aircraft (the controllers keep ``controller.nominal_aircraft``)."""
-    from flightsim.log.mcap_sink import epoch_ns
+    from flightsim.log.clock import epoch_ns
     from flightsim.log.reader import RunLogSink
     from flightsim.log.sink import TeeSink
     from flightsim.scenario import LoadedScenario, LogSpec

@@ -12,7 +12,7 @@
 
 Fault windows come from ``/uav{i}/fault`` when the log has it (every numeric field whose name
 contains a channel name, active where non-zero), else from the attached scenario's ``faults``.
-Constraint bounds come from the attached scenario (flightsim.sim.bounds_of); a bound far outside
+Constraint bounds come from the attached scenario (flightsim.assembly.bounds_of); a bound far outside
 the data (e.g. |psi| < 180 deg) is named in the panel's title instead of drawn, so the signals stay
 readable. The actuator limits (the aircraft's airframe.yaml) are drawn on the command panels, so a
 command beyond them shows what saturated. Legends sit outside the axes (one per figure, below it),
@@ -98,7 +98,7 @@ def _bounds(log: Any, t: np.ndarray) -> dict[str, np.ndarray] | None:
     sc = log.scenario_model()
     if sc is None or len(t) == 0:
         return None
-    from flightsim.sim import bounds_of
+    from flightsim.assembly import bounds_of
 
     sched = bounds_of(sc)
     ts = np.linspace(float(t[0]), float(t[-1]), min(400, len(t)))

@@ -115,7 +115,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     import yaml
 
     from flightsim.analysis.metrics import metrics_of
-    from flightsim.log.mcap_sink import epoch_ns
+    from flightsim.log.clock import epoch_ns
     from flightsim.log.reader import RunLogSink
     from flightsim.log.sink import TeeSink
     from flightsim.scenario import LoadedScenario, parse_scenario

@@ -215,7 +215,12 @@ def foxglove_schema(name: str) -> dict:
     return json.loads(res.read_text())
 
 
+#: The per-UAV topics the loop writes (``/uav{i}/<name>``), in the order of the module docstring.
+UAV_TOPICS = ("state", "reference", "command", "applied", "actuator", "margins", "controller", "fault", "network")
+
+
 def uav_topic(i: int, name: str) -> str:
+    """The topic ``/uav{i}/<name>`` of UAV ``i`` (from 1)."""
     return f"/uav{i}/{name}"
 
 

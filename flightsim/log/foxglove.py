@@ -37,6 +37,7 @@ from operator import itemgetter
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from flightsim.log.clock import epoch_ns, log_time_ns
 from flightsim.log.contract import uav_topic
 from flightsim.log.foxglove_messages import (  # noqa: F401 (importable from here as before)
     _POSE,
@@ -53,7 +54,7 @@ from flightsim.log.foxglove_messages import (  # noqa: F401 (importable from her
     stamp,
     tf_encoder,
 )
-from flightsim.log.mcap_sink import McapSink, epoch_ns, log_time_ns
+from flightsim.log.mcap_sink import McapSink
 from flightsim.log.sink import LogSink, RowWriter, row_writer
 from flightsim.plants.base import STATE_FIELDS
 

@@ -13,6 +13,7 @@ from collections.abc import Callable, Mapping, Sequence
 import orjson
 
 from flightsim.geometry import LocalFrame, euler_to_quaternion
+from flightsim.log.clock import NS_PER_S, stamp  # noqa: F401 (stamp: importable from here)
 
 _S = math.sqrt(0.5)
 #: The pose fields of a state record and their places in STATE_FIELDS.
@@ -58,11 +59,6 @@ def enu_flu_quaternion(phi: float, theta: float, psi: float) -> dict[str, float]
     return {"x": x, "y": y, "z": z, "w": w}
 
 
-def stamp(ns: int) -> dict[str, int]:
-    """A Foxglove time ``{"sec", "nsec"}`` from ns since the Unix epoch."""
-    return {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000}
-
-
 def frame_transform(i: int, state: Mapping[str, float], ns: int) -> dict:
     """``foxglove.FrameTransform`` world -> ``uav{i}/base_link`` of a state record (NED, rad)."""
     return pose_transform(
@@ -75,7 +71,7 @@ def pose_transform(
 ) -> dict:
     """``foxglove.FrameTransform`` world -> ``uav{i}/base_link`` of a pose (NED m, Euler rad)."""
     return {
-        "timestamp": {"sec": ns // 1_000_000_000, "nsec": ns % 1_000_000_000},  # stamp(ns)
+        "timestamp": {"sec": ns // NS_PER_S, "nsec": ns % NS_PER_S},  # stamp(ns), inline
         "parent_frame_id": "world",
         "child_frame_id": f"uav{i}/base_link",
         "translation": {"x": east, "y": north, "z": -down},

@@ -149,7 +149,7 @@ class SdkSink:
         data = orjson.dumps(record)
         if self._inner_write is not None:
             self._inner_write(topic, t, record, data)
-        ch.log(data, log_time=self.t0_ns + int(round(t * 1e9)))  # log_time_ns, as the file's
+        ch.log(data, log_time=self.t0_ns + int(round(t * 1e9)))  # log_time_ns inline, as the file's
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         self.write(topic, t, dict(zip(fields, values, strict=True)))

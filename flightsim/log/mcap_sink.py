@@ -47,13 +47,13 @@ import subprocess
 import sys
 from array import array
 from collections.abc import Callable, Sequence
-from datetime import datetime
 from pathlib import Path
 from typing import BinaryIO
 
 import orjson
 
 from flightsim.log import files
+from flightsim.log.clock import epoch_ns, log_time_ns  # noqa: F401 (the sink's clock, importable from here)
 from flightsim.log.contract import schema_for
 from flightsim.log.mcap_writer import McapWriter
 
@@ -165,19 +165,6 @@ class _BatchDecoder:
             raise ValueError(f"batch: {len(flt)} floats for rows of {vi}")
         self._ts = ts
         return out_c, out
-
-
-def epoch_ns(start_time_utc: str) -> int:
-    """Parse an ISO-8601 UTC time (``2000-01-01T12:00:00Z``) to ns since the Unix epoch."""
-    dt = datetime.fromisoformat(start_time_utc.replace("Z", "+00:00"))
-    if dt.tzinfo is None:
-        raise ValueError(f"start time {start_time_utc!r} needs a time zone (e.g. a trailing Z)")
-    return int(round(dt.timestamp())) * 1_000_000_000
-
-
-def log_time_ns(t0_ns: int, t: float) -> int:
-    """Log time (ns since the Unix epoch) of sim time ``t`` (s): ``t0_ns + round(t * 1e9)``."""
-    return t0_ns + int(round(t * 1e9))
 
 
 class WriterError(RuntimeError):

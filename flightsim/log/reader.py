@@ -42,6 +42,7 @@ import orjson
 from mcap.reader import make_reader
 
 from flightsim.errors import FlightsimError
+from flightsim.log.clock import epoch_ns, sim_time_s
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 
@@ -85,7 +86,7 @@ class Topic(Mapping[str, np.ndarray]):
         """Sim time of each record (s from the log's epoch)."""
         if "t" in self.fields:
             return self.fields["t"]
-        return (self.log_time_ns - self.t0_ns) / 1e9
+        return sim_time_s(self.t0_ns, self.log_time_ns)
 
     @property
     def n(self) -> int:
@@ -304,7 +305,9 @@ class RunLogSink:
                 return
             c = self._cols[topic] = _Columns()
             self._nested[topic] = any(isinstance(v, dict) for v in record.values())
-        c.add(_flatten(record, "", {}) if self._nested[topic] else record, self.t0_ns + int(round(t * 1e9)))
+        c.add(
+            _flatten(record, "", {}) if self._nested[topic] else record, self.t0_ns + int(round(t * 1e9))
+        )  # log_time_ns inline
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         """``write(topic, t, dict(zip(fields, values)))`` (flightsim.log.sink.LogSink) without the
@@ -318,7 +321,7 @@ class RunLogSink:
             if c is not None and c.keys == fields:
                 c.keys = fields  # this tuple object: the next rows of the topic take the path below
             return
-        c.times.append(self.t0_ns + int(round(t * 1e9)))
+        c.times.append(self.t0_ns + int(round(t * 1e9)))  # log_time_ns inline
         c.rows.append(list(values))
         if len(c.rows) >= _BLOCK:
             c._pack()
@@ -481,7 +484,7 @@ def read_log(path: str | Path, topics: list[str] | None = None) -> RunLog:
     out.t0_ns = _epoch(arrays, out.attachments)
     if got.cut is not None:
         good, size, why = got.cut
-        t = f", the last at t = {(got.last_ns - out.t0_ns) / 1e9:.3f} s" if got.n else ""
+        t = f", the last at t = {sim_time_s(out.t0_ns, got.last_ns):.3f} s" if got.n else ""
         out.truncated = f"{p}: truncated at byte {good} of {size}: read {got.n} messages{t} ({why})"
     for topic, (fields, times) in arrays.items():
         out.topics[topic] = Topic(topic, fields, times, out.t0_ns, out.schema_names.get(topic, ""))
@@ -499,8 +502,6 @@ def _epoch(arrays: dict[str, tuple[dict[str, np.ndarray], np.ndarray]], attachme
     raw = attachments.get("scenario.yaml")
     if raw:
         import yaml
-
-        from flightsim.log.mcap_sink import epoch_ns
 
         try:
             data = yaml.safe_load(raw.decode())

@@ -1,0 +1,293 @@
+"""The assembly of a run: from a validated scenario to the objects the loop steps (per UAV a plant, a
+controller, its faults and disturbance; the network, the reference, the bounds, the scheduled events,
+the log's decimation and epoch). Degrees in the scenario become radians here; everything built is SI,
+NED / body FRD."""
+
+from __future__ import annotations
+
+import json
+import math
+import platform
+
+import controllers
+from flightsim import __version__
+from flightsim.airframe import Airframe, aircraft_root, load_airframe
+from flightsim.atmosphere import isa_density
+from flightsim.control import BoundsSchedule, Controller, ControllerContext
+from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
+from flightsim.events import entry_lines, scheduled_events
+from flightsim.expressions import parse_expression_with_derivative, parse_expressions
+from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
+from flightsim.log.clock import epoch_ns
+from flightsim.log.contract import UAV_TOPICS, uav_topic
+from flightsim.network import LinkNetwork, LinkSpec, Network
+from flightsim.plants import make_plant
+from flightsim.plants.base import Command, InitialCondition, Plant
+from flightsim.reference import build_reference
+from flightsim.scenario import LoadedScenario, Scenario
+from flightsim.trim import TrimPoint, trim
+from flightsim.uncertainty import apply as apply_uncertainty
+from flightsim.uncertainty import draw as draw_uncertainty
+from flightsim.uncertainty import thrust_factor
+
+__all__ = [
+    "Assembly",
+    "bounds_of",
+    "build_disturbance",
+    "build_faults",
+    "build_network",
+    "build_reference",
+    "decimation_of",
+    "initial_condition",
+]
+
+
+def bounds_of(sc: Scenario) -> BoundsSchedule:
+    """The scenario's state bounds over time in SI (rad, rad/s), with exact time derivatives."""
+    c = sc.constraints
+    deg = math.pi / 180.0
+    raw = {
+        "V_min": (c.speed_mps.min, 1.0),
+        "V_max": (c.speed_mps.max, 1.0),
+        "phi_max": (c.attitude_deg.phi, deg),
+        "theta_max": (c.attitude_deg.theta, deg),
+        "psi_max": (c.attitude_deg.psi, deg),
+        "p_max": (c.rates_degps.p, deg),
+        "q_max": (c.rates_degps.q, deg),
+        "r_max": (c.rates_degps.r, deg),
+    }
+    pairs = {}
+    for key, (val, k) in raw.items():
+        f, df = parse_expression_with_derivative(val)
+        pairs[key] = ((lambda t, f=f, k=k: k * f(t)), (lambda t, df=df, k=k: k * df(t)))
+    return BoundsSchedule(pairs, constant=all(not isinstance(v, str) for v, _ in raw.values()))
+
+
+def initial_condition(sc: Scenario, i: int, af: Airframe) -> tuple[InitialCondition, TrimPoint]:
+    """Initial condition of UAV i (0-based) from the scenario, trimmed when asked."""
+    ini = sc.uavs[i].initial
+    r = math.radians
+    phi, theta, psi = r(ini.attitude_deg.phi), r(ini.attitude_deg.theta), r(ini.attitude_deg.psi)
+    rho = isa_density(sc.origin.altitude_m + ini.position_m.height)
+    tp = trim(af, ini.speed_mps, rho, theta=theta)
+    if ini.trim:
+        act = Command(tp.thrust, 0.0, tp.elevator, 0.0)
+        u, w = tp.u, tp.w
+    else:
+        act = Command(0.0, 0.0, 0.0, 0.0)
+        u, w = ini.speed_mps, 0.0
+    ic = InitialCondition(
+        north=ini.position_m.north,
+        east=ini.position_m.east,
+        down=-ini.position_m.height,
+        u=u,
+        v=0.0,
+        w=w,
+        phi=phi,
+        theta=theta,
+        psi=psi,
+        p=r(ini.rates_degps.p),
+        q=r(ini.rates_degps.q),
+        r=r(ini.rates_degps.r),
+        actuator=act,
+    )
+    return ic, tp
+
+
+def build_faults(sc: Scenario, uav: int, af: Airframe) -> FaultModel:
+    """The faults of UAV ``uav`` (1-based) in SI (N, rad), in scenario order."""
+    fs = []
+    for f in sc.faults:
+        if f.uav != uav:
+            continue
+        surf = f.channel != "thrust"
+        conv = math.radians if surf else float
+        bias = f.bias_deg if surf else f.bias_N
+        value = f.value_deg if surf else f.value_N
+        fs.append(
+            ChannelFault(
+                channel=f.channel,
+                kind=f.kind,
+                start_s=f.start_s,
+                end_s=math.inf if f.end_s is None else f.end_s,
+                rho=f.rho,
+                bias=conv(bias) if bias is not None else 0.0,
+                value=conv(value) if value is not None else 0.0,
+                sign=1 if f.sign is None else f.sign,
+                ramp_s=f.ramp_s,
+                at=f.at,
+            )
+        )
+    if not fs:
+        return NoFault()
+    return ActuatorFaults(fs, {ch: (a.lo, a.hi) for ch, a in af.actuators.items()})
+
+
+def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork:
+    """The scenario's network: ideal links except those ``network.links`` sets."""
+    links: dict[tuple[int, int], LinkSpec] = {}
+    for lk in sc.network.links:
+        i, j = lk.between
+        spec = LinkSpec(
+            lk.delay_ticks,
+            lk.loss_probability,
+            tuple((w.start_s, math.inf if w.end_s is None else w.end_s) for w in lk.down),
+        )
+        for d in [(i, j)] if lk.one_way else [(i, j), (j, i)]:
+            links[d] = spec
+    return LinkNetwork(neighbours, links, seed=sc.seed, dt=sc.dt_s)
+
+
+def build_disturbance(sc: Scenario, uav: int) -> DisturbanceModel:
+    """The disturbances of UAV ``uav`` (1-based): per window ``(start_s, end_s]`` the expressions of
+    (dv in m/s^2, dw in rad/s^2) in the body frame, summed where windows overlap."""
+    terms = []
+    for d in sc.disturbances:
+        if d.uav != uav:
+            continue
+        f = parse_expressions([*d.dv_mps2, *d.dw_radps2], restricted=True)  # (dv, dw) in one call
+        terms.append((d.start_s, math.inf if d.end_s is None else d.end_s, f))
+    return WindowedDisturbance(terms) if terms else NoDisturbance()
+
+
+def decimation_of(sc: Scenario, ids: list[int]) -> dict[str, int]:
+    """Per UAV topic (``/uav{i}/<name>``) the scenario's ``log.decimation``: a record every that many
+    ticks (the topic's own entry, else its ``/uav{i}/<name>`` pattern's, else 1)."""
+    dec = sc.log.decimation
+    out: dict[str, int] = {}
+    for i in ids:
+        for name in UAV_TOPICS:
+            topic = uav_topic(i, name)
+            out[topic] = dec.get(topic, dec.get(f"/uav{{i}}/{name}", 1))
+    return out
+
+
+class Assembly:
+    """The objects of one run of a scenario, built and reset-ready: per UAV (``ids``, from 1) a plant,
+    a controller, a fault model, a disturbance model and an initial condition; the network, the
+    reference, the bounds schedule, the scheduled ``/events`` entries, the per-topic decimation and
+    the log epoch. ``plant``, ``controller`` and ``aircraft`` override the scenario's choices (CLI
+    ``--plant``/``--controller``/``--aircraft``); ``network`` replaces the scenario's network. The
+    plants are closed if building any part fails."""
+
+    def __init__(
+        self,
+        loaded: LoadedScenario,
+        plant: str | None = None,
+        controller: str | None = None,
+        network: Network | None = None,
+        aircraft: str | None = None,
+    ) -> None:
+        sc = loaded.model
+        self.loaded = loaded
+        self.sc = sc
+        self.plant_kind = plant or sc.plant
+        self.controller_name = controller or sc.controller.name
+        self.n = len(sc.uavs)
+        self.dt = sc.dt_s
+        self.ticks = int(round(sc.duration_s / sc.dt_s))
+        # the controllers' nominal model and the plant's aircraft (``aircraft`` overrides the
+        # scenario's); an analytic plant needs an airframe.yaml and flies the nominal without one
+        self.nominal_aircraft = sc.controller.nominal_aircraft or sc.aircraft
+        self.airframe = load_airframe(self.nominal_aircraft)
+        self.plant_aircraft = aircraft or sc.aircraft
+        self.plant_note = ""
+        if self.plant_kind == "analytic" and not (aircraft_root() / self.plant_aircraft / "airframe.yaml").is_file():
+            self.plant_note = (
+                f"the analytic plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
+                f"so it flies the nominal aircraft {self.nominal_aircraft!r}"
+            )
+            self.plant_aircraft = self.nominal_aircraft
+        self.plant_airframe = load_airframe(self.plant_aircraft)
+        self.schedule = bounds_of(sc)
+        self.bounds = self.schedule.at(0.0)[0]
+        self.reference = build_reference(sc)
+        A = sc.graph.adjacency
+        self.ids = list(range(1, self.n + 1))
+        nbrs = {i: [j for j in self.ids if A[i - 1][j - 1] > 0] for i in self.ids}
+        self.neighbours = nbrs
+        self.network: Network = network or build_network(sc, nbrs)
+        cls = controllers.get(self.controller_name)
+        gains = cls.GainsModel.model_validate(sc.controller.gains.get(self.controller_name, {}))
+        self.plants: list[Plant] = []
+        self.controllers: list[Controller] = []
+        self.faults: list[FaultModel] = []
+        self.disturbances: list[DisturbanceModel] = []
+        self.ics: list[InitialCondition] = []
+        self.uncertainty: dict[int, dict[str, float]] = {}  # per UAV the drawn plant factors
+        try:
+            for i in self.ids:
+                # the plant (with this UAV's drawn uncertainty) starts trimmed on its own airframe;
+                # the controllers get the nominal's trim
+                factors = draw_uncertainty(sc, i)
+                self.uncertainty[i] = factors
+                plant_af = apply_uncertainty(self.plant_airframe, factors)
+                ic, _ = initial_condition(sc, i - 1, plant_af)
+                _, tp = initial_condition(sc, i - 1, self.airframe)
+                self.ics.append(ic)
+                plant = make_plant(
+                    self.plant_kind,
+                    airframe=plant_af,
+                    thrust_factor=thrust_factor(factors),
+                    dt=self.dt,
+                    origin_altitude_m=sc.origin.altitude_m,
+                    origin_latitude_deg=sc.origin.latitude_deg,
+                    origin_longitude_deg=sc.origin.longitude_deg,
+                    wind_ned_mps=tuple(sc.environment.wind_ned_mps),
+                    turbulence=sc.environment.turbulence,
+                    seed=sc.seed * 1000 + i,
+                )
+                self.plants.append(plant)
+                ctx = ControllerContext(
+                    index=i,
+                    dt=self.dt,
+                    airframe=self.airframe,
+                    bounds=self.bounds,
+                    schedule=None if self.schedule.constant else self.schedule,
+                    neighbours={j: A[i - 1][j - 1] for j in nbrs[i]},
+                    leader_weight=sc.graph.leader[i - 1],
+                    trim=tp,
+                    rho_nominal=isa_density(sc.origin.altitude_m + sc.uavs[i - 1].initial.position_m.height),
+                )
+                self.controllers.append(cls(ctx, gains))
+                self.faults.append(build_faults(sc, i, self.airframe))
+                self.disturbances.append(build_disturbance(sc, i))
+        except BaseException:
+            for p in self.plants:
+                p.close()
+            raise
+        self._decimation = decimation_of(sc, self.ids)
+        self.t0_ns = epoch_ns(sc.log.start_time_utc)
+        self.scenario_file = str(loaded.path) if loaded.path else ""
+        self.events = scheduled_events(sc, self.dt, entry_lines(loaded.text))
+
+    def run_metadata(self) -> dict[str, str]:
+        """The log's ``run`` metadata record (flightsim.log.contract): where the run came from."""
+        import numpy
+
+        try:
+            import jsbsim
+
+            jv = jsbsim.__version__
+        except ImportError:  # pragma: no cover
+            jv = "not installed"
+        lp = self.loaded
+        return {
+            "scenario_path": str(lp.path) if lp.path else "",
+            "scenario_sha256": lp.sha256,
+            "scenario_name": lp.name,
+            "plant": self.plant_kind,
+            "controller": self.controller_name,
+            "seed": str(self.sc.seed),
+            "dt_s": repr(self.dt),
+            "duration_s": repr(self.sc.duration_s),
+            "uavs": str(self.n),
+            "aircraft": self.plant_aircraft,
+            "nominal_aircraft": self.nominal_aircraft,
+            "plant_note": self.plant_note,
+            "uncertainty": json.dumps({f"uav{i}": f for i, f in self.uncertainty.items() if f}, sort_keys=True),
+            "flightsim_version": __version__,
+            "jsbsim_version": jv,
+            "numpy_version": numpy.__version__,
+            "python_version": platform.python_version(),
+        }
