@@ -8,6 +8,8 @@ from __future__ import annotations
 import json
 import math
 import platform
+from collections.abc import Callable
+from typing import Any
 
 import controllers
 from flightsim import __version__
@@ -150,6 +152,14 @@ def build_disturbance(sc: Scenario, uav: int) -> DisturbanceModel:
     return WindowedDisturbance(terms) if terms else NoDisturbance()
 
 
+#: ``instrument(role, uav, obj) -> obj`` (:class:`Assembly`).
+Instrument = Callable[[str, int, Any], Any]
+
+
+def _as_built(role: str, uav: int, obj: Any) -> Any:
+    return obj
+
+
 def decimation_of(sc: Scenario, ids: list[int]) -> dict[str, int]:
     """Per UAV topic (``/uav{i}/<name>``) the scenario's ``log.decimation``: a record every that many
     ticks (the topic's own entry, else its ``/uav{i}/<name>`` pattern's, else 1)."""
@@ -167,8 +177,11 @@ class Assembly:
     a controller, a fault model, a disturbance model and an initial condition; the network, the
     reference, the bounds schedule, the scheduled ``/events`` entries, the per-topic decimation and
     the log epoch. ``plant``, ``controller`` and ``aircraft`` override the scenario's choices (CLI
-    ``--plant``/``--controller``/``--aircraft``); ``network`` replaces the scenario's network. The
-    plants are closed if building any part fails."""
+    ``--plant``/``--controller``/``--aircraft``); ``network`` replaces the scenario's network.
+    ``instrument(role, uav, obj) -> obj``, when given, is handed each object as it is built (role
+    ``"plant"``, ``"controller"`` or ``"faults"`` with the UAV's id; ``"network"`` with uav 0) and
+    what it returns is used instead: the way benchmarks time and tests wrap or replace the parts of a
+    run. The plants are closed if building any part fails."""
 
     def __init__(
         self,
@@ -177,7 +190,9 @@ class Assembly:
         controller: str | None = None,
         network: Network | None = None,
         aircraft: str | None = None,
+        instrument: Instrument | None = None,
     ) -> None:
+        wrap: Instrument = instrument or _as_built
         sc = loaded.model
         self.loaded = loaded
         self.sc = sc
@@ -206,7 +221,7 @@ class Assembly:
         self.ids = list(range(1, self.n + 1))
         nbrs = {i: [j for j in self.ids if A[i - 1][j - 1] > 0] for i in self.ids}
         self.neighbours = nbrs
-        self.network: Network = network or build_network(sc, nbrs)
+        self.network: Network = wrap("network", 0, network or build_network(sc, nbrs))
         cls = controllers.get(self.controller_name)
         gains = cls.GainsModel.model_validate(sc.controller.gains.get(self.controller_name, {}))
         self.plants: list[Plant] = []
@@ -237,7 +252,7 @@ class Assembly:
                     turbulence=sc.environment.turbulence,
                     seed=sc.seed * 1000 + i,
                 )
-                self.plants.append(plant)
+                self.plants.append(wrap("plant", i, plant))
                 ctx = ControllerContext(
                     index=i,
                     dt=self.dt,
@@ -249,8 +264,8 @@ class Assembly:
                     trim=tp,
                     rho_nominal=isa_density(sc.origin.altitude_m + sc.uavs[i - 1].initial.position_m.height),
                 )
-                self.controllers.append(cls(ctx, gains))
-                self.faults.append(build_faults(sc, i, self.airframe))
+                self.controllers.append(wrap("controller", i, cls(ctx, gains)))
+                self.faults.append(wrap("faults", i, build_faults(sc, i, self.airframe)))
                 self.disturbances.append(build_disturbance(sc, i))
         except BaseException:
             for p in self.plants:

@@ -228,10 +228,12 @@ def _load(
     return loaded
 
 
-def _make_sim(loaded: Any, sink: Any, plant: str, controller: str, aircraft: str | None = None) -> Any:
+def _make_sim(
+    loaded: Any, sink: Any, plant: str, controller: str, aircraft: str | None = None, instrument: Any = None
+) -> Any:
     from flightsim.sim import Simulation
 
-    return Simulation(loaded, sink, plant=plant, controller=controller, aircraft=aircraft)
+    return Simulation(loaded, sink, plant=plant, controller=controller, aircraft=aircraft, instrument=instrument)
 
 
 def bare_plant_seconds(n_uavs: int, ticks: int, aircraft: str = "aerosonde") -> float:
@@ -305,12 +307,16 @@ def bench_closed_loop(
         # 3. instrumented, with the MCAP log
         buckets = {k: _Timer() for k in ("plant", "controller", "faults_network", "sink")}
         sink = _Proxy(open_log(Path(tmp) / "timed.mcap", sc, writer), ("write", "write_row"), buckets["sink"])
-        sim = _make_sim(loaded, sink, plant, controller, aircraft)
+        timed = {
+            "plant": (("step",), buckets["plant"]),
+            "controller": (("update", "broadcast"), buckets["controller"]),
+            "faults": (("effects",), buckets["faults_network"]),
+            "network": (("send", "inbox", "record"), buckets["faults_network"]),
+        }
+        sim = _make_sim(
+            loaded, sink, plant, controller, aircraft, instrument=lambda role, i, obj: _Proxy(obj, *timed[role])
+        )
         flown = sim.plant_aircraft
-        sim.plants = [_Proxy(p, ("step",), buckets["plant"]) for p in sim.plants]
-        sim.controllers = [_Proxy(c, ("update", "broadcast"), buckets["controller"]) for c in sim.controllers]
-        sim.faults = [_Proxy(f, ("effects",), buckets["faults_network"]) for f in sim.faults]
-        sim.network = _Proxy(sim.network, ("send", "inbox", "record"), buckets["faults_network"])
         wall_timed, _ = run(sim)
     # the bare plant three times, the fastest kept: its noise (10.5-12.5 us per step from run to run
     # here) would otherwise flatter the ratio whenever bare JSBSim happens to run slow

@@ -82,7 +82,6 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     from flightsim.log.foxglove import open_log
     from flightsim.log.mcap_sink import WriterError
-    from flightsim.log.sink import NullSink
     from flightsim.scenario import load_scenario
     from flightsim.sim import EndReason, Simulation
 
@@ -102,7 +101,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     out, exists = _log_target(args, _default_log_path(Path(args.scenario), loaded.name, plant, ctrl))
     notice = _setup_notice(args.quiet)
     try:  # the set-up (aircraft, trim, kernels) before any log exists: Ctrl-C here leaves none
-        sim = Simulation(loaded, NullSink(), plant=plant, controller=ctrl, aircraft=args.aircraft)
+        sim = Simulation(loaded, plant=plant, controller=ctrl, aircraft=args.aircraft)
     except BaseException as e:
         notice.cancel()
         if not isinstance(e, KeyboardInterrupt):
@@ -129,7 +128,6 @@ def cmd_run(args: argparse.Namespace) -> int:
             file=sys.stderr,
             flush=True,
         )
-    sim.sink = sink
     mcap = sink.inner if live is None else sink.inner.inner  # the McapSink (under the live tee with --live)
     bar = tqdm(total=sim.ticks, unit="tick", delay=1.0, disable=args.quiet or None, file=sys.stderr, leave=False)
     last = [0]
@@ -140,7 +138,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         last[0] = k
 
     try:
-        res = sim.run(progress=progress)
+        res = sim.run(progress=progress, sink=sink)
     except WriterError as e:  # the log is closed and its readable part in place: say where
         raise FlightsimError(f"{e}; log {mcap.path}" if mcap.path.is_file() else str(e)) from None
     finally:

@@ -174,7 +174,8 @@ class Controller(ABC):
         """Internal signals to log on ``/uav{i}/controller`` (None: nothing)."""
         return None
 
-    # A controller may also define ``telemetry_row(t) -> (fields, values) | None``: the record
-    # ``{"t": t, **telemetry()}`` as a tuple of names (the same object every call) and a sequence of
-    # floats, which the loop hands to the sink's ``write_row`` without building the dict; None falls
-    # back on ``telemetry()``.
+    def telemetry_row(self, t: float) -> tuple[tuple[str, ...], list[float]] | None:
+        """The record ``{"t": t, **telemetry()}`` as a tuple of names (the same object every call)
+        and a sequence of floats, which the loop hands to the sink's row writer without building the
+        dict; None (the default): the loop asks ``telemetry()``."""
+        return None

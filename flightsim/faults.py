@@ -97,13 +97,18 @@ class FaultModel(Protocol):
     """Faults of one UAV. ``effects(t, position, state)`` gives the maps in force at time t (s);
     ``position`` is the channel positions that reached the airframe over the last tick (the last
     ``/uav{i}/actuator``; lock-in-place holds it), ``state`` the UAV's state at t (float reads its
-    flow angles)."""
+    flow angles). ``identity``: True for a model whose maps are the identity at every t, whatever
+    the position and state (the loop then applies no map and reads no actuator position)."""
+
+    identity: bool = False
 
     def effects(self, t: float, position: Command, state: State) -> FaultEffects: ...
 
 
 class NoFault:
     """Do-nothing default: every map is the identity."""
+
+    identity = True
 
     def effects(self, t: float, position: Command, state: State) -> FaultEffects:
         return NO_FAULT_EFFECTS
@@ -152,6 +157,8 @@ class ActuatorFaults:
     """The faults of one UAV (module docstring). ``limits`` maps each channel to its position
     limits (lo, hi) in N or rad (hard-over goes there). Holds one value per lock-in-place fault,
     taken at its onset."""
+
+    identity = False
 
     def __init__(self, faults: list[ChannelFault], limits: dict[str, tuple[float, float]] | None = None) -> None:
         self.faults = list(faults)

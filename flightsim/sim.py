@@ -27,11 +27,11 @@ import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
-from flightsim.assembly import Assembly
+from flightsim.assembly import Assembly, Instrument
 from flightsim.errors import ConstraintViolation
 from flightsim.events import ERROR, INFO, log_entry
 from flightsim.events import TOPIC as EVENTS_TOPIC
-from flightsim.faults import NO_FAULT_EFFECTS, NoFault
+from flightsim.faults import NO_FAULT_EFFECTS
 from flightsim.log.contract import UAV_TOPICS, uav_topic
 from flightsim.log.sink import LogSink, row_writer
 from flightsim.margins import MARGIN_RECORD_FIELDS, margin_check, margins, margins_row, min_margin_of
@@ -60,8 +60,11 @@ class Simulation(Assembly):
         controller: str | None = None,
         network: Network | None = None,
         aircraft: str | None = None,
+        instrument: Instrument | None = None,
     ) -> None:
-        super().__init__(loaded, plant=plant, controller=controller, network=network, aircraft=aircraft)
+        super().__init__(
+            loaded, plant=plant, controller=controller, network=network, aircraft=aircraft, instrument=instrument
+        )
         self.sink = sink
 
     def run(self, progress: Callable[[int], None] | None = None, sink: LogSink | None = None) -> RunResult:
@@ -72,7 +75,6 @@ class Simulation(Assembly):
         sink = sink if sink is not None else self.sink
         if sink is None:
             raise ValueError("Simulation.run: no log sink (give one to the constructor or to run)")
-        self.sink = sink
         sink.metadata("run", self.run_metadata())
         if self.loaded.text:
             sink.attach("scenario.yaml", self.loaded.text.encode(), "application/yaml")
@@ -165,10 +167,9 @@ class _Tick:
         # plant is stepped with its own step)
         self.phased = all(callable(getattr(type(p), "advance", None)) for p in self.plants)
         self.advances = [p.advance for p in self.plants] if self.phased else []
-        self.no_fault = [type(f) is NoFault for f in self.faults]  # NoFault ignores the actuator position
+        self.no_fault = [f.identity for f in self.faults]  # (FaultModel.identity: no map, no position read)
         self.has_nbrs = [bool(sim.neighbours[i]) for i in ids]
-        # a controller may give its internals as a row of floats: telemetry_row(t) -> (fields, values)
-        self.tel_rows = [getattr(c, "telemetry_row", None) for c in self.ctrls]
+        self.tel_rows = [c.telemetry_row for c in self.ctrls]  # (Controller.telemetry_row)
         # the actuator record's fields per UAV, from the plant's first saturated map (its channels)
         self.act_fields: list[tuple[str, ...] | None] = [None] * len(ids)
         self.prop_rows = [getattr(p, "thrust_map", None) is not None for p in self.plants]
@@ -316,8 +317,7 @@ class _Tick:
                 wr(topic, t, COMMAND_RECORD_FIELDS, cmd_row)
             topic, every, wr = ct[idx]
             if k % every == 0:
-                tel_row = self.tel_rows[idx]
-                row = tel_row(t) if tel_row is not None else None
+                row = self.tel_rows[idx](t)
                 if row is not None:  # the controller's internals as a row of floats
                     wr(topic, t, row[0], row[1])
                 else:

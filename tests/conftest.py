@@ -141,3 +141,23 @@ def margins_by_definition(s, b) -> dict[str, float]:
     low = float("nan") if np.isnan(norm[0]) else float(np.nanmin(norm))
     names = ("V_min", "V_max", "phi", "theta", "psi", "p", "q", "r")
     return {**{k: float(v) for k, v in zip(names, dist, strict=True)}, "min": low}
+
+
+def wrapping(role: str, uav: int, wrap):
+    """An ``instrument`` for flightsim.sim.Simulation (flightsim.assembly.Assembly) that hands the
+    ``role`` object (``"plant"``, ``"controller"``, ``"faults"``) of UAV ``uav`` (from 1) to
+    ``wrap`` as it is built and uses what ``wrap`` returns; every other object as built."""
+
+    def instrument(r: str, i: int, obj):
+        return wrap(obj) if (r, i) == (role, uav) else obj
+
+    return instrument
+
+
+def wrapping_all(role: str, wrap):
+    """An ``instrument`` that hands every UAV's ``role`` object to ``wrap`` (see :func:`wrapping`)."""
+
+    def instrument(r: str, i: int, obj):
+        return wrap(obj) if r == role else obj
+
+    return instrument

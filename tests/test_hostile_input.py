@@ -454,20 +454,20 @@ def test_a_real_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario):
 def test_ctrl_c_or_an_error_in_the_reset_before_the_first_tick_is_logged(tmp_path, base_scenario):
     """The plants' reset is the last set-up inside Simulation.run: Ctrl-C there ends the run as
     interrupted at t = 0 and an error there as error, each with its result in a log that opens."""
-    from conftest import AtCall, raising
+    from conftest import AtCall, raising, wrapping
     from flightsim.sim import EndReason
 
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / "r.mcap"
-    sim = Simulation(loaded, McapSink(path, 0), plant="analytic")
-    sim.plants[1] = AtCall(sim.plants[1], "reset", 1, before=raising(KeyboardInterrupt()))
+    stop = wrapping("plant", 2, lambda p: AtCall(p, "reset", 1, before=raising(KeyboardInterrupt())))
+    sim = Simulation(loaded, McapSink(path, 0), plant="analytic", instrument=stop)
     res = sim.run()
     assert res.reason is EndReason.INTERRUPTED and res.ticks == 0
     assert read_log(path).result == {"reason": "interrupted", "message": "interrupted by the user at t = 0.000 s",
                                      "t_end_s": "0.0", "ticks": "0", "uav1_min_margin": "inf",
                                      "uav2_min_margin": "inf"}  # fmt: skip
-    sim = Simulation(loaded, McapSink(path, 0), plant="analytic")
-    sim.plants[0] = AtCall(sim.plants[0], "reset", 1, before=raising(RuntimeError("trim failed")))
+    fail = wrapping("plant", 1, lambda p: AtCall(p, "reset", 1, before=raising(RuntimeError("trim failed"))))
+    sim = Simulation(loaded, McapSink(path, 0), plant="analytic", instrument=fail)
     with pytest.raises(RuntimeError, match="trim failed"):
         sim.run()
     assert read_log(path).result["message"] == "RuntimeError: trim failed at t = 0.000 s"

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import SCENARIOS
+from conftest import SCENARIOS, wrapping, wrapping_all
 from flightsim.actuators import ActuatorChannel
 from flightsim.aero import drag_coefficient_alpha, lift_coefficient_alpha, stall_sigma
 from flightsim.airframe import CHANNELS, load_airframe
@@ -490,7 +490,7 @@ class _Stepped:
         return self.inner.step(applied, disturbance, surface)
 
 
-def _task1_sim(sink, seconds: float):
+def _task1_sim(sink, seconds: float, instrument=None):
     """Task 1 on JSBSim, cut to ``seconds``, with UAV 3's disturbance moved to (0.1, 0.3] s."""
     from flightsim.scenario import LoadedScenario, load_scenario
     from flightsim.sim import Simulation
@@ -499,11 +499,11 @@ def _task1_sim(sink, seconds: float):
     sc = loaded.model
     dist = [d.model_copy(update={"start_s": 0.1, "end_s": 0.3}) for d in sc.disturbances]
     sc = sc.model_copy(update={"duration_s": seconds, "disturbances": dist})
-    return Simulation(LoadedScenario(sc, loaded.path, loaded.text), sink)
+    return Simulation(LoadedScenario(sc, loaded.path, loaded.text), sink, instrument=instrument)
 
 
-def _fail_at(plant, n: int) -> None:
-    """The plant's n-th advance (1-based) raises, on the instance: its step goes through it too."""
+def _fail_at(plant, n: int):
+    """The plant with its n-th advance (1-based) raising, on the instance: its step goes through it too."""
     inner, calls = plant.advance, [0]
 
     def advance(*a):
@@ -513,6 +513,12 @@ def _fail_at(plant, n: int) -> None:
         inner(*a)
 
     plant.advance = advance
+    return plant
+
+
+def _then(first, second):
+    """The instrument applying ``first``, then ``second``."""
+    return lambda r, i, o: second(r, i, first(r, i, o))
 
 
 def test_phased_stepping_gives_the_log_of_stepping_each_plant_in_turn(tmp_path):
@@ -523,11 +529,8 @@ def test_phased_stepping_gives_the_log_of_stepping_each_plant_in_turn(tmp_path):
     paths = []
     for phased in (True, False):
         path = tmp_path / f"{phased}.mcap"
-        sim = _task1_sim(None, 0.4)
-        sim.sink = open_log(path, sim.sc, writer="inline")
-        if not phased:
-            sim.plants = [_Stepped(p) for p in sim.plants]
-        assert sim.run().ok
+        sim = _task1_sim(None, 0.4, instrument=None if phased else wrapping_all("plant", _Stepped))
+        assert sim.run(sink=open_log(path, sim.sc, writer="inline")).ok
         paths.append(path)
     assert paths[0].read_bytes() == paths[1].read_bytes()
 
@@ -540,10 +543,10 @@ def test_a_plant_failing_mid_tick_leaves_the_log_of_stepping_in_turn():
     logs = []
     for phased in (True, False):
         sink = MemorySink()
-        sim = _task1_sim(sink, 0.2)
-        _fail_at(sim.plants[1], 50)
-        if not phased:
-            sim.plants = [_Stepped(p) for p in sim.plants]
+        fail = wrapping("plant", 2, lambda p: _fail_at(p, 50))
+        if not phased:  # every plant seen through _Stepped, UAV 2's failing inside it
+            fail = _then(fail, wrapping_all("plant", _Stepped))
+        sim = _task1_sim(sink, 0.2, instrument=fail)
         with pytest.raises(RuntimeError, match="run\\(\\) reported failure"):
             sim.run()
         assert sink.meta["result"]["reason"] == "error"

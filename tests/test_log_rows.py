@@ -11,7 +11,7 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
-from conftest import SCENARIOS, AtCall, margins_by_definition, write_scenario
+from conftest import SCENARIOS, AtCall, margins_by_definition, wrapping, write_scenario
 from flightsim.control import Bounds
 from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
@@ -215,8 +215,8 @@ def test_a_non_finite_state_on_a_tf_tick_ends_the_run_as_non_finite(tmp_path, ba
 
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / "nan.mcap"
-    sim = Simulation(loaded, open_log(path, loaded.model, writer="inline"), plant="analytic")
-    sim.plants[0] = _NanAt(sim.plants[0])
+    sink = open_log(path, loaded.model, writer="inline")
+    sim = Simulation(loaded, sink, plant="analytic", instrument=wrapping("plant", 1, _NanAt))
     res = sim.run()
     assert res.reason.value == "non_finite" and res.ticks == 5
     L = read_log(path)

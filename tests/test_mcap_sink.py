@@ -11,7 +11,7 @@ import textwrap
 import pytest
 from mcap.reader import SeekingReader
 
-from conftest import ROOT, AtCall, raising, write_scenario
+from conftest import ROOT, AtCall, raising, wrapping, write_scenario
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink, WriterError, log_time_ns
 from flightsim.log.mcap_writer import McapWriter
 from flightsim.log.reader import read_log
@@ -106,8 +106,9 @@ def test_a_run_that_raises_leaves_a_complete_log(tmp_path, base_scenario, writer
     loop's process included), with the result metadata and the summary; the same bytes either way."""
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / f"{writer}.mcap"
-    sim = Simulation(loaded, McapSink(path, 0, writer=writer), plant="analytic")
-    sim.controllers[0] = _FailAt(sim.controllers[0])
+    sim = Simulation(
+        loaded, McapSink(path, 0, writer=writer), plant="analytic", instrument=wrapping("controller", 1, _FailAt)
+    )
     with pytest.raises(RuntimeError, match="boom"):
         sim.run()
     L = read_log(path)
@@ -123,8 +124,9 @@ def test_run_error_log_is_the_same_with_either_writer(tmp_path, base_scenario):
     data = []
     for writer in ("process", "inline"):
         path = tmp_path / f"{writer}.mcap"
-        sim = Simulation(loaded, McapSink(path, 0, writer=writer), plant="analytic")
-        sim.controllers[0] = _FailAt(sim.controllers[0])
+        sim = Simulation(
+            loaded, McapSink(path, 0, writer=writer), plant="analytic", instrument=wrapping("controller", 1, _FailAt)
+        )
         res_err = None
         try:
             sim.run()
@@ -200,7 +202,7 @@ def test_interrupted_run_keeps_the_writer_running(tmp_path, base_scenario):
 
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / "i.mcap"
-    sim = Simulation(loaded, McapSink(path, 0), plant="analytic")
-    sim.controllers[0] = AtCall(sim.controllers[0], "update", 40, before=raising(KeyboardInterrupt()))
+    stop = wrapping("controller", 1, lambda c: AtCall(c, "update", 40, before=raising(KeyboardInterrupt())))
+    sim = Simulation(loaded, McapSink(path, 0), plant="analytic", instrument=stop)
     assert sim.run().reason is EndReason.INTERRUPTED
     assert read_log(path).metadata["result"]["reason"] == "interrupted"

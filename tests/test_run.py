@@ -12,7 +12,7 @@ import jsonschema
 import numpy as np
 import pytest
 
-from conftest import SCENARIOS, AtCall, raising, sigint_as_in_a_terminal, write_scenario
+from conftest import SCENARIOS, AtCall, raising, sigint_as_in_a_terminal, wrapping, write_scenario
 from flightsim.cli import main
 from flightsim.errors import ConstraintViolation
 from flightsim.log.mcap_sink import McapSink, epoch_ns
@@ -181,8 +181,8 @@ def _Boom(inner, exc):
 @pytest.mark.parametrize("exc", [KeyboardInterrupt(), RuntimeError("boom")])
 def test_interrupted_or_failed_run_leaves_a_readable_log(tmp_path, base_scenario, exc):
     out = tmp_path / "i.mcap"
-    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), McapSink(out, 0))
-    sim.controllers[0] = _Boom(sim.controllers[0], exc)
+    boom = wrapping("controller", 1, lambda c: _Boom(c, exc))
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), McapSink(out, 0), instrument=boom)
     if isinstance(exc, KeyboardInterrupt):
         res = sim.run()
         assert res.reason is EndReason.INTERRUPTED
@@ -203,8 +203,8 @@ def test_sigint_stops_the_run_at_a_tick_boundary_and_restores_the_handler(tmp_pa
     """Ctrl-C mid-tick does not cut a record: the tick completes, the run stops before the next one
     (every per-UAV topic then has the same number of records) and the caller's handler is back."""
     out = tmp_path / "s.mcap"
-    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), McapSink(out, 0))
-    sim.controllers[0] = _SigintAt(sim.controllers[0])
+    sigint = wrapping("controller", 1, _SigintAt)
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), McapSink(out, 0), instrument=sigint)
     before = signal.getsignal(signal.SIGINT)
     res = sim.run()
     assert res.reason is EndReason.INTERRUPTED and res.ticks == 100  # stopped at the start of tick 100
@@ -218,19 +218,20 @@ def test_sigint_stops_the_run_at_a_tick_boundary_and_restores_the_handler(tmp_pa
 
 
 def test_nan_from_a_controller_ends_with_non_finite(tmp_path, base_scenario):
-    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), MemorySink())
-    inner = sim.controllers[1]
-
     class NaNCtrl:
+        def __init__(self, inner):
+            self.inner = inner
+
         def __getattr__(self, n):
-            return getattr(inner, n)
+            return getattr(self.inner, n)
 
         def update(self, t, s, r, nb):
-            c = inner.update(t, s, r, nb)
+            c = self.inner.update(t, s, r, nb)
             c.aileron = math.nan if t > 0.1 else c.aileron
             return c
 
-    sim.controllers[1] = NaNCtrl()
+    loaded = load_scenario(write_scenario(tmp_path, base_scenario))
+    sim = Simulation(loaded, MemorySink(), instrument=wrapping("controller", 2, NaNCtrl))
     res = sim.run()
     assert res.reason is EndReason.NON_FINITE and res.message.startswith("uav2")
 
@@ -337,8 +338,8 @@ def test_a_law_failing_mid_tick_leaves_the_uavs_before_it_logged(tmp_path, base_
     record (written before its law ran, in the UAV-by-UAV order), and none of UAV 2's commands."""
     base_scenario["log"] = {"decimation": {"/uav{i}/network": 1}}
     sink = MemorySink()
-    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink, plant="analytic")
-    sim.controllers[1] = AtCall(sim.controllers[1], "update", 100, before=raising(exc))
+    fail = wrapping("controller", 2, lambda c: AtCall(c, "update", 100, before=raising(exc)))
+    sim = Simulation(load_scenario(write_scenario(tmp_path, base_scenario)), sink, plant="analytic", instrument=fail)
     if isinstance(exc, ConstraintViolation):
         res = sim.run()
         assert res.reason is EndReason.CONSTRAINT_BREACHED and res.ticks == 99
