@@ -3,9 +3,9 @@
 :func:`reference_block` evaluates :meth:`flightsim.reference.PiecewiseReference.__call__` at the
 times ``(k0 + i) dt`` of ``n`` consecutive ticks into the rows of ``out``, with the same operations
 in the same order (the same closed forms, ``math.exp``, no fast-math), so every float is the same as
-the Python method's; tests/test_fast_records.py compares them over the shipped scenarios. The loop
-calls it once per block of ticks (flightsim.sim), where the Python method costs ~10 us per tick
-(a few exponentials and a few dozen Python operations per past step and channel).
+the Python method's; tests/test_log_rows.py (``test_reference_block_is_the_reference_at_every_tick``)
+compares them over the shipped scenarios. The loop calls it once per block of ticks
+(flightsim.sim, ``_Tick.reference_at``); the Python method's cost is in docs/performance.md.
 
 Importing this module imports numba; compilation happens at the first call (``cache=True``: later
 processes load it from __pycache__).

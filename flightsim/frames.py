@@ -1,4 +1,6 @@
-"""Rotations and frame conversions (paper eqs. (6), (9), errata E1, E2, E10).
+"""Rotations and frame conversions of the dynamics and the laws (paper eqs. (6), (9), errata E1, E2,
+E10), with numpy. (:mod:`flightsim.geometry` is the Earth: WGS84, ECEF and the local NED frame at the
+scenario origin, in plain floats.)
 
 Conventions: NED inertial frame, body FRD, Z-Y-X (yaw psi, pitch theta, roll phi) Euler angles.
 All angles in rad.

@@ -1,6 +1,7 @@
 """Geometry in plain floats (no numpy, no JSBSim: the MCAP writer process imports it to derive the
 Foxglove tf and fix): the WGS84 ellipsoid as JSBSim uses it, geodetic <-> ECEF, the local
-tangent-plane NED frame at a geodetic origin, and Euler angles to a quaternion.
+tangent-plane NED frame at a geodetic origin, and Euler angles to a quaternion. (The body-frame
+rotations of the dynamics and the laws are :mod:`flightsim.frames`.)
 
 The JSBSim plant (flightsim.plants.jsbsim_plant) maps JSBSim's ECEF position to the scenario's NED
 frame with :class:`LocalFrame`; the Foxglove fix maps NED back to geodetic with the same frame.

@@ -1,6 +1,7 @@
 """Metric bands of the CI check: the paper's scenarios flown with their shipped controller on both
 plants must stay inside them (tests/test_ci_bands.py; ``flightsim compare-plants`` prints the same
-check for a task the bands file names).
+check for a task the bands file names). (This module reads and checks the bands;
+:mod:`flightsim.studies.bands` drafts them from fresh runs.)
 
 The bands are data, ``flightsim/data/bands.yaml`` (:data:`BANDS_FILE`)::
 

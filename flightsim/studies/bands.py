@@ -1,5 +1,6 @@
 """Propose the CI bands (flightsim/data/bands.yaml) from fresh runs of the paper's two tasks with
 their shipped controller on both plants, by the rule of :func:`flightsim.analysis.bands.propose`.
+(This module writes the bands; :mod:`flightsim.analysis.bands` reads them and checks runs against them.)
 
     python -m flightsim.studies.bands > flightsim/data/bands.yaml
 
