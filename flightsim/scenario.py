@@ -466,13 +466,35 @@ def format_validation_error(err: ValidationError, source: str, model: type[BaseM
 
 
 def _check(sc: Scenario, src: str) -> list[str]:
-    """Cross-field checks pydantic cannot express. Returns error lines (empty when valid)."""
+    """Cross-field checks pydantic cannot express, section by section. Returns error lines (empty
+    when valid), each ``<src>: <field path>: <what was expected>``."""
     errs: list[str] = []
 
     def bad(path: str, msg: str) -> None:
         errs.append(f"{src}: {path}: {msg}")
 
-    n = len(sc.uavs)
+    _check_aircraft_and_times(sc, bad)
+    _check_graph(sc, bad, errs)
+    bounds = _ConstraintBounds(sc, bad)
+    _check_initial_states(sc, bounds, bad)
+    _check_reference(sc, bounds, errs)
+    if not errs:  # the smoothed reference must be flyable within the rate bounds
+        errs.extend(_check_reference_rates(sc, src))
+    _check_controller(sc, src, bad, errs)
+    _check_faults(sc, bad)
+    _check_disturbances(sc, bad)
+    _check_environment(sc, bad)
+    from flightsim.uncertainty import check_uncertainty
+
+    check_uncertainty(sc, bad)  # plant uncertainty: names, distributions, the drawn values
+    _check_network(sc, bad)
+    _check_decimation(sc, bad)
+    return errs
+
+
+def _check_aircraft_and_times(sc: Scenario, bad: Any) -> None:
+    """``aircraft`` and ``controller.nominal_aircraft`` are shipped aircraft; at least one step of at
+    most 50 ms."""
     from flightsim.airframe import aircraft_dir
     from flightsim.errors import AircraftError
 
@@ -489,7 +511,12 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("duration_s", f"expected at least one step of dt_s = {sc.dt_s} s")
     if sc.dt_s > 0.05:
         bad("dt_s", "expected a step of at most 0.05 s (the plants and controllers assume a fast loop)")
-    # graph
+
+
+def _check_graph(sc: Scenario, bad: Any, errs: list[str]) -> None:
+    """``graph``: an n x n undirected adjacency without self-loops (checked only when nothing before
+    failed) and n leader weights, one of them > 0 (Assumption 1)."""
+    n = len(sc.uavs)
     A, h = sc.graph.adjacency, sc.graph.leader
     if len(A) != n:
         bad("graph.adjacency", f"expected {n} rows (one per UAV), got {len(A)}")
@@ -511,20 +538,37 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("graph.leader", f"expected {n} leader weights (one per UAV), got {len(h)}")
     elif not any(x > 0 for x in h):
         bad("graph.leader", "expected at least one UAV linked to the leader (Assumption 1)")
-    # constraints: parse, then sample over the run (every 10 ms) for positivity and order
-    c = sc.constraints
-    fns: dict[str, Any] = {}
-    for path, val in (("speed_mps.min", c.speed_mps.min), ("speed_mps.max", c.speed_mps.max),
-                      ("attitude_deg.phi", c.attitude_deg.phi), ("attitude_deg.theta", c.attitude_deg.theta),
-                      ("attitude_deg.psi", c.attitude_deg.psi), ("rates_degps.p", c.rates_degps.p),
-                      ("rates_degps.q", c.rates_degps.q), ("rates_degps.r", c.rates_degps.r)):  # fmt: skip
-        try:
-            fns[path] = parse_expression(val)
-        except ExpressionError as e:
-            bad(f"constraints.{path}", str(e))
-    if len(fns) == 8:
-        ok = True
-        for t in _bound_times(c, 0.0, sc.duration_s):
+
+
+class _ConstraintBounds:
+    """``constraints`` parsed (each bound an expression of t, in the scenario's units: m/s, deg,
+    deg/s) and sampled over the run (:func:`_bound_times`) for positivity and order; then the checks
+    of a value against the bounds at a time. When a bound does not parse or is out of order (already
+    an error), ``ok`` is False and the checks against the bounds are skipped."""
+
+    PATHS = ("speed_mps.min", "speed_mps.max", "attitude_deg.phi", "attitude_deg.theta", "attitude_deg.psi",
+             "rates_degps.p", "rates_degps.q", "rates_degps.r")  # fmt: skip
+
+    def __init__(self, sc: Scenario, bad: Any) -> None:
+        self.bad = bad
+        c = sc.constraints
+        fns: dict[str, Any] = {}
+        for path in self.PATHS:
+            group, key = path.split(".")
+            try:
+                fns[path] = parse_expression(getattr(getattr(c, group), key))
+            except ExpressionError as e:
+                bad(f"constraints.{path}", str(e))
+        if len(fns) == len(self.PATHS) and not self._out_of_order(sc, fns):
+            self.fns = fns
+        else:
+            self.fns = {}
+        self.ok = bool(self.fns)
+
+    def _out_of_order(self, sc: Scenario, fns: dict[str, Any]) -> bool:
+        """Whether a bound is out of order or range at some sampled time (each error reported at the
+        first such time)."""
+        for t in _bound_times(sc.constraints, 0.0, sc.duration_s):
             lo, hi = fns["speed_mps.min"](t), fns["speed_mps.max"](t)
             msgs = []
             if not (0.0 <= lo < hi):
@@ -537,71 +581,78 @@ def _check(sc: Scenario, src: str) -> list[str]:
                     msgs.append((key, f"expected a bound in (0, {top:g}{')' if key.endswith('theta') else ']'},"
                                       f" got {v:.6g} at t = {t:.2f} s"))  # fmt: skip
             for key, m in msgs:
-                bad(f"constraints.{key}", m)
-                ok = False
-            if not ok:
-                break
-        if not ok:
-            fns = {}
-    else:
-        fns = {}  # a bound did not parse: the checks that need bounds are skipped (already an error)
+                self.bad(f"constraints.{key}", m)
+            if msgs:
+                return True
+        return False
 
-    def bound(key: str, t: float) -> float:
-        return fns[key](t)
+    def at(self, key: str, t: float) -> float:
+        """The bound ``key`` (a path of PATHS) at time t (s), in the scenario's units."""
+        return self.fns[key](t)
 
-    def inside_speed(path: str, V: float, t: float = 0.0) -> None:
-        if not fns:
+    def speed_inside(self, path: str, V: float, t: float = 0.0) -> None:
+        if not self.ok:
             return
-        lo, hi = bound("speed_mps.min", t), bound("speed_mps.max", t)
+        lo, hi = self.at("speed_mps.min", t), self.at("speed_mps.max", t)
         if not (lo < V < hi):
-            bad(path, f"expected {lo:g} < speed < {hi:g} m/s (constraints.speed_mps at t = {t:g} s), got {V}")
+            self.bad(path, f"expected {lo:g} < speed < {hi:g} m/s (constraints.speed_mps at t = {t:g} s), got {V}")
 
-    def inside_att(path: str, att: Attitude, t: float = 0.0) -> None:
-        if not fns:
+    def attitude_inside(self, path: str, att: Attitude, t: float = 0.0) -> None:
+        if not self.ok:
             return
         for k in ("phi", "theta", "psi"):
-            lim = bound(f"attitude_deg.{k}", t)
+            lim = self.at(f"attitude_deg.{k}", t)
             val = getattr(att, k)
             if not abs(val) < lim:
                 where = f"constraints.attitude_deg.{k} at t = {t:g} s"
-                bad(f"{path}.{k}", f"expected |{k}| < {lim:g} deg ({where}), got {val}")
+                self.bad(f"{path}.{k}", f"expected |{k}| < {lim:g} deg ({where}), got {val}")
 
+
+def _check_initial_states(sc: Scenario, bounds: _ConstraintBounds, bad: Any) -> None:
+    """Each UAV's initial speed, attitude and rates strictly inside the bounds at t = 0; its height
+    above the ground."""
     for i, u in enumerate(sc.uavs):
         p = f"uavs[{i}].initial"
-        inside_speed(f"{p}.speed_mps", u.initial.speed_mps)
-        inside_att(f"{p}.attitude_deg", u.initial.attitude_deg)
+        bounds.speed_inside(f"{p}.speed_mps", u.initial.speed_mps)
+        bounds.attitude_inside(f"{p}.attitude_deg", u.initial.attitude_deg)
         for k in ("p", "q", "r"):
-            if not fns:
+            if not bounds.ok:
                 break
-            lim, val = bound(f"rates_degps.{k}", 0.0), getattr(u.initial.rates_degps, k)
+            lim, val = bounds.at(f"rates_degps.{k}", 0.0), getattr(u.initial.rates_degps, k)
             if not abs(val) < lim:
                 bad(f"{p}.rates_degps.{k}", f"expected |{k}| < {lim:g} deg/s (constraints.rates_degps.{k}), got {val}")
         if u.initial.position_m.height <= 0:
             bad(f"{p}.position_m.height", "expected a height above the ground (> 0 m)")
-    # reference
+
+
+def _check_reference(sc: Scenario, bounds: _ConstraintBounds, errs: list[str]) -> None:
+    """``reference``: segments from 0 s in increasing order, each step value inside the bounds over
+    its whole segment (the first failing time reported), the initial value inside the bounds at 0."""
+    bad = bounds.bad
     segs = sc.reference.segments
     if segs[0].start_s != 0:
         bad("reference.segments[0].start_s", f"expected the first segment to start at 0 s, got {segs[0].start_s}")
     for k in range(1, len(segs)):
         if not segs[k].start_s > segs[k - 1].start_s:
             bad(f"reference.segments[{k}].start_s", "expected start times in increasing order")
-    for k, s in enumerate(segs):  # each step value inside the bounds over its whole segment
+    for k, s in enumerate(segs):
         t_end = segs[k + 1].start_s if k + 1 < len(segs) else sc.duration_s
         n_before = len(errs)
-        for t in _bound_times(c, s.start_s, t_end):
-            inside_speed(f"reference.segments[{k}].speed_mps", s.speed_mps, t)
-            inside_att(f"reference.segments[{k}].attitude_deg", s.attitude_deg, t)
+        for t in _bound_times(sc.constraints, s.start_s, t_end):
+            bounds.speed_inside(f"reference.segments[{k}].speed_mps", s.speed_mps, t)
+            bounds.attitude_inside(f"reference.segments[{k}].attitude_deg", s.attitude_deg, t)
             if len(errs) > n_before:
                 break
     ri = sc.reference.initial
     if ri.speed_mps is not None:
-        inside_speed("reference.initial.speed_mps", ri.speed_mps)
+        bounds.speed_inside("reference.initial.speed_mps", ri.speed_mps)
     if ri.attitude_deg is not None:
-        inside_att("reference.initial.attitude_deg", ri.attitude_deg)
-    # the smoothed reference must be flyable within the rate bounds: omega_r = R2(phi_r, theta_r) Euler_r'
-    if not errs:
-        errs.extend(_check_reference_rates(sc, src))
-    # controller
+        bounds.attitude_inside("reference.initial.attitude_deg", ri.attitude_deg)
+
+
+def _check_controller(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
+    """``controller``: a registered name; gains only for registered controllers, each valid for its
+    controller's GainsModel."""
     import controllers
 
     names = controllers.available()
@@ -616,9 +667,11 @@ def _check(sc: Scenario, src: str) -> list[str]:
         except ValidationError as e:
             gm = controllers.get(cname).GainsModel
             errs.extend(format_validation_error(e, src, gm, ("controller", "gains", cname)).splitlines())
-    # faults
-    _check_faults(sc, bad)
-    # disturbances
+
+
+def _check_disturbances(sc: Scenario, bad: Any) -> None:
+    """``disturbances``: a UAV id in 1..n, end after start, each component a restricted expression."""
+    n = len(sc.uavs)
     for k, d in enumerate(sc.disturbances):
         p = f"disturbances[{k}]"
         if d.uav > n:
@@ -631,20 +684,15 @@ def _check(sc: Scenario, src: str) -> list[str]:
                     parse_expression(ex, restricted=True)
                 except ExpressionError as e:
                     bad(f"{p}.{fld}[{j}]", str(e))
+
+
+def _check_environment(sc: Scenario, bad: Any) -> None:
+    """``environment.turbulence``: dryden needs a severity of 1..7 and the JSBSim plant."""
     tb = sc.environment.turbulence
     if tb.model == "dryden" and tb.severity == 0:
         bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
     if tb.model == "dryden" and sc.plant == "analytic":
         bad("environment.turbulence.model", "dryden needs plant jsbsim (the analytic plant has no turbulence model)")
-    # plant uncertainty: names, distributions, the drawn values (a physically valid plant)
-    from flightsim.uncertainty import check_uncertainty
-
-    check_uncertainty(sc, bad)
-    # network
-    _check_network(sc, bad)
-    # log
-    _check_decimation(sc, bad)
-    return errs
 
 
 def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:
