@@ -19,6 +19,7 @@ import yaml
 
 from conftest import ROOT, SCENARIOS, sigint_as_in_a_terminal, write_scenario
 from flightsim import scenario as S
+from flightsim import yaml_input
 from flightsim.cli import main
 from flightsim.log import files
 from flightsim.log.mcap_sink import McapSink, WriterError
@@ -478,5 +479,6 @@ def test_a_file_with_thousands_of_problems_lists_the_first_fifty(tmp_path, base_
     with pytest.raises(ScenarioError) as e:
         load_scenario(write_scenario(tmp_path, base_scenario))
     lines = str(e.value).splitlines()
-    assert len(lines) == S.MAX_ERROR_LINES + 1 and lines[0].startswith(f"{tmp_path / 's.yaml'}: graph.leader[0]: ")
-    assert lines[-1] == f"{tmp_path / 's.yaml'}: ... and {100_000 - S.MAX_ERROR_LINES} more problems"
+    assert len(lines) == yaml_input.MAX_ERROR_LINES + 1
+    assert lines[0].startswith(f"{tmp_path / 's.yaml'}: graph.leader[0]: ")
+    assert lines[-1] == f"{tmp_path / 's.yaml'}: ... and {100_000 - yaml_input.MAX_ERROR_LINES} more problems"

@@ -44,7 +44,7 @@ _TO_SI = {"deg": 1.0 / DEG, "deg/s": 1.0 / DEG}
 def load_bands(path: str | Path = BANDS_FILE) -> dict[str, Any]:
     """The bands file, validated, with every bound in SI (``unit`` kept for display)."""
 
-    from flightsim.scenario import read_yaml
+    from flightsim.yaml_input import read_yaml
 
     p = Path(path)
     if not p.is_file():

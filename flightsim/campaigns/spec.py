@@ -38,7 +38,8 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
 from flightsim.errors import FlightsimError, ScenarioError
-from flightsim.scenario import parse_scenario, read_yaml, validate_data
+from flightsim.scenario import parse_scenario
+from flightsim.yaml_input import read_yaml, validate_data
 
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 
