@@ -137,7 +137,7 @@ def scene_update(ids: Sequence[int], labels: Mapping[int, str], ns: int, span_m:
     return {"deletions": [], "entities": entities}
 
 
-class FoxgloveSink:
+class FoxgloveSink(LogSink):
     """A :class:`LogSink` wrapper adding ``/uav{i}/tf``, ``/uav{i}/fix`` and ``/scene`` (module docstring).
 
     ``t0_ns``: the log's epoch (sim time 0); ``dt_s``: the loop period, so that ``decimation``

@@ -32,6 +32,7 @@ import orjson
 
 from flightsim.errors import FlightsimError
 from flightsim.log.contract import schema_for
+from flightsim.log.sink import LogSink
 
 #: The WebSocket server's defaults (``flightsim run --live``): the loopback address only.
 DEFAULT_HOST, DEFAULT_PORT = "127.0.0.1", 8765
@@ -79,7 +80,7 @@ class LiveServer:
             self._server.stop()
 
 
-class SdkSink:
+class SdkSink(LogSink):
     """Records to ``foxglove.Channel`` s of ``context`` (module docstring), each encoded once.
 
     ``inner``: a sink with ``write_encoded(topic, t, record, data)`` (:class:`McapSink`) that gets

@@ -56,6 +56,7 @@ from flightsim.log import files
 from flightsim.log.clock import epoch_ns, log_time_ns  # noqa: F401 (the sink's clock, importable from here)
 from flightsim.log.contract import schema_for
 from flightsim.log.mcap_writer import McapWriter
+from flightsim.log.sink import LogSink
 
 #: Messages per batch handed to the writer (about 100-400 kB of records on the shipped topics).
 BATCH_MESSAGES = 1024
@@ -436,7 +437,7 @@ def _writer_main() -> None:
     os._exit(0)
 
 
-class McapSink:
+class McapSink(LogSink):
     """Writes an MCAP file at ``path`` (parent folders created; written beside it and renamed into
     place on :meth:`close`). ``t0_ns`` maps sim time 0; ``writer``: ``process`` or ``inline`` (module
     docstring; the same bytes either way); ``exists``: what happens to a file already at ``path``

@@ -43,6 +43,7 @@ from mcap.reader import make_reader
 
 from flightsim.errors import FlightsimError
 from flightsim.log.clock import epoch_ns, sim_time_s
+from flightsim.log.sink import LogSink
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 
@@ -272,7 +273,7 @@ class _Columns:
 _BLOCK = 4096
 
 
-class RunLogSink:
+class RunLogSink(LogSink):
     """A log sink (flightsim.log.sink.LogSink) that builds a :class:`RunLog` in memory, as
     :func:`read_log` would read the MCAP file of the same run, without writing one: records are
     flattened and packed into columns by the same code (memory about that of the arrays), log times

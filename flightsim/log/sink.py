@@ -2,36 +2,55 @@
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from collections import defaultdict
 from collections.abc import Callable, Sequence
-from typing import Protocol
 
 
-class LogSink(Protocol):
+class LogSink(ABC):
     """A destination for run records.
 
     ``write(topic, t, record)`` stores one record (a flat mapping of JSON-able values) stamped with
     simulation time ``t`` (s); calls come in non-decreasing t. ``metadata`` stores a named string map;
     ``attach`` a named file; ``close`` finishes the log so it can be read even after an error.
 
-    ``write_row(topic, t, fields, values)`` is the same record as ``write(topic, t, dict(zip(fields,
-    values)))`` for records of floats with a fixed set of fields (the loop's per-tick topics: state,
-    reference, command, applied, margins, actuator, and a controller's telemetry when it gives a
-    row), given as a tuple of names (the same for every row of a topic) and a
-    sequence of floats. A sink may store it without building the dict (:class:`McapSink` packs the
-    floats and leaves the JSON to its writer process). It is optional: the loop calls
-    :func:`row_writer`, which falls back on ``write`` for a sink without it, and which asks a sink
-    with ``row_writer_for(topic)`` for a writer per topic.
+    The hooks, each with a default a sink may replace:
+
+    - ``write_row(topic, t, fields, values)``: the same record as ``write(topic, t, dict(zip(fields,
+      values)))`` for records of floats with a fixed set of fields (the loop's per-tick topics:
+      state, reference, command, applied, margins, actuator, and a controller's telemetry when it
+      gives a row), as a tuple of names (the same for every row of a topic) and a sequence of floats.
+      Default: builds the dict. :class:`McapSink` packs the floats and leaves the JSON to its writer.
+    - ``row_writer_for(topic)``: a writer for the rows of that topic only, called like
+      ``write_row``. Default: ``write_row``. (A wrapper that adds nothing to a topic hands out its
+      inner sink's writer, so the loop's per-tick rows skip a call.)
+    - ``derived_writer(topic, factory, args)``: a function ``emit(t)`` that makes ``topic``'s record
+      from the last state row in the writer (the Foxglove tf and fix over an :class:`McapSink`), or
+      None when the sink cannot (the default): then the record comes through ``write``.
+
+    The loop asks for writers through :func:`row_writer`, which also serves an object with ``write``
+    alone (a test's sink).
     """
 
+    @abstractmethod
     def write(self, topic: str, t: float, record: dict) -> None: ...
 
-    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None: ...
+    def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
+        self.write(topic, t, dict(zip(fields, values, strict=True)))
 
+    def row_writer_for(self, topic: str) -> RowWriter:
+        return self.write_row
+
+    def derived_writer(self, topic: str, factory: str, args: tuple) -> Callable[[float], None] | None:
+        return None
+
+    @abstractmethod
     def metadata(self, name: str, data: dict[str, str]) -> None: ...
 
+    @abstractmethod
     def attach(self, name: str, data: bytes, media_type: str) -> None: ...
 
+    @abstractmethod
     def close(self) -> None: ...
 
 
@@ -59,7 +78,7 @@ def row_writer(sink: LogSink, topic: str | None = None) -> RowWriter:
     return as_record
 
 
-class NullSink:
+class NullSink(LogSink):
     """Discards everything (benchmarks of the bare loop)."""
 
     def write(self, topic: str, t: float, record: dict) -> None:
@@ -78,7 +97,7 @@ class NullSink:
         pass
 
 
-class MemorySink:
+class MemorySink(LogSink):
     """Keeps every record in memory (tests): ``records[topic]`` is a list of (t, record)."""
 
     def __init__(self) -> None:
@@ -103,7 +122,7 @@ class MemorySink:
         return [r[field] for _, r in self.records[topic]]
 
 
-class TeeSink:
+class TeeSink(LogSink):
     """Writes every record to each of ``sinks`` in turn (e.g. an MCAP file and an in-memory
     :class:`flightsim.log.reader.RunLogSink`); ``close`` closes them all."""
 
