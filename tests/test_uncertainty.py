@@ -143,7 +143,7 @@ def test_sweep_plot_groups_by_uncertainty_level(tmp_path):
 def test_analytic_plant_on_an_aircraft_without_airframe_yaml_flies_the_nominal(base_scenario, tmp_path, monkeypatch):
     """An aircraft folder with only a JSBSim model (issue 21's kind) has no airframe.yaml for the
     analytic plant: it flies the nominal and says so in the run metadata."""
-    import flightsim.sim as S
+    import flightsim.assembly as S
 
     (tmp_path / "c172p").mkdir()
     (tmp_path / "aerosonde").mkdir()
