@@ -4,6 +4,10 @@ Degrees and named units appear only here, at the boundary; :func:`load_scenario`
 validated model, and the loop converts to SI radians. Every error names the file, the field path
 (``uavs[2].initial.speed_mps``) and what was expected, and all checks run before any simulation.
 
+Layout: the schema (the pydantic models, ``Scenario`` last), then the cross-field checks (:func:`_check`
+and one ``_check_<section>`` per section), then loading (:func:`parse_scenario`, :func:`load_scenario`).
+Reading the YAML and formatting the errors are flightsim.yaml_input's, shared with sweep files.
+
 Validation is bounded whatever the input: files above :data:`MAX_FILE_BYTES`, YAML nested deeper than
 :data:`MAX_YAML_DEPTH` or whose aliases expand to more than :data:`MAX_ALIAS_NODES` nodes are refused
 before they are built (one pass over the parser's events, line numbers from it); a bad value is quoted
@@ -16,15 +20,24 @@ from __future__ import annotations
 
 import hashlib
 import math
-import reprlib
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from flightsim.errors import FlightsimError, ScenarioError
+from flightsim.errors import ScenarioError
 from flightsim.expressions import ExpressionError, parse_expression
+from flightsim.yaml_input import (  # noqa: F401 (the limits and helpers importable from here as before)
+    MAX_ALIAS_NODES,
+    MAX_FILE_BYTES,
+    MAX_YAML_DEPTH,
+    QUOTE_CHARS,
+    clip,
+    format_validation_error,
+    read_yaml,
+    short,
+    validate_data,
+)
 
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
@@ -32,12 +45,6 @@ Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 ExprItem = Annotated[float | str, Field(union_mode="left_to_right")]
 Channel = Literal["thrust", "aileron", "elevator", "rudder"]
 
-#: Largest scenario (or sweep) file read, bytes (the shipped ones are 2-6 kB).
-MAX_FILE_BYTES = 1 << 20
-#: Deepest nesting of YAML collections accepted (the schema needs 5).
-MAX_YAML_DEPTH = 64
-#: Nodes that YAML aliases may add to a document when expanded (a billion-laughs file adds 10^9).
-MAX_ALIAS_NODES = 100_000
 #: Ceilings of one run (flightsim run --no-limits lifts them): ticks (duration_s / dt_s; 10^6 ticks of
 #: Task 1 take about 2.5 min and a 3.4 GB log here) and UAVs (the largest team measured, N = 100).
 MAX_TICKS = 1_000_000
@@ -45,25 +52,6 @@ MAX_UAVS = 100
 #: The constraint checks over time sample every CHECK_STEP_S, at most CHECK_SAMPLES instants (check_times).
 CHECK_STEP_S = 0.01
 CHECK_SAMPLES = 20_000
-#: Characters of a bad value quoted in an error message.
-QUOTE_CHARS = 60
-
-_repr = reprlib.Repr()
-_repr.maxstring = _repr.maxother = QUOTE_CHARS
-_repr.maxlist = _repr.maxtuple = _repr.maxdict = _repr.maxset = 4
-_repr.maxlevel = 2
-
-
-def short(value: Any) -> str:
-    """``repr(value)`` cut to a short prefix (:data:`QUOTE_CHARS`, nested containers elided), without
-    walking the whole of a large value."""
-    r = _repr.repr(value)
-    return r if len(r) <= QUOTE_CHARS + 5 else r[:QUOTE_CHARS] + "..."
-
-
-def clip(text: str, n: int = 2 * QUOTE_CHARS) -> str:
-    """``text`` cut to its first ``n`` characters (an ellipsis marks the cut)."""
-    return text if len(text) <= n else text[: n - 3] + "..."
 
 
 def check_times(t0: float, t1: float) -> list[float]:
@@ -404,75 +392,36 @@ class LoadedScenario:
 # -- error formatting ------------------------------------------------------------------------------
 
 
-def _path(loc: tuple) -> str:
-    out = ""
-    for part in loc:
-        if isinstance(part, int):
-            out += f"[{part}]"
-        else:
-            out += ("." if out else "") + str(part)
-    return out or "(top level)"
-
-
-def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str] | None:
-    """Field names allowed where ``loc`` points (for 'unknown key' messages)."""
-    import typing
-
-    cur: Any = model
-    for part in loc[:-1]:
-        if isinstance(part, int):
-            continue
-        if not (isinstance(cur, type) and issubclass(cur, BaseModel)) or part not in cur.model_fields:
-            return None
-        ann = cur.model_fields[part].annotation
-        while True:
-            args = [a for a in typing.get_args(ann) if a is not type(None)]
-            if isinstance(ann, type) and issubclass(ann, BaseModel):
-                break
-            if not args:
-                break
-            ann = args[-1] if typing.get_origin(ann) is dict else args[0]
-        cur = ann
-    if isinstance(cur, type) and issubclass(cur, BaseModel):
-        return list(cur.model_fields)
-    return None
-
-
-def format_validation_error(err: ValidationError, source: str, model: type[BaseModel], prefix: tuple = ()) -> str:
-    """One line per error: ``file: field.path: what was expected``; ``prefix`` is prepended to paths."""
-    lines = []
-    for e in err.errors():
-        loc = tuple(e["loc"])
-        if e["type"] == "extra_forbidden":
-            allowed = _allowed_keys(model, loc)
-            msg = "unknown key" + (f"; expected one of: {', '.join(allowed)}" if allowed else "")
-        elif e["type"] == "missing":
-            msg = "required field is missing"
-        else:
-            msg = f"{e['msg']} (got {short(e.get('input'))})"
-            inp = e.get("input")
-            if isinstance(inp, str):
-                try:
-                    float(inp)
-                except ValueError:
-                    pass
-                else:  # YAML 1.1 reads 1e-6 (no dot) as a string
-                    msg += "; YAML read this number as text: write it with a dot, e.g. 1.0e-6, or unquoted"
-        lines.append(f"{source}: {_path(prefix + loc)}: {msg}")
-    return "\n".join(lines)
-
-
-# -- semantic checks -----------------------------------------------------------------------------
-
-
 def _check(sc: Scenario, src: str) -> list[str]:
-    """Cross-field checks pydantic cannot express. Returns error lines (empty when valid)."""
+    """Cross-field checks pydantic cannot express, section by section. Returns error lines (empty
+    when valid), each ``<src>: <field path>: <what was expected>``."""
     errs: list[str] = []
 
     def bad(path: str, msg: str) -> None:
         errs.append(f"{src}: {path}: {msg}")
 
-    n = len(sc.uavs)
+    _check_aircraft_and_times(sc, bad)
+    _check_graph(sc, bad, errs)
+    bounds = _ConstraintBounds(sc, bad)
+    _check_initial_states(sc, bounds, bad)
+    _check_reference(sc, bounds, errs)
+    if not errs:  # the smoothed reference must be flyable within the rate bounds
+        errs.extend(_check_reference_rates(sc, src))
+    _check_controller(sc, src, bad, errs)
+    _check_faults(sc, bad)
+    _check_disturbances(sc, bad)
+    _check_environment(sc, bad)
+    from flightsim.uncertainty import check_uncertainty
+
+    check_uncertainty(sc, bad)  # plant uncertainty: names, distributions, the drawn values
+    _check_network(sc, bad)
+    _check_decimation(sc, bad)
+    return errs
+
+
+def _check_aircraft_and_times(sc: Scenario, bad: Any) -> None:
+    """``aircraft`` and ``controller.nominal_aircraft`` are shipped aircraft; at least one step of at
+    most 50 ms."""
     from flightsim.airframe import aircraft_dir
     from flightsim.errors import AircraftError
 
@@ -489,7 +438,12 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("duration_s", f"expected at least one step of dt_s = {sc.dt_s} s")
     if sc.dt_s > 0.05:
         bad("dt_s", "expected a step of at most 0.05 s (the plants and controllers assume a fast loop)")
-    # graph
+
+
+def _check_graph(sc: Scenario, bad: Any, errs: list[str]) -> None:
+    """``graph``: an n x n undirected adjacency without self-loops (checked only when nothing before
+    failed) and n leader weights, one of them > 0 (Assumption 1)."""
+    n = len(sc.uavs)
     A, h = sc.graph.adjacency, sc.graph.leader
     if len(A) != n:
         bad("graph.adjacency", f"expected {n} rows (one per UAV), got {len(A)}")
@@ -511,20 +465,37 @@ def _check(sc: Scenario, src: str) -> list[str]:
         bad("graph.leader", f"expected {n} leader weights (one per UAV), got {len(h)}")
     elif not any(x > 0 for x in h):
         bad("graph.leader", "expected at least one UAV linked to the leader (Assumption 1)")
-    # constraints: parse, then sample over the run (every 10 ms) for positivity and order
-    c = sc.constraints
-    fns: dict[str, Any] = {}
-    for path, val in (("speed_mps.min", c.speed_mps.min), ("speed_mps.max", c.speed_mps.max),
-                      ("attitude_deg.phi", c.attitude_deg.phi), ("attitude_deg.theta", c.attitude_deg.theta),
-                      ("attitude_deg.psi", c.attitude_deg.psi), ("rates_degps.p", c.rates_degps.p),
-                      ("rates_degps.q", c.rates_degps.q), ("rates_degps.r", c.rates_degps.r)):  # fmt: skip
-        try:
-            fns[path] = parse_expression(val)
-        except ExpressionError as e:
-            bad(f"constraints.{path}", str(e))
-    if len(fns) == 8:
-        ok = True
-        for t in _bound_times(c, 0.0, sc.duration_s):
+
+
+class _ConstraintBounds:
+    """``constraints`` parsed (each bound an expression of t, in the scenario's units: m/s, deg,
+    deg/s) and sampled over the run (:func:`_bound_times`) for positivity and order; then the checks
+    of a value against the bounds at a time. When a bound does not parse or is out of order (already
+    an error), ``ok`` is False and the checks against the bounds are skipped."""
+
+    PATHS = ("speed_mps.min", "speed_mps.max", "attitude_deg.phi", "attitude_deg.theta", "attitude_deg.psi",
+             "rates_degps.p", "rates_degps.q", "rates_degps.r")  # fmt: skip
+
+    def __init__(self, sc: Scenario, bad: Any) -> None:
+        self.bad = bad
+        c = sc.constraints
+        fns: dict[str, Any] = {}
+        for path in self.PATHS:
+            group, key = path.split(".")
+            try:
+                fns[path] = parse_expression(getattr(getattr(c, group), key))
+            except ExpressionError as e:
+                bad(f"constraints.{path}", str(e))
+        if len(fns) == len(self.PATHS) and not self._out_of_order(sc, fns):
+            self.fns = fns
+        else:
+            self.fns = {}
+        self.ok = bool(self.fns)
+
+    def _out_of_order(self, sc: Scenario, fns: dict[str, Any]) -> bool:
+        """Whether a bound is out of order or range at some sampled time (each error reported at the
+        first such time)."""
+        for t in _bound_times(sc.constraints, 0.0, sc.duration_s):
             lo, hi = fns["speed_mps.min"](t), fns["speed_mps.max"](t)
             msgs = []
             if not (0.0 <= lo < hi):
@@ -537,71 +508,78 @@ def _check(sc: Scenario, src: str) -> list[str]:
                     msgs.append((key, f"expected a bound in (0, {top:g}{')' if key.endswith('theta') else ']'},"
                                       f" got {v:.6g} at t = {t:.2f} s"))  # fmt: skip
             for key, m in msgs:
-                bad(f"constraints.{key}", m)
-                ok = False
-            if not ok:
-                break
-        if not ok:
-            fns = {}
-    else:
-        fns = {}  # a bound did not parse: the checks that need bounds are skipped (already an error)
+                self.bad(f"constraints.{key}", m)
+            if msgs:
+                return True
+        return False
 
-    def bound(key: str, t: float) -> float:
-        return fns[key](t)
+    def at(self, key: str, t: float) -> float:
+        """The bound ``key`` (a path of PATHS) at time t (s), in the scenario's units."""
+        return self.fns[key](t)
 
-    def inside_speed(path: str, V: float, t: float = 0.0) -> None:
-        if not fns:
+    def speed_inside(self, path: str, V: float, t: float = 0.0) -> None:
+        if not self.ok:
             return
-        lo, hi = bound("speed_mps.min", t), bound("speed_mps.max", t)
+        lo, hi = self.at("speed_mps.min", t), self.at("speed_mps.max", t)
         if not (lo < V < hi):
-            bad(path, f"expected {lo:g} < speed < {hi:g} m/s (constraints.speed_mps at t = {t:g} s), got {V}")
+            self.bad(path, f"expected {lo:g} < speed < {hi:g} m/s (constraints.speed_mps at t = {t:g} s), got {V}")
 
-    def inside_att(path: str, att: Attitude, t: float = 0.0) -> None:
-        if not fns:
+    def attitude_inside(self, path: str, att: Attitude, t: float = 0.0) -> None:
+        if not self.ok:
             return
         for k in ("phi", "theta", "psi"):
-            lim = bound(f"attitude_deg.{k}", t)
+            lim = self.at(f"attitude_deg.{k}", t)
             val = getattr(att, k)
             if not abs(val) < lim:
                 where = f"constraints.attitude_deg.{k} at t = {t:g} s"
-                bad(f"{path}.{k}", f"expected |{k}| < {lim:g} deg ({where}), got {val}")
+                self.bad(f"{path}.{k}", f"expected |{k}| < {lim:g} deg ({where}), got {val}")
 
+
+def _check_initial_states(sc: Scenario, bounds: _ConstraintBounds, bad: Any) -> None:
+    """Each UAV's initial speed, attitude and rates strictly inside the bounds at t = 0; its height
+    above the ground."""
     for i, u in enumerate(sc.uavs):
         p = f"uavs[{i}].initial"
-        inside_speed(f"{p}.speed_mps", u.initial.speed_mps)
-        inside_att(f"{p}.attitude_deg", u.initial.attitude_deg)
+        bounds.speed_inside(f"{p}.speed_mps", u.initial.speed_mps)
+        bounds.attitude_inside(f"{p}.attitude_deg", u.initial.attitude_deg)
         for k in ("p", "q", "r"):
-            if not fns:
+            if not bounds.ok:
                 break
-            lim, val = bound(f"rates_degps.{k}", 0.0), getattr(u.initial.rates_degps, k)
+            lim, val = bounds.at(f"rates_degps.{k}", 0.0), getattr(u.initial.rates_degps, k)
             if not abs(val) < lim:
                 bad(f"{p}.rates_degps.{k}", f"expected |{k}| < {lim:g} deg/s (constraints.rates_degps.{k}), got {val}")
         if u.initial.position_m.height <= 0:
             bad(f"{p}.position_m.height", "expected a height above the ground (> 0 m)")
-    # reference
+
+
+def _check_reference(sc: Scenario, bounds: _ConstraintBounds, errs: list[str]) -> None:
+    """``reference``: segments from 0 s in increasing order, each step value inside the bounds over
+    its whole segment (the first failing time reported), the initial value inside the bounds at 0."""
+    bad = bounds.bad
     segs = sc.reference.segments
     if segs[0].start_s != 0:
         bad("reference.segments[0].start_s", f"expected the first segment to start at 0 s, got {segs[0].start_s}")
     for k in range(1, len(segs)):
         if not segs[k].start_s > segs[k - 1].start_s:
             bad(f"reference.segments[{k}].start_s", "expected start times in increasing order")
-    for k, s in enumerate(segs):  # each step value inside the bounds over its whole segment
+    for k, s in enumerate(segs):
         t_end = segs[k + 1].start_s if k + 1 < len(segs) else sc.duration_s
         n_before = len(errs)
-        for t in _bound_times(c, s.start_s, t_end):
-            inside_speed(f"reference.segments[{k}].speed_mps", s.speed_mps, t)
-            inside_att(f"reference.segments[{k}].attitude_deg", s.attitude_deg, t)
+        for t in _bound_times(sc.constraints, s.start_s, t_end):
+            bounds.speed_inside(f"reference.segments[{k}].speed_mps", s.speed_mps, t)
+            bounds.attitude_inside(f"reference.segments[{k}].attitude_deg", s.attitude_deg, t)
             if len(errs) > n_before:
                 break
     ri = sc.reference.initial
     if ri.speed_mps is not None:
-        inside_speed("reference.initial.speed_mps", ri.speed_mps)
+        bounds.speed_inside("reference.initial.speed_mps", ri.speed_mps)
     if ri.attitude_deg is not None:
-        inside_att("reference.initial.attitude_deg", ri.attitude_deg)
-    # the smoothed reference must be flyable within the rate bounds: omega_r = R2(phi_r, theta_r) Euler_r'
-    if not errs:
-        errs.extend(_check_reference_rates(sc, src))
-    # controller
+        bounds.attitude_inside("reference.initial.attitude_deg", ri.attitude_deg)
+
+
+def _check_controller(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
+    """``controller``: a registered name; gains only for registered controllers, each valid for its
+    controller's GainsModel."""
     import controllers
 
     names = controllers.available()
@@ -616,9 +594,11 @@ def _check(sc: Scenario, src: str) -> list[str]:
         except ValidationError as e:
             gm = controllers.get(cname).GainsModel
             errs.extend(format_validation_error(e, src, gm, ("controller", "gains", cname)).splitlines())
-    # faults
-    _check_faults(sc, bad)
-    # disturbances
+
+
+def _check_disturbances(sc: Scenario, bad: Any) -> None:
+    """``disturbances``: a UAV id in 1..n, end after start, each component a restricted expression."""
+    n = len(sc.uavs)
     for k, d in enumerate(sc.disturbances):
         p = f"disturbances[{k}]"
         if d.uav > n:
@@ -631,20 +611,15 @@ def _check(sc: Scenario, src: str) -> list[str]:
                     parse_expression(ex, restricted=True)
                 except ExpressionError as e:
                     bad(f"{p}.{fld}[{j}]", str(e))
+
+
+def _check_environment(sc: Scenario, bad: Any) -> None:
+    """``environment.turbulence``: dryden needs a severity of 1..7 and the JSBSim plant."""
     tb = sc.environment.turbulence
     if tb.model == "dryden" and tb.severity == 0:
         bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
     if tb.model == "dryden" and sc.plant == "analytic":
         bad("environment.turbulence.model", "dryden needs plant jsbsim (the analytic plant has no turbulence model)")
-    # plant uncertainty: names, distributions, the drawn values (a physically valid plant)
-    from flightsim.uncertainty import check_uncertainty
-
-    check_uncertainty(sc, bad)
-    # network
-    _check_network(sc, bad)
-    # log
-    _check_decimation(sc, bad)
-    return errs
 
 
 def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:
@@ -658,8 +633,8 @@ def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:
 def _check_decimation(sc: Scenario, bad: Any) -> None:
     """Each ``log.decimation`` key is a topic the loop writes: ``/uav{i}/<name>`` (every UAV) or
     ``/uav<k>/<name>`` for a UAV of the scenario, or a Foxglove topic."""
+    from flightsim.log.contract import UAV_TOPICS
     from flightsim.log.foxglove import DEFAULT_RATES_HZ
-    from flightsim.sim import UAV_TOPICS
 
     n = len(sc.uavs)
     names = sorted({*UAV_TOPICS, *(x for x in DEFAULT_RATES_HZ if x != "scene")})
@@ -771,7 +746,7 @@ def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
     """The body rates the prefiltered reference itself needs, omega_r = R2(phi_r, theta_r) Euler_r'
     (paper (3)), must stay inside the rate bounds, or no controller can track it without breaching
     them. Sampled every 10 ms over the run."""
-    from flightsim.sim import build_reference  # the loop's own reference, not a copy
+    from flightsim.reference import build_reference  # the loop's own reference, not a copy
 
     ref = build_reference(sc)
     c = sc.constraints.rates_degps
@@ -805,101 +780,6 @@ def _check_reference_rates(sc: Scenario, src: str) -> list[str]:
                 "or the steps)"
             )
     return out
-
-
-def validate_data(data: Any, source: str, model: type[BaseModel], check: Any, error: type[FlightsimError], what: str):
-    """Validate parsed YAML against a strict pydantic ``model``, then its cross-field ``check``
-    (returning a list of messages); raises ``error`` with every problem, one per line, each naming
-    ``source`` and the field path. Shared by scenarios and sweep files."""
-    if not isinstance(data, dict):
-        raise error(f"{source}: (top level): expected a mapping of {what} fields, got {type(data).__name__}")
-    try:
-        obj = model.model_validate(data)
-    except ValidationError as e:
-        raise error(_at_most(format_validation_error(e, source, model).splitlines(), source)) from None
-    errs = check(obj, source)
-    if errs:
-        raise error(_at_most(errs, source))
-    return obj
-
-
-#: Problems listed per file (the rest are counted).
-MAX_ERROR_LINES = 50
-
-
-def _at_most(lines: list[str], source: str) -> str:
-    """The first :data:`MAX_ERROR_LINES` lines and a count of the others."""
-    if len(lines) <= MAX_ERROR_LINES:
-        return "\n".join(lines)
-    return "\n".join(lines[:MAX_ERROR_LINES] + [f"{source}: ... and {len(lines) - MAX_ERROR_LINES} more problems"])
-
-
-def _check_events(text: str, source: str, error: type[FlightsimError]) -> None:
-    """One pass over the YAML parser's events (no document is built): nesting depth at most
-    :data:`MAX_YAML_DEPTH`, and the nodes the aliases add when expanded at most
-    :data:`MAX_ALIAS_NODES` (each anchor's expanded size is counted once, so the pass stays linear)."""
-    sizes: dict[str, int] = {}  # anchor -> expanded nodes
-    stack: list[list] = []  # open collections: [anchor, expanded size so far]
-    added = 0
-    for ev in yaml.parse(text, Loader=yaml.SafeLoader):
-        line = ev.start_mark.line + 1 if ev.start_mark else 0
-        if isinstance(ev, yaml.CollectionStartEvent):
-            if len(stack) >= MAX_YAML_DEPTH:
-                raise error(f"{source}: line {line}: nested deeper than {MAX_YAML_DEPTH} levels")
-            stack.append([ev.anchor, 1])
-        elif isinstance(ev, yaml.CollectionEndEvent):
-            anchor, size = stack.pop()
-            if anchor is not None:
-                sizes[anchor] = size
-            if stack:
-                stack[-1][1] += size
-        elif isinstance(ev, yaml.ScalarEvent | yaml.AliasEvent):
-            size = 1
-            if isinstance(ev, yaml.AliasEvent):
-                size = sizes.get(ev.anchor, 1)
-                added += size
-                if added > MAX_ALIAS_NODES:
-                    raise error(
-                        f"{source}: line {line}: YAML aliases (*{clip(ev.anchor)}) expand to more than "
-                        f"{MAX_ALIAS_NODES} nodes; expected a scenario without alias bombs"
-                    )
-            elif ev.anchor is not None:
-                sizes[ev.anchor] = 1
-            if stack:
-                stack[-1][1] += size
-
-
-def read_yaml(path: Path, error: type[FlightsimError]) -> tuple[str, Any]:
-    """The text of a YAML file and its data (safe loader); ``error`` names the file (and the line,
-    where known) when it cannot be read or parsed: too large, not UTF-8 text, too deep, alias bombs,
-    bad syntax (module docstring)."""
-    try:
-        with path.open("rb") as f:
-            raw = f.read(MAX_FILE_BYTES + 1)
-    except OSError as e:
-        raise error(f"{path}: cannot read: {e.strerror}") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise error(f"{path}: larger than {MAX_FILE_BYTES} bytes; expected a YAML file of a few kB")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        line = raw.count(b"\n", 0, e.start) + 1
-        raise error(
-            f"{path}: line {line}: not UTF-8 text (byte 0x{raw[e.start]:02x} at offset {e.start}); expected a YAML file"
-        ) from None
-    try:
-        _check_events(text, str(path), error)
-        return text, yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        line = mark.line + 1 if mark is not None else None
-        if isinstance(e, yaml.reader.ReaderError):  # a character YAML does not allow (control characters)
-            line = text.count("\n", 0, e.position) + 1
-        what = getattr(e, "problem", None) or str(e).splitlines()[0]
-        where = f"line {line}: " if line is not None else ""
-        raise error(f"{path}: {where}not valid YAML: {clip(what)}") from None
-    except RecursionError:  # pragma: no cover - the depth check comes first
-        raise error(f"{path}: nested too deeply to parse") from None
 
 
 def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:

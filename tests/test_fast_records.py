@@ -6,19 +6,13 @@ import random
 
 import pytest
 
+from conftest import margins_by_definition
 from flightsim.control import Bounds, Message
+from flightsim.margins import margin_check, margins, min_margin_of
 from flightsim.network import LinkNetwork, LinkSpec
+from flightsim.outcome import DIVERGED_RATE_RADPS, DIVERGED_SPEED_MPS, EndReason, check_state
 from flightsim.plants.base import STATE_FIELDS, State
 from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, Reference
-from flightsim.sim import (
-    DIVERGED_RATE_RADPS,
-    DIVERGED_SPEED_MPS,
-    EndReason,
-    _check_state,
-    margin_check,
-    margins,
-    min_margin_of,
-)
 
 
 def _state(rng: random.Random, **over: float) -> State:
@@ -39,7 +33,7 @@ def test_record_literals_have_the_fields_in_order():
 
 
 @pytest.mark.parametrize("seed", range(5))
-def test_min_margin_is_the_margins_min_bit_for_bit(seed):
+def test_min_margin_is_the_definitions_minimum_bit_for_bit(seed):
     rng = random.Random(seed)
     b = Bounds(25.0, 55.0, 0.8, 0.6, 3.0, 2.0, 2.0, 1.5)
     for k in range(300):
@@ -47,8 +41,9 @@ def test_min_margin_is_the_margins_min_bit_for_bit(seed):
         if k % 50 == 0:
             over = {rng.choice(["V", "phi", "p", "r"]): rng.choice([math.nan, math.inf, -math.inf, 1e300])}
         s = _state(rng, **over)
-        a, m = min_margin_of(s, b), margins(s, b)["min"]
-        assert a == m or (math.isnan(a) and math.isnan(m))
+        a, m, want = min_margin_of(s, b), margins(s, b)["min"], margins_by_definition(s, b)["min"]
+        assert a == want or (math.isnan(a) and math.isnan(want))
+        assert m == want or (math.isnan(m) and math.isnan(want))
 
 
 @pytest.mark.parametrize("seed", range(5))
@@ -70,7 +65,7 @@ def test_margin_check_is_min_margin_of_or_none_when_the_state_check_fails(seed):
             over.update(phi=rng.choice([0.0, -0.0, 0.8, -0.8]), theta=rng.choice([0.0, 0.6, -0.6]))
         s = _state(rng, **over)
         got = check(s)
-        why = _check_state(s)
+        why = check_state(s)
         if got is None:  # the loop then asks _check_state and min_margin_of
             n_none += 1
             all_finite = all(math.isfinite(getattr(s, f)) for f in STATE_FIELDS)
@@ -86,12 +81,12 @@ def test_margin_check_is_min_margin_of_or_none_when_the_state_check_fails(seed):
 
 def test_state_check_catches_what_the_term_wise_check_catches():
     rng = random.Random(2)
-    assert _check_state(_state(rng)) is None
+    assert check_state(_state(rng)) is None
     for f in ("north", "u", "phi", "r"):
         for bad in (math.nan, math.inf, -math.inf):
-            assert _check_state(_state(rng, **{f: bad}))[0] is EndReason.NON_FINITE
+            assert check_state(_state(rng, **{f: bad}))[0] is EndReason.NON_FINITE
     # finite terms whose sum overflows are finite: not NON_FINITE (the slow look decides)
-    why = _check_state(_state(rng, north=1.7e308, east=1.7e308))
+    why = check_state(_state(rng, north=1.7e308, east=1.7e308))
     assert why is None or why[0] is not EndReason.NON_FINITE
 
 

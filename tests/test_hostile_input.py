@@ -19,6 +19,7 @@ import yaml
 
 from conftest import ROOT, SCENARIOS, sigint_as_in_a_terminal, write_scenario
 from flightsim import scenario as S
+from flightsim import yaml_input
 from flightsim.cli import main
 from flightsim.log import files
 from flightsim.log.mcap_sink import McapSink, WriterError
@@ -394,12 +395,12 @@ def test_empty_foreign_and_messageless_logs_are_errors_naming_the_file(tmp_path,
 def test_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario, monkeypatch, capsys):
     """KeyboardInterrupt while the plants are being made (before the first tick): exit 130, a line
     saying so, and no file (nor temporary file) at the log's place."""
-    import flightsim.sim as sim_mod
+    import flightsim.assembly as assembly
 
     def interrupted(*a, **k):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(sim_mod, "make_plant", interrupted)
+    monkeypatch.setattr(assembly, "make_plant", interrupted)
     p = write_scenario(tmp_path, base_scenario)
     out = tmp_path / "logs" / "x.mcap"
     assert main(["run", str(p), "-o", str(out), "-q"]) == 130
@@ -454,20 +455,20 @@ def test_a_real_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario):
 def test_ctrl_c_or_an_error_in_the_reset_before_the_first_tick_is_logged(tmp_path, base_scenario):
     """The plants' reset is the last set-up inside Simulation.run: Ctrl-C there ends the run as
     interrupted at t = 0 and an error there as error, each with its result in a log that opens."""
-    from conftest import AtCall, raising
+    from conftest import AtCall, raising, wrapping
     from flightsim.sim import EndReason
 
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / "r.mcap"
-    sim = Simulation(loaded, McapSink(path, 0), plant="analytic")
-    sim.plants[1] = AtCall(sim.plants[1], "reset", 1, before=raising(KeyboardInterrupt()))
+    stop = wrapping("plant", 2, lambda p: AtCall(p, "reset", 1, before=raising(KeyboardInterrupt())))
+    sim = Simulation(loaded, McapSink(path, 0), plant="analytic", instrument=stop)
     res = sim.run()
     assert res.reason is EndReason.INTERRUPTED and res.ticks == 0
     assert read_log(path).result == {"reason": "interrupted", "message": "interrupted by the user at t = 0.000 s",
                                      "t_end_s": "0.0", "ticks": "0", "uav1_min_margin": "inf",
                                      "uav2_min_margin": "inf"}  # fmt: skip
-    sim = Simulation(loaded, McapSink(path, 0), plant="analytic")
-    sim.plants[0] = AtCall(sim.plants[0], "reset", 1, before=raising(RuntimeError("trim failed")))
+    fail = wrapping("plant", 1, lambda p: AtCall(p, "reset", 1, before=raising(RuntimeError("trim failed"))))
+    sim = Simulation(loaded, McapSink(path, 0), plant="analytic", instrument=fail)
     with pytest.raises(RuntimeError, match="trim failed"):
         sim.run()
     assert read_log(path).result["message"] == "RuntimeError: trim failed at t = 0.000 s"
@@ -478,5 +479,6 @@ def test_a_file_with_thousands_of_problems_lists_the_first_fifty(tmp_path, base_
     with pytest.raises(ScenarioError) as e:
         load_scenario(write_scenario(tmp_path, base_scenario))
     lines = str(e.value).splitlines()
-    assert len(lines) == S.MAX_ERROR_LINES + 1 and lines[0].startswith(f"{tmp_path / 's.yaml'}: graph.leader[0]: ")
-    assert lines[-1] == f"{tmp_path / 's.yaml'}: ... and {100_000 - S.MAX_ERROR_LINES} more problems"
+    assert len(lines) == yaml_input.MAX_ERROR_LINES + 1
+    assert lines[0].startswith(f"{tmp_path / 's.yaml'}: graph.leader[0]: ")
+    assert lines[-1] == f"{tmp_path / 's.yaml'}: ... and {100_000 - yaml_input.MAX_ERROR_LINES} more problems"

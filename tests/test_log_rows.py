@@ -11,16 +11,17 @@ import orjson
 import pytest
 from mcap.reader import make_reader
 
-from conftest import SCENARIOS, AtCall, write_scenario
+from conftest import SCENARIOS, AtCall, margins_by_definition, wrapping, write_scenario
 from flightsim.control import Bounds
 from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
 from flightsim.log.reader import read_log
 from flightsim.log.sink import MemorySink, TeeSink, row_writer
+from flightsim.margins import MARGIN_RECORD_FIELDS, margins_row
 from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, State
-from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference
+from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, build_reference
 from flightsim.scenario import load_scenario
-from flightsim.sim import MARGIN_RECORD_FIELDS, Simulation, build_reference, margins, margins_row
+from flightsim.sim import Simulation
 
 SPECIAL = (math.nan, math.inf, -math.inf, -0.0, 0.0, 1e-300, 5e-324, 1.7976931348623157e308, 1 / 3)
 
@@ -144,7 +145,7 @@ def test_sinks_without_write_row_get_the_dict():
 
 
 @pytest.mark.parametrize("seed", range(3))
-def test_margins_row_is_the_margins_dict(seed):
+def test_margins_row_is_the_definition(seed):
     rng = random.Random(seed)
     b = Bounds(25.0, 55.0, 0.8, 0.6, 3.0, 2.0, 2.0, 1.5)
     for k in range(200):
@@ -153,9 +154,9 @@ def test_margins_row_is_the_margins_dict(seed):
         if k % 20 == 0:
             vals[rng.choice(["V", "phi", "q"])] = rng.choice(SPECIAL)
         s = State(**vals)
-        row, want = margins_row(k * 0.002, s, b), {"t": k * 0.002, **margins(s, b)}
+        row, want = margins_row(k * 0.002, s, b), {"t": k * 0.002, **margins_by_definition(s, b)}
         assert tuple(want) == MARGIN_RECORD_FIELDS
-        assert all(a == w or (math.isnan(a) and math.isnan(w)) for a, w in zip(row, want.values()))
+        assert all(a == w or (math.isnan(a) and math.isnan(w)) for a, w in zip(row, want.values(), strict=True))
 
 
 def _references() -> list[PiecewiseReference]:
@@ -214,8 +215,8 @@ def test_a_non_finite_state_on_a_tf_tick_ends_the_run_as_non_finite(tmp_path, ba
 
     loaded = load_scenario(write_scenario(tmp_path, base_scenario))
     path = tmp_path / "nan.mcap"
-    sim = Simulation(loaded, open_log(path, loaded.model, writer="inline"), plant="analytic")
-    sim.plants[0] = _NanAt(sim.plants[0])
+    sink = open_log(path, loaded.model, writer="inline")
+    sim = Simulation(loaded, sink, plant="analytic", instrument=wrapping("plant", 1, _NanAt))
     res = sim.run()
     assert res.reason.value == "non_finite" and res.ticks == 5
     L = read_log(path)

@@ -32,6 +32,7 @@ import orjson
 
 from flightsim.errors import FlightsimError
 from flightsim.log.contract import schema_for
+from flightsim.log.sink import LogSink
 
 #: The WebSocket server's defaults (``flightsim run --live``): the loopback address only.
 DEFAULT_HOST, DEFAULT_PORT = "127.0.0.1", 8765
@@ -79,7 +80,7 @@ class LiveServer:
             self._server.stop()
 
 
-class SdkSink:
+class SdkSink(LogSink):
     """Records to ``foxglove.Channel`` s of ``context`` (module docstring), each encoded once.
 
     ``inner``: a sink with ``write_encoded(topic, t, record, data)`` (:class:`McapSink`) that gets
@@ -149,7 +150,7 @@ class SdkSink:
         data = orjson.dumps(record)
         if self._inner_write is not None:
             self._inner_write(topic, t, record, data)
-        ch.log(data, log_time=self.t0_ns + int(round(t * 1e9)))  # log_time_ns, as the file's
+        ch.log(data, log_time=self.t0_ns + int(round(t * 1e9)))  # log_time_ns inline, as the file's
 
     def write_row(self, topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
         self.write(topic, t, dict(zip(fields, values, strict=True)))

@@ -3,6 +3,7 @@ their shipped controller on both plants, by the rule of :func:`flightsim.analysi
 (the same-model entries, the consistency of the two plants), then the real-difference entries
 (:data:`DIFFERENCE`: JSBSim with a seeded plant uncertainty against the analytic nominal, the rule of
 :func:`flightsim.analysis.bands.propose_difference`).
+(This module writes the bands; :mod:`flightsim.analysis.bands` reads them and checks runs against them.)
 
     python -m flightsim.studies.bands > flightsim/data/bands.yaml
 
