@@ -51,6 +51,7 @@ from flightsim.atmosphere import isa_density
 from flightsim.errors import AircraftError, FlightsimError
 from flightsim.jsbsim_files import jsbsim_root, packaged_aircraft, resolve_model  # noqa: F401 (importable here)
 from flightsim.jsbsim_model import FT_M, LBF_N, SLUG_KG, SLUGFT2_KGM2
+from flightsim.plants.jsbsim_plant import run_ic_trimmed
 
 DEG = math.pi / 180.0
 
@@ -80,19 +81,6 @@ def load_fdm(xml: Path, dt: float) -> jsbsim.FGFDMExec:
     if not ok:
         raise AircraftError(f"{xml}: JSBSim could not load the aircraft: {cap.text() or 'no message'}")
     return fdm
-
-
-def run_ic_trimmed(fdm: jsbsim.FGFDMExec, where: object = "") -> None:
-    """JSBSim's initial-condition evaluation in trim mode (every actuator passes its command; all
-    models run once, nothing is integrated); JSBSim's log captured, a failure raised naming ``where``."""
-    from flightsim.plants.jsbsim_plant import _captured
-
-    with _captured() as cap:
-        fdm.set_trim_status(True)
-        ok = fdm.run_ic()
-        fdm.set_trim_status(False)
-    if not ok:
-        raise RuntimeError(f"{where}: JSBSim run_ic failed: {cap.text() or 'no message'}")
 
 
 # -- which properties move the surfaces ------------------------------------------------------------

@@ -32,7 +32,14 @@ from flightsim.airframe import SURFACES, Airframe
 from flightsim.errors import AircraftError
 from flightsim.jsbsim_model import FT_M, LBF_N
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
-from flightsim.plants.jsbsim_plant import _STATE_PROPS, INTEGRATORS, PROPERTIES, SLUGFT3_KGM3, JSBSimPlant
+from flightsim.plants.jsbsim_plant import (
+    _STATE_PROPS,
+    INTEGRATORS,
+    PROPERTIES,
+    SLUGFT3_KGM3,
+    JSBSimPlant,
+    run_ic_trimmed,
+)
 
 #: The generated-model catalogue's names a foreign model has too (JSBSim's own properties).
 BUILTIN = tuple(
@@ -63,7 +70,7 @@ class InterfacedJSBSimPlant(JSBSimPlant):
 
     # -- loading -------------------------------------------------------------------------------
     def _load(self) -> None:
-        from flightsim.identify import load_fdm, run_ic_trimmed
+        from flightsim.identify import load_fdm
 
         self.close()
         iface = self.interface
@@ -156,12 +163,7 @@ class InterfacedJSBSimPlant(JSBSimPlant):
             fdm[k] = v
         self._run_ic()
         self._check_ic_state(ic)
-        self._k = 0
-        self._act_cache = None
-        self._applied = None
-        self._state = None
-        self._started = True
-        return self.state
+        return self._started_at_ic()
 
     def advance(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> None:
         """Write the applied command through the interface, run one JSBSim frame."""

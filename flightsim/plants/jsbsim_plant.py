@@ -262,6 +262,18 @@ class _captured:
                 log.warning("JSBSim: %s", text)
 
 
+def run_ic_trimmed(fdm: jsbsim.FGFDMExec, where: object = "") -> None:
+    """JSBSim's initial-condition evaluation in trim mode (every actuator passes its command; all
+    models run once, nothing is integrated); JSBSim's log captured, a failure raised naming ``where``."""
+    with _captured() as cap:
+        fdm.set_trim_status(True)
+        ok = fdm.run_ic()
+        fdm.set_trim_status(False)
+    if not ok:
+        head = f"{where}: " if where else ""
+        raise RuntimeError(f"{head}JSBSim run_ic failed: {cap.text() or 'no message'}")
+
+
 def _quiet() -> None:
     """No banner or start-up chatter from JSBSim (a process-wide static)."""
     jsbsim.FGJSBBase().debug_lvl = 0
@@ -449,12 +461,7 @@ class JSBSimPlant:
         fdm = self.fdm
 
         def run_ic() -> None:
-            with _captured() as cap:
-                fdm.set_trim_status(True)
-                ok = fdm.run_ic()
-                fdm.set_trim_status(False)
-            if not ok:
-                raise RuntimeError(f"JSBSim run_ic failed: {cap.text() or 'no message'}")
+            run_ic_trimmed(fdm)
 
         if self.thrust_map is not None:
             # the throttle of the IC's thrust (the map, at the IC's airspeed and JSBSim's density);
@@ -473,6 +480,10 @@ class JSBSimPlant:
             set_("atmosphere/turb-type", self._turb[0])
         run_ic()
         self._check_start(ic)
+        return self._started_at_ic()
+
+    def _started_at_ic(self) -> State:
+        """Mark the plant reset (tick 0, no cached actuator, command or state) and return its state."""
         self._k = 0
         self._act_cache = None
         self._applied = None
