@@ -77,6 +77,18 @@ def _log_target(args: argparse.Namespace, default: Path) -> tuple[Path, str]:
     return out, "keep"
 
 
+def _check_aircraft_option(args: argparse.Namespace) -> None:
+    """``--aircraft NAME``: an aircraft folder with an airframe.yaml, else one line naming the option."""
+    if getattr(args, "aircraft", None):
+        from flightsim.airframe import aircraft_dir
+        from flightsim.errors import AircraftError
+
+        try:
+            aircraft_dir(args.aircraft)
+        except AircraftError as e:
+            raise FlightsimError(f"--aircraft: {e}") from None
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -85,6 +97,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from flightsim.scenario import load_scenario
     from flightsim.sim import EndReason, Simulation
 
+    _check_aircraft_option(args)
     loaded = load_scenario(args.scenario, limits=not args.no_limits)
     sc = loaded.model
     plant = args.plant or sc.plant
@@ -276,6 +289,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     import controllers
     from flightsim.analysis import compare as C
 
+    _check_aircraft_option(args)
     loaded = _load(args.scenario, args.duration)
     sc = loaded.model
     plant = args.plant or sc.plant
@@ -313,6 +327,7 @@ def cmd_compare_plants(args: argparse.Namespace) -> int:
     from flightsim.analysis import bands as B
     from flightsim.analysis import compare as C
 
+    _check_aircraft_option(args)
     loaded = _load(args.scenario, args.duration)
     sc = loaded.model
     ctrl = C.check_controllers([args.controller or sc.controller.name])[0]

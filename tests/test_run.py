@@ -360,3 +360,12 @@ def test_a_law_failing_mid_tick_leaves_the_uavs_before_it_logged(tmp_path, base_
         assert last[f"/uav2/{name}"] == 98 * sim.dt  # UAV 2 did not get past its law
     assert last["/uav1/network"] == last["/uav2/network"] == t_fail
     assert last["/uav1/state"] == last["/uav2/state"] == t_fail
+
+
+@pytest.mark.parametrize("verb", ["run", "compare-plants"])
+def test_an_unknown_aircraft_option_is_one_line_naming_the_option(verb, capsys):
+    from flightsim.cli import main
+
+    assert main([verb, str(SCENARIOS / "paper_task2_turn_climb.yaml"), "--aircraft", "nosuch"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: --aircraft: unknown aircraft 'nosuch'") and "aerosonde" in err[0]
