@@ -18,6 +18,7 @@ from flightsim.airframe import Airframe, aircraft_root, load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import BoundsSchedule, Controller, ControllerContext
 from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
+from flightsim.errors import ScenarioError
 from flightsim.events import entry_lines, scheduled_events
 from flightsim.expressions import parse_expression_with_derivative, parse_expressions
 from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
@@ -173,6 +174,24 @@ def decimation_of(sc: Scenario, ids: list[int]) -> dict[str, int]:
     return out
 
 
+def _refuse_uncertainty_on_interfaced(loaded: LoadedScenario, uav: int, aircraft: str, af: Airframe) -> None:
+    """Raise ScenarioError when UAV ``uav``'s plant uncertainty cannot reach its JSBSim model: an
+    aircraft flown through its ``interface.yaml`` is JSBSim's own XML, which flightsim does not
+    generate, so its mass, inertia, coefficients and thrust cannot be scaled."""
+    from flightsim.aircraft_interface import INTERFACE_FILE, interface_of
+
+    if interface_of(af.path) is None:
+        return
+    own = loaded.model.uavs[uav - 1].uncertainty
+    field = f"uavs[{uav - 1}].uncertainty" if own else "uncertainty"
+    raise ScenarioError(
+        f"{loaded.path or '<scenario>'}: {field}: aircraft {aircraft!r} is flown by its own JSBSim model through "
+        f"{af.path.parent / INTERFACE_FILE}, which flightsim does not generate, so plant uncertainty cannot be "
+        "applied to it on the JSBSim plant; expected no uncertainty for this aircraft on --plant jsbsim "
+        "(the analytic plant applies it to the identified airframe.yaml)"
+    )
+
+
 class Assembly:
     """The objects of one run of a scenario, built and reset-ready: per UAV (``ids``, from 1) a plant,
     a controller, a fault model, a disturbance model and an initial condition; the network, the
@@ -239,6 +258,8 @@ class Assembly:
                 # deflections and thrust the trimmed plant's actuators hold at t = 0 (what an autopilot reads
                 # from its servos when it engages): a bumpless start is bumpless on any plant
                 factors = draw_uncertainty(sc, i)
+                if factors and self.plant_kind == "jsbsim":
+                    _refuse_uncertainty_on_interfaced(loaded, i, self.plant_aircraft, self.plant_airframe)
                 self.uncertainty[i] = factors
                 plant_af = apply_uncertainty(self.plant_airframe, factors)
                 ic, _ = initial_condition(sc, i - 1, plant_af)

@@ -157,7 +157,22 @@ def test_shipped_identified_files_are_what_identify_writes(tmp_path, capsys, fol
     capsys.readouterr()
     for name in ("airframe.yaml", "thrust_map.yaml"):
         got = (d / name).read_text().replace(str(out), f"aircraft/{folder}/airframe.yaml")
-        assert got == (ship / name).read_text(), name
+        _assert_same_file(got, (ship / name).read_text(), name)
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
+
+
+def _assert_same_file(got: str, want: str, name: str) -> None:
+    """``got`` is ``want`` but for the last written digit of its numbers and round-off-sized values:
+    the text between the numbers identical, every number within 2e-6 relative or 1e-12 absolute
+    (identify writes 6 significant digits; least-squares round-off, e.g. a C_Y0 of 3e-17, differs
+    between BLAS builds and CPUs)."""
+    assert _NUMBER.split(got) == _NUMBER.split(want), name
+    a, b = [float(x) for x in _NUMBER.findall(got)], [float(x) for x in _NUMBER.findall(want)]
+    assert len(a) == len(b), name
+    bad = [(x, y) for x, y in zip(a, b) if abs(x - y) > max(1e-12, 2e-6 * abs(y))]
+    assert not bad, f"{name}: numbers differ beyond the written precision: {bad[:5]}"
 
 
 def test_high_fidelity_aerosonde_its_sources_and_its_propeller():

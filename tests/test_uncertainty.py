@@ -155,3 +155,32 @@ def test_analytic_plant_on_an_aircraft_without_airframe_yaml_flies_the_nominal(b
     assert "'c172p' has none, so it flies the nominal aircraft 'aerosonde'" in meta["plant_note"]
     sim2 = Simulation(LoadedScenario(parse_scenario(base_scenario), None, ""), NullSink(), aircraft="aerosonde")
     assert sim2.run_metadata()["plant_note"] == ""
+
+
+@pytest.mark.parametrize("where", ["scenario", "uav"])
+def test_uncertainty_on_an_interfaced_jsbsim_aircraft_is_refused(tmp_path, where):
+    """The c172p flies JSBSim's own XML through aircraft/c172p/interface.yaml: flightsim generates no
+    model for it, so a plant uncertainty could not reach it. The run is refused before it starts,
+    naming the file and the field, instead of flying the unperturbed model with perturbed values in
+    the metadata; the analytic plant (the identified airframe.yaml) applies it."""
+    import yaml
+
+    from flightsim.resources import shipped_dir
+
+    data = yaml.safe_load((shipped_dir("scenarios") / "c172p_turn_climb.yaml").read_text())
+    if where == "scenario":
+        data["uncertainty"], field = {"mass": 1.1}, "uncertainty"
+    else:
+        data["uavs"][1]["uncertainty"], field = {"mass": 1.1}, "uavs[1].uncertainty"
+    loaded = load_scenario(write_scenario(tmp_path, data))
+    with pytest.raises(ScenarioError) as e:
+        Simulation(loaded, NullSink(), plant="jsbsim")
+    msg = str(e.value)
+    assert msg.startswith(f"{loaded.path}: {field}: aircraft 'c172p' is flown by its own JSBSim model")
+    assert "interface.yaml" in msg
+    sim = Simulation(loaded, NullSink(), plant="analytic")
+    try:
+        assert sim.plants[1].airframe.mass_kg == pytest.approx(1.1 * sim.airframe.mass_kg)
+    finally:
+        for q in sim.plants:
+            q.close()
