@@ -3,25 +3,28 @@
 :func:`_ftc_step` is :meth:`controllers.fixed_time_ftc.FixedTimeFTC.update` after its first tick,
 written as scalar loops for numba. It sees exactly what the Python law sees, one UAV's share, in two
 arrays and 18 scalars (numba's dispatcher unboxes an array argument in about 0.25 us and a float in
-about 0.04 us, so this is cheaper than the 12 arrays, one of them filled from Python, of before):
+about 0.04 us, so the per-tick inputs come as scalars and everything else in the two arrays). Every
+array's fields are defined in controllers/_ftc_layout.py (``L``), whose offsets the kernel reads as
+compile-time constants:
 
-- the scalars: this UAV's state (u, v, w, V, phi, theta, psi, p, q, r) and the reference (V, V_dot,
-  phi, theta, psi and the angles' rates), which the kernel copies into ``IN[0:18]``;
-- ``W``, the controller's work array (layout ``W_*``, :func:`work_size`), views of which the kernel
-  takes: ``X``, the persistent state (adaptive estimates, filter states, input weights; layout
-  ``X_*``), updated in place (``FixedTimeFTC.X`` is the same view); ``IN``, the state, the reference,
-  the state bounds and their rates at t and the gains K2..K5 in effect at t (looked up from the
-  schedule in Python; layout ``IN_*``); ``OUT``, the telemetry in :data:`TEL_KEYS` order; ``INFO``;
-  ``MSG``, the attitude error and its rate that the UAV broadcasts (the operations of
+- the scalars: this UAV's state (u, v, w, V m/s, phi, theta, psi rad, p, q, r rad/s) and the
+  reference (V m/s, V_dot m/s^2, phi, theta, psi rad and the angles' rates rad/s), which the kernel
+  copies into the state and reference fields of ``IN``;
+- ``W``, the controller's work array (layout ``L.W``, :func:`work_size`), views of which the kernel
+  takes: ``X``, the persistent state (adaptive estimates, filter states, input weights; ``L.X``),
+  updated in place (``FixedTimeFTC.X`` is the same view); ``IN``, the state, the reference, the
+  state bounds and their rates at t and the gains K2..K5 in effect at t (looked up from the schedule
+  in Python; ``L.IN``); ``OUT``, the telemetry in :data:`TEL_KEYS` order; ``INFO``; ``MSG``, the
+  attitude error and its rate that the UAV broadcasts (the operations of
   :func:`flightsim.control.attitude_error`); the scratch its temporaries are carved from (``_sv``,
-  ``_sm``, ``_sz``: no allocation per call); and ``NB``, one row per neighbour: err[3], err_rate[3]
-  of its last message, 1.0 if a message was received;
-- ``C``, its constants (layout ``C_*``, :func:`pack_constants`): the counts, ``P`` (derived from
-  the gains once, layout ``P_*``), ``AF`` (the packed airframe, :func:`pack_airframe`), ``J0``,
-  ``J0inv``, the RBF centres ``CV``/``CW`` and ``NB_W``, the weights a_ij (a neighbour not heard
-  counts with the UAV's own error, as in :func:`controllers._backstepping.network_error`).
+  ``_sm``, ``_sz`` at the fields of ``L.SCRATCH``: no allocation per call); and ``NB``, one row per
+  neighbour (``L.NB``: err[3], err_rate[3] of its last message, 1.0 if a message was received);
+- ``C``, its constants (``L.C``, :func:`pack_constants`): the counts, ``P`` (derived from the gains
+  once, ``L.P``), ``AF`` (the packed airframe, :func:`pack_airframe`), ``J0``, ``J0inv``, the RBF
+  centres ``CV``/``CW`` and ``NB_W``, the weights a_ij (a neighbour not heard counts with the UAV's
+  own error, as in :func:`controllers._backstepping.network_error`).
 
-It returns (code, T_x0, delta_0): code 0, or the code of the scaling that left its bounds
+It returns (code, T_x0, delta_0[3]): code 0, or the code of the scaling that left its bounds
 (``ERR_NAMES``; ``INFO`` = x, F1, F2 so the caller raises the same ConstraintViolation as the Python
 law), or ``ERR_SINGULAR`` (C0 singular in ``cancel_trim``).
 
@@ -34,7 +37,8 @@ at 0.0 like ``sum``, matrix products keep their 0 and 1 entries), Python's ``x *
 The aerodynamic model the law calls has its twin here too (:func:`forces_moments_k`,
 :func:`control_effectiveness_k` of :func:`pack_airframe`'s array), rather than in flightsim/: numba's
 on-disk cache is invalidated by changes to the file of the cached function only, not to the files
-of the functions it calls, so everything the kernel calls lives in this one file.
+of the functions it calls, so everything the kernel calls lives in this one file (and the layout's
+offsets, which it reads from another file, are pinned by :data:`COMPILED_FOR_LAYOUT`).
 flightsim/aero.py and the analytic plant keep the plain Python. Importing this module imports numba;
 compilation happens at the first call (``cache=True``: later processes load it from __pycache__).
 """
@@ -44,32 +48,36 @@ from __future__ import annotations
 import math
 
 import numba
-import numpy as np
 
-from flightsim.airframe import Aero, Airframe
+from controllers import _ftc_layout as L
 
 jit = numba.njit(cache=True, nogil=True)
 
-# -- the aerodynamic model: a twin of flightsim.aero -----------------------------------------------
-#: the layout of :func:`pack_airframe`'s array: geometry first, then every :class:`Aero` field
-GEOMETRY = ("S_m2", "b_m", "c_m", "aspect_ratio", "two")
-AERO_FIELDS = tuple(Aero.__dataclass_fields__)
-LAYOUT = GEOMETRY + AERO_FIELDS
-_I = {k: n for n, k in enumerate(LAYOUT)}
-A_S, A_B, A_C, A_AR, A_TWO = (_I[k] for k in GEOMETRY)
+# -- the layout ---------------------------------------------------------------------------------
+#: :data:`controllers._ftc_layout.LAYOUT_DIGEST` of the layout this file's code was compiled for.
+#: numba's cache is keyed on this file and keeps the layout's offsets as they were when it compiled,
+#: so a change of the layout is also an edit here (update the value), which invalidates the cache.
+COMPILED_FOR_LAYOUT = "45240af2819225fc"
+if L.LAYOUT_DIGEST != COMPILED_FOR_LAYOUT:
+    raise RuntimeError(
+        f"controllers/_ftc_kernel.py: COMPILED_FOR_LAYOUT is {COMPILED_FOR_LAYOUT!r}, the layout's digest is "
+        f"{L.LAYOUT_DIGEST!r} (controllers/_ftc_layout.py changed): set COMPILED_FOR_LAYOUT to the new digest"
+    )
+pack_airframe, pack_constants, work_size, TEL_KEYS = L.pack_airframe, L.pack_constants, L.work_size, L.TEL_KEYS
+#: the fields of :func:`pack_airframe`'s array (``AF`` of controllers._ftc_layout) by name
+A_S, A_B, A_C, A_AR, A_TWO = (L.AF.offset(k) for k in L.AF_GEOMETRY)
 (
     C_L0, C_La, C_Lq, C_Lde, C_Dp, C_Dq, C_Dde, C_m0, C_ma, C_mq, C_mde, OSWALD, STALL_M, STALL_A0,
     C_Y0, C_Yb, C_Yp, C_Yr, C_Yda, C_Ydr, C_l0, C_lb, C_lp, C_lr, C_lda, C_ldr,
     C_n0, C_nb, C_np, C_nr, C_nda, C_ndr,
-) = (_I[k] for k in AERO_FIELDS)  # fmt: skip
+) = (L.AF.offset(k) for k in (
+    "C_L0", "C_La", "C_Lq", "C_Lde", "C_Dp", "C_Dq", "C_Dde", "C_m0", "C_ma", "C_mq", "C_mde", "oswald_e", "stall_M",
+    "stall_alpha0_rad", "C_Y0", "C_Yb", "C_Yp", "C_Yr", "C_Yda", "C_Ydr", "C_l0", "C_lb", "C_lp", "C_lr", "C_lda",
+    "C_ldr", "C_n0", "C_nb", "C_np", "C_nr", "C_nda", "C_ndr",
+))  # fmt: skip
 
 
-def pack_airframe(af: Airframe) -> np.ndarray:
-    """The airframe's S, b, c, aspect ratio (as Python computes it), 2.0 and the aero derivatives."""
-    vals = [af.S_m2, af.b_m, af.c_m, af.aspect_ratio, 2.0] + [float(getattr(af.aero, k)) for k in AERO_FIELDS]
-    return np.array(vals, dtype=np.float64)
-
-
+# -- the aerodynamic model: a twin of flightsim.aero -----------------------------------------------
 @jit
 def forces_moments_k(A, u, v, w, p, q, r, da, de, dr, rho, out):
     """flightsim.aero.forces_moments into out[0:6] (fx, fy, fz, l, m, n)."""
@@ -125,143 +133,10 @@ def control_effectiveness_k(A, qbar, C):
     C[2, 0], C[2, 1], C[2, 2] = qSb * A[C_nda], 0.0, qSb * A[C_ndr]
 
 
-# -- layouts -------------------------------------------------------------------------------------
-X_PHI_V, X_G_V, X_BETA_V, X_PHI_W, X_BETA_W = 0, 1, 2, 3, 4
-X_XI_WD, X_DELTA_F, X_LAST_DELTA, X_W, X_D = 5, 8, 11, 14, 17  # 3 each
-X_SIZE = 20
-
-IN_STATE = 0  # u v w V phi theta psi p q r
-IN_REF = 10  # V V_dot phi theta psi phi_dot theta_dot psi_dot
-IN_B = 18  # bounds in flightsim.control.BOUND_FIELDS order
-IN_BD = 26  # their time derivatives
-IN_K = 34  # K2, K3, K4, K5 (3 each)
-IN_SIZE = 46
-
-#: constants derived from the gains once (FixedTimeFTC._pack_constants); P_X is the index of "x"
-P_NAMES = (
-    "m", "rho", "dt", "lam", "l1", "l2", "G0",
-    "c_v1", "c_v2", "sig_p_v", "sig_q_v", "eps_v", "c2h_v1", "c2h_v2",
-    "gv1", "gv2", "gv3", "sv1", "sv2", "sv3", "width_v", "width_w",
-    "p_phi2", "q_phi2", "r1", "r2", "r1m1", "r2m1", "kappa", "eps_w", "c2h_w1", "c2h_w2",
-    "gw1", "gw2", "sw1", "sw2", "a_lp", "substeps",
-    "nominal_moment", "weighting", "rate_fraction",  # codes below; rate_fraction <= 0: None
-    "sideslip_k", "shaping", "euler_cap", "gD", "sD", "Dmax",
-    "D_lyapunov", "GD_p", "GD_q", "GD_r",  # the moment estimate's weighting: 1.0 Gamma_k eta_w e_w, else K1 e_w
-)  # fmt: skip
-(
-    P_M,
-    P_RHO,
-    P_DT,
-    P_LAM,
-    P_L1,
-    P_L2,
-    P_G0,
-    P_C_V1,
-    P_C_V2,
-    P_SIG_P_V,
-    P_SIG_Q_V,
-    P_EPS_V,
-    P_C2H_V1,
-    P_C2H_V2,
-    P_GV1,
-    P_GV2,
-    P_GV3,
-    P_SV1,
-    P_SV2,
-    P_SV3,
-    P_WIDTH_V,
-    P_WIDTH_W,
-    P_P_PHI2,
-    P_Q_PHI2,
-    P_R1,
-    P_R2,
-    P_R1M1,
-    P_R2M1,
-    P_KAPPA,
-    P_EPS_W,
-    P_C2H_W1,
-    P_C2H_W2,
-    P_GW1,
-    P_GW2,
-    P_SW1,
-    P_SW2,
-    P_A_LP,
-    P_SUBSTEPS,
-    P_NOMINAL_MOMENT,
-    P_WEIGHTING,
-    P_RATE_FRACTION,
-    P_SIDESLIP_K,
-    P_SHAPING,
-    P_EULER_CAP,
-    P_GD,
-    P_SD,
-    P_DMAX,
-    P_D_LYAPUNOV,
-    P_GD_P,
-    P_GD_Q,
-    P_GD_R,
-) = range(len(P_NAMES))
-NM_AERO, NM_NONE, NM_CANCEL_TRIM = 0, 1, 2
-W_NONE, W_EQUALISE, W_SCHEDULED = 0, 1, 2
-SH_AXIS, SH_VECTOR, SH_EULER = 0, 1, 2
-
-AXES, RATES, SURF = ("phi", "theta", "psi"), ("p", "q", "r"), ("aileron", "elevator", "rudder")
-#: telemetry keys in the order the Python law first inserts them
-TEL_KEYS = (
-    ("xi_v", "eta_v", "mu_v", "e_v", "alpha_v", "Phi_v", "g_v", "beta_v", "T0")
-    + tuple(f"{f}_{a}" for a in AXES for f in ("net", "net_rate", "e", "xi", "eta", "mu"))
-    + tuple(f"{f}_{a}" for a in RATES for f in ("xi_w", "eta_w", "mu_w", "xi_wc", "xi_wd", "e_w", "zeta_w"))
-    + tuple(f"{f}_{c}" for c in SURF for f in ("delta0", "delta_f", "delta_ff"))
-    + ("Phi_w", "beta_w", "D_hat_p", "D_hat_q", "D_hat_r")
-    + ("lambda_i", "T_max_v", "T_max_w", "T_max_v_error", "T_max_w_error")
-)
-T_SPEED = 0
-T_ATT = 9  # 6 per axis
-T_RATE = 27  # 7 per axis
-T_SURF = 48  # 3 per surface
-T_TAIL = 57  # Phi_w, beta_w, D_hat[3], then constants (lambda_i, T_max_*) the caller fills once
-N_TEL = len(TEL_KEYS)
-
+#: the codes _ftc_step returns: 0, 1 + the index in ERR_NAMES of the scaling that left its bounds,
+#: or ERR_SINGULAR
 ERR_NAMES = ("", "V - V_r", "e_phi", "e_theta", "e_psi", "p", "q", "r")
 ERR_SINGULAR = 8
-
-N_P = len(P_NAMES)
-N_AF = len(LAYOUT)
-#: scratch the kernel carves its temporaries from (_sv, _sm, _sz: literal offsets, 195 used;
-#: tests/test_fast_path.py checks that the slots fit and do not overlap)
-SCRATCH_SIZE = 196
-#: the work array W of one controller: X, IN, OUT (telemetry), INFO, MSG (err[3], err_rate[3] for
-#: the broadcast), scratch, then NB (7 per neighbour)
-W_X = 0
-W_IN = W_X + X_SIZE
-W_OUT = W_IN + IN_SIZE
-W_INFO = W_OUT + N_TEL
-W_MSG = W_INFO + 3
-W_SCRATCH = W_MSG + 6
-W_NB = W_SCRATCH + SCRATCH_SIZE
-#: the constant array C: counts (RBF centres v, w, neighbours), P, AF, J0, J0^-1, CV, CW, NB_W
-C_NV, C_NW, C_NB = 0, 1, 2
-C_P = 3
-C_AF = C_P + N_P
-C_J0 = C_AF + N_AF
-C_J0INV = C_J0 + 9
-C_CENTRES = C_J0INV + 9
-
-
-def work_size(n_neighbours: int) -> int:
-    """Length of the work array W for a UAV with that many neighbours."""
-    return W_NB + 7 * n_neighbours
-
-
-def pack_constants(
-    P: np.ndarray, AF: np.ndarray, J0: np.ndarray, J0inv: np.ndarray, CV: np.ndarray, CW: np.ndarray, NB_W: np.ndarray
-) -> np.ndarray:
-    """The constant array C of one controller (layout ``C_*``) from the gains' constants P, the
-    packed airframe, J0 and J0^-1 (3x3, kg m^2 and its inverse), the RBF centres (n x 12 each) and the
-    neighbours' weights a_ij."""
-    head = np.array([CV.shape[0], CW.shape[0], NB_W.shape[0]], dtype=np.float64)
-    parts = (head, P, AF, J0.reshape(-1), J0inv.reshape(-1), CV.reshape(-1), CW.reshape(-1), NB_W)
-    return np.ascontiguousarray(np.concatenate(parts), dtype=np.float64)
 
 
 # -- helpers (inlined by numba) ------------------------------------------------------------------
@@ -345,7 +220,7 @@ def _rbf_sq_norm(theta, C, width):
     tot = 0.0
     for n in range(C.shape[0]):
         d2 = 0.0
-        for j in range(12):
+        for j in range(L.RBF_DIM):
             d = theta[j] - C[n, j]
             d2 += d * d
         s = math.exp(-d2 / k2)
@@ -417,43 +292,46 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
     by :func:`pack_constants`); the state (u, v, w m/s, V m/s, phi, theta, psi rad, p, q, r rad/s) and
     the reference (V m/s, V_dot m/s^2, phi, theta, psi rad, their rates rad/s) come as scalars
     (cheaper for numba's dispatcher than an array filled in Python)."""
-    X = W[W_X : W_X + X_SIZE]
-    IN = W[W_IN : W_IN + IN_SIZE]
-    OUT = W[W_OUT : W_OUT + N_TEL]
-    INFO = W[W_INFO : W_INFO + 3]
-    MSG = W[W_MSG : W_MSG + 6]
-    S = W[W_SCRATCH : W_SCRATCH + SCRATCH_SIZE]
-    nv, nw, nb = int(C[C_NV]), int(C[C_NW]), int(C[C_NB])
-    NB = W[W_NB : W_NB + 7 * nb].reshape((nb, 7))
-    P_ = C[C_P : C_P + N_P]
-    AF = C[C_AF : C_AF + N_AF]
-    J0 = C[C_J0 : C_J0 + 9].reshape((3, 3))
-    J0inv = C[C_J0INV : C_J0INV + 9].reshape((3, 3))
-    o = C_CENTRES
-    CV = C[o : o + 12 * nv].reshape((nv, 12))
-    o += 12 * nv
-    CW = C[o : o + 12 * nw].reshape((nw, 12))
-    o += 12 * nw
+    X = W[L.W_X : L.W_X + L.X_SIZE]
+    IN = W[L.W_IN : L.W_IN + L.IN_SIZE]
+    OUT = W[L.W_OUT : L.W_OUT + L.N_TEL]
+    INFO = W[L.W_INFO : L.W_INFO + L.INFO_SIZE]
+    MSG = W[L.W_MSG : L.W_MSG + L.MSG_SIZE]
+    S = W[L.W_SCRATCH : L.W_SCRATCH + L.SCRATCH_SIZE]
+    nv, nw, nb = int(C[L.C_NV]), int(C[L.C_NW]), int(C[L.C_NB])
+    NB = W[L.W_NB : L.W_NB + L.NB_ROW * nb].reshape((nb, L.NB_ROW))
+    P_ = C[L.C_P : L.C_P + L.N_P]
+    AF = C[L.C_AF : L.C_AF + L.N_AF]
+    J0 = C[L.C_J0 : L.C_J0 + 9].reshape((3, 3))
+    J0inv = C[L.C_J0INV : L.C_J0INV + 9].reshape((3, 3))
+    o = L.C_CENTRES
+    CV = C[o : o + L.RBF_DIM * nv].reshape((nv, L.RBF_DIM))
+    o += L.RBF_DIM * nv
+    CW = C[o : o + L.RBF_DIM * nw].reshape((nw, L.RBF_DIM))
+    o += L.RBF_DIM * nw
     NB_W = C[o : o + nb]
-    IN[0], IN[1], IN[2], IN[3], IN[4], IN[5], IN[6], IN[7], IN[8], IN[9] = u, v, w, V, phi, theta, psi, p, q, r
-    IN[10], IN[11], IN[12], IN[13], IN[14], IN[15], IN[16], IN[17] = rV, rVd, rphi, rtheta, rpsi, rphid, rthetad, rpsid
-    m, rho, dt, lam, l1, l2, G0 = P_[P_M], P_[P_RHO], P_[P_DT], P_[P_LAM], P_[P_L1], P_[P_L2], P_[P_G0]
+    IN[L.IN_U], IN[L.IN_V], IN[L.IN_W], IN[L.IN_AIRSPEED] = u, v, w, V
+    IN[L.IN_PHI], IN[L.IN_THETA], IN[L.IN_PSI], IN[L.IN_P], IN[L.IN_Q], IN[L.IN_R] = phi, theta, psi, p, q, r
+    IN[L.IN_REF_V], IN[L.IN_REF_V_DOT] = rV, rVd
+    IN[L.IN_REF_ATT], IN[L.IN_REF_ATT + 1], IN[L.IN_REF_ATT + 2] = rphi, rtheta, rpsi
+    IN[L.IN_REF_ATT_DOT], IN[L.IN_REF_ATT_DOT + 1], IN[L.IN_REF_ATT_DOT + 2] = rphid, rthetad, rpsid
+    m, rho, dt, lam, l1, l2, G0 = P_[L.P_M], P_[L.P_RHO], P_[L.P_DT], P_[L.P_LAM], P_[L.P_L1], P_[L.P_L2], P_[L.P_G0]
     two = AF[A_TWO]
-    u, v, w, V = IN[0], IN[1], IN[2], IN[3]
-    phi, theta, psi, p, q, r = IN[4], IN[5], IN[6], IN[7], IN[8], IN[9]
-    rV, rVd = IN[IN_REF], IN[IN_REF + 1]
-    res = _sv(S, 0, 3)
-    fm = _sv(S, 3, 6)
-    om = _sv(S, 9, 3)
+    u, v, w, V = IN[L.IN_U], IN[L.IN_V], IN[L.IN_W], IN[L.IN_AIRSPEED]
+    phi, theta, psi, p, q, r = IN[L.IN_PHI], IN[L.IN_THETA], IN[L.IN_PSI], IN[L.IN_P], IN[L.IN_Q], IN[L.IN_R]
+    rV, rVd = IN[L.IN_REF_V], IN[L.IN_REF_V_DOT]
+    res = _sv(S, L.S_RES, 3)
+    fm = _sv(S, L.S_FM, 6)
+    om = _sv(S, L.S_OM, 3)
     om[0], om[1], om[2] = p, q, r
     # forces at the last command: F0 of (30)
-    forces_moments_k(AF, u, v, w, p, q, r, X[X_LAST_DELTA], X[X_LAST_DELTA + 1], X[X_LAST_DELTA + 2], rho, fm)
+    forces_moments_k(AF, u, v, w, p, q, r, X[L.X_LAST_DELTA], X[L.X_LAST_DELTA + 1], X[L.X_LAST_DELTA + 2], rho, fm)
     Fx, Fy, Fz = fm[0], fm[1], fm[2]
     # ----- speed loop ------------------------------------------------------------------------
     Vt = V - rV
-    F1 = rV - IN[IN_B + 0]
-    F2 = IN[IN_B + 1] - rV
-    if not _scale(Vt, F1, F2, rVd - IN[IN_BD + 0], IN[IN_BD + 1] - rVd, res):
+    F1 = rV - IN[L.IN_BOUNDS + L.B_V_MIN]
+    F2 = IN[L.IN_BOUNDS + L.B_V_MAX] - rV
+    if not _scale(Vt, F1, F2, rVd - IN[L.IN_BOUNDS_DOT + L.B_V_MIN], IN[L.IN_BOUNDS_DOT + L.B_V_MAX] - rVd, res):
         INFO[0], INFO[1], INFO[2] = Vt, F1, F2
         return 1, 0.0, 0.0, 0.0, 0.0
     xi, eta, mu = res[0], res[1], res[2]
@@ -461,19 +339,19 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
     sf, cf, st, ct = math.sin(phi), math.cos(phi), math.sin(theta), math.cos(theta)
     gb0, gb1, gb2 = -G0 * st, G0 * sf * ct, G0 * cf * ct
     known = (u * (gb0 + Fx / m) + v * (gb1 + Fy / m) + w * (gb2 + Fz / m)) / V
-    theta_rbf = _sv(S, 12, 12)  # Theta = [u v w, phi theta psi, p q r, delta_f] of (19)
+    theta_rbf = _sv(S, L.S_THETA_RBF, L.RBF_DIM)  # Theta = [u v w, phi theta psi, p q r, delta_f] of (19)
     theta_rbf[0], theta_rbf[1], theta_rbf[2] = u, v, w
     theta_rbf[3], theta_rbf[4], theta_rbf[5], theta_rbf[6], theta_rbf[7], theta_rbf[8] = phi, theta, psi, p, q, r
-    theta_rbf[9], theta_rbf[10], theta_rbf[11] = X[X_DELTA_F], X[X_DELTA_F + 1], X[X_DELTA_F + 2]
-    ss_v = _rbf_sq_norm(theta_rbf, CV, P_[P_WIDTH_V])
+    theta_rbf[9], theta_rbf[10], theta_rbf[11] = X[L.X_DELTA_F], X[L.X_DELTA_F + 1], X[L.X_DELTA_F + 2]
+    ss_v = _rbf_sq_norm(theta_rbf, CV, P_[L.P_WIDTH_V])
     uvw2 = u * u + v * v + w * w
     vXi = xi * eta * uvw2 * ss_v
     V2 = V * V
-    Phi_v, g_v, beta_v = X[X_PHI_V], X[X_G_V], X[X_BETA_V]
-    c_v1, c_v2, eps_v, c2h1, c2h2 = P_[P_C_V1], P_[P_C_V2], P_[P_EPS_V], P_[P_C2H_V1], P_[P_C2H_V2]
+    Phi_v, g_v, beta_v = X[L.X_PHI_V], X[L.X_G_V], X[L.X_BETA_V]
+    c_v1, c_v2, eps_v, c2h1, c2h2 = P_[L.P_C_V1], P_[L.P_C_V2], P_[L.P_EPS_V], P_[L.P_C2H_V1], P_[L.P_C2H_V2]
     alpha = (
-        c_v1 / eta * _sig(xi, P_[P_SIG_P_V])
-        + c_v2 / eta * _sig(xi, P_[P_SIG_Q_V])
+        c_v1 / eta * _sig(xi, P_[L.P_SIG_P_V])
+        + c_v2 / eta * _sig(xi, P_[L.P_SIG_Q_V])
         + Phi_v * vXi / (c2h1 * V2)
         + known
         + xi * eta * uvw2 / (c2h2 * V2)
@@ -482,42 +360,43 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
     )
     xe = xi * eta
     T0 = -(alpha * beta_v / zeta) * math.tanh(xe * alpha * beta_v / eps_v) - g_v * math.tanh(xe * g_v * zeta / eps_v)
-    gv1, gv2, gv3, sv1, sv2, sv3 = P_[P_GV1], P_[P_GV2], P_[P_GV3], P_[P_SV1], P_[P_SV2], P_[P_SV3]
+    gv1, gv2, gv3, sv1, sv2, sv3 = P_[L.P_GV1], P_[L.P_GV2], P_[L.P_GV3], P_[L.P_SV1], P_[L.P_SV2], P_[L.P_SV3]
     dPhi_v = gv1 * xe * vXi / (c2h1 * V2) - gv1 * sv1 * Phi_v
     dg_v = gv2 * abs(xe) * zeta - gv2 * sv2 * g_v
     dbeta_v = gv3 * xe * alpha - gv3 * sv3 * beta_v
-    OUT[0], OUT[1], OUT[2], OUT[3], OUT[4] = xi, eta, mu, Vt, alpha
-    OUT[5], OUT[6], OUT[7], OUT[8] = Phi_v, g_v, beta_v, T0
-    X[X_PHI_V] = Phi_v + dt * dPhi_v
-    X[X_G_V] = g_v + dt * dg_v
-    X[X_BETA_V] = beta_v + dt * dbeta_v
+    OUT[L.T_XI_V], OUT[L.T_ETA_V], OUT[L.T_MU_V], OUT[L.T_E_V], OUT[L.T_ALPHA_V] = xi, eta, mu, Vt, alpha
+    OUT[L.T_PHI_V], OUT[L.T_G_V], OUT[L.T_BETA_V], OUT[L.T_T0] = Phi_v, g_v, beta_v, T0
+    X[L.X_PHI_V] = Phi_v + dt * dPhi_v
+    X[L.X_G_V] = g_v + dt * dg_v
+    X[L.X_BETA_V] = beta_v + dt * dbeta_v
     # ----- attitude loop: distributed synchronisation error (25) ----------------------------
-    err = _sv(S, 24, 3)
-    rate = _sv(S, 27, 3)
-    err[0] = phi - IN[IN_REF + 2]
-    err[1] = theta - IN[IN_REF + 3]
-    err[2] = _wrap_pi(psi - IN[IN_REF + 4])
+    err = _sv(S, L.S_ERR, 3)
+    rate = _sv(S, L.S_RATE, 3)
+    err[0] = phi - IN[L.IN_REF_ATT]
+    err[1] = theta - IN[L.IN_REF_ATT + 1]
+    err[2] = _wrap_pi(psi - IN[L.IN_REF_ATT + 2])
     tt = math.tan(theta)
-    rate[0] = p + (sf * q + cf * r) * tt - IN[IN_REF + 5]
-    rate[1] = cf * q - sf * r - IN[IN_REF + 6]
-    rate[2] = (sf * q + cf * r) / ct - IN[IN_REF + 7]
+    rate[0] = p + (sf * q + cf * r) * tt - IN[L.IN_REF_ATT_DOT]
+    rate[1] = cf * q - sf * r - IN[L.IN_REF_ATT_DOT + 1]
+    rate[2] = (sf * q + cf * r) / ct - IN[L.IN_REF_ATT_DOT + 2]
     for k in range(3):  # the broadcast's attitude error and rate (flightsim.control.attitude_error)
-        MSG[k], MSG[3 + k] = err[k], rate[k]
-    e_phi = _sv(S, 30, 3)
-    nb_rate = _sz(S, 33, 3)
+        MSG[L.MSG_ERR + k], MSG[L.MSG_ERR_RATE + k] = err[k], rate[k]
+    e_phi = _sv(S, L.S_E_PHI, 3)
+    nb_rate = _sz(S, L.S_NB_RATE, 3)
     for k in range(3):
         e_phi[k] = l1 * err[k]
     for n in range(NB_W.shape[0]):
         a = NB_W[n]
-        has = NB[n, 6] != 0.0
+        has = NB[n, L.NB_RECEIVED] != 0.0
         for k in range(3):
-            ej = NB[n, k] if has else err[k]
-            rj = NB[n, 3 + k] if has else rate[k]
+            ej = NB[n, L.NB_ERR + k] if has else err[k]
+            rj = NB[n, L.NB_ERR_RATE + k] if has else rate[k]
             e_phi[k] += l2 * a * (err[k] - ej)
             nb_rate[k] += a * rj
-    xi_p, eta_p, mu_p = _sv(S, 36, 3), _sv(S, 39, 3), _sv(S, 42, 3)
+    xi_p, eta_p, mu_p = _sv(S, L.S_XI_P, 3), _sv(S, L.S_ETA_P, 3), _sv(S, L.S_MU_P, 3)
     for k in range(3):
-        rr, rd, amax, amaxd = IN[IN_REF + 2 + k], IN[IN_REF + 5 + k], IN[IN_B + 2 + k], IN[IN_BD + 2 + k]
+        rr, rd = IN[L.IN_REF_ATT + k], IN[L.IN_REF_ATT_DOT + k]
+        amax, amaxd = IN[L.IN_BOUNDS + L.B_ATT + k], IN[L.IN_BOUNDS_DOT + L.B_ATT + k]
         Fa, Fb = lam * (amax + rr), lam * (amax - rr)
         Fad, Fbd = lam * (amaxd + rd), lam * (amaxd - rd)
         if not _scale(e_phi[k], Fa, Fb, Fad, Fbd, res):
@@ -525,60 +404,60 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
             return 2 + k, 0.0, 0.0, 0.0, 0.0
         xi_p[k], eta_p[k], mu_p[k] = res[0], res[1], res[2]
     # body rates (28), (29)
-    xi_w, eta_w, mu_w, K1 = _sv(S, 45, 3), _sv(S, 48, 3), _sv(S, 51, 3), _sv(S, 54, 3)
+    xi_w, eta_w, mu_w, K1 = _sv(S, L.S_XI_W, 3), _sv(S, L.S_ETA_W, 3), _sv(S, L.S_MU_W, 3), _sv(S, L.S_K1, 3)
     for k in range(3):
-        F, Fd = IN[IN_B + 5 + k], IN[IN_BD + 5 + k]
+        F, Fd = IN[L.IN_BOUNDS + L.B_RATE + k], IN[L.IN_BOUNDS_DOT + L.B_RATE + k]
         if not _scale(om[k], F, F, Fd, Fd, res):
             INFO[0], INFO[1], INFO[2] = om[k], F, F
             return 5 + k, 0.0, 0.0, 0.0, 0.0
         xi_w[k], eta_w[k], mu_w[k] = res[0], res[1], res[2]
         K1[k] = (F + om[k]) * (F - om[k])  # E9
     # virtual control (54)
-    t2, t3 = _sv(S, 57, 3), _sv(S, 60, 3)
+    t2, t3 = _sv(S, L.S_T2, 3), _sv(S, L.S_T3, 3)
     n_xp = _norm3(xi_p)
-    _powvec(xi_p, n_xp, P_[P_P_PHI2], t2)
-    _powvec(xi_p, n_xp, P_[P_Q_PHI2], t3)
-    inner = _sv(S, 63, 3)
+    _powvec(xi_p, n_xp, P_[L.P_P_PHI2], t2)
+    _powvec(xi_p, n_xp, P_[L.P_Q_PHI2], t3)
+    inner = _sv(S, L.S_INNER, 3)
     for k in range(3):
-        K2, K3 = IN[IN_K + k], IN[IN_K + 3 + k]
-        rd = IN[IN_REF + 5 + k]
+        K2, K3 = IN[L.IN_K2 + k], IN[L.IN_K3 + k]
+        rd = IN[L.IN_REF_ATT_DOT + k]
         inner[k] = (K2 * t2[k] + K3 * t3[k]) / eta_p[k] + mu_p[k] / eta_p[k] - lam * rd - l2 * nb_rate[k]
     tth = st / ct
-    R2 = _sm(S, 66)
+    R2 = _sm(S, L.S_R2)
     R2[0, 0], R2[0, 1], R2[0, 2] = 1.0, 0.0, -st
     R2[1, 0], R2[1, 1], R2[1, 2] = 0.0, cf, sf * ct
     R2[2, 0], R2[2, 1], R2[2, 2] = 0.0, -sf, cf * ct
-    R2inv = _sm(S, 75)
+    R2inv = _sm(S, L.S_R2INV)
     R2inv[0, 0], R2inv[0, 1], R2inv[0, 2] = 1.0, sf * tth, cf * tth
     R2inv[1, 0], R2inv[1, 1], R2inv[1, 2] = 0.0, cf, -sf
     R2inv[2, 0], R2inv[2, 1], R2inv[2, 2] = 0.0, sf / ct, cf / ct
-    R2i = _sv(S, 84, 3)
+    R2i = _sv(S, L.S_R2I, 3)
     _matvec(R2, inner, R2i)
-    frac = P_[P_RATE_FRACTION]
-    xi_wc = _sv(S, 87, 3)
-    shaping = int(P_[P_SHAPING])
-    if frac > 0.0 and shaping == SH_EULER:  # the Euler-rate demand limited per axis, R2, then per body axis
-        es = _sv(S, 189, 3)
+    frac = P_[L.P_RATE_FRACTION]
+    xi_wc = _sv(S, L.S_XI_WC, 3)
+    shaping = int(P_[L.P_SHAPING])
+    if frac > 0.0 and shaping == L.SH_EULER:  # the Euler-rate demand limited per axis, R2, then per body axis
+        es = _sv(S, L.S_ES, 3)
         for k in range(3):
-            lim = P_[P_EULER_CAP] * IN[IN_B + 5 + k]
+            lim = P_[L.P_EULER_CAP] * IN[L.IN_BOUNDS + L.B_RATE + k]
             x = -inner[k] / lam
             if -lim > x:  # min(max(x, -lim), lim) as Python does it
                 x = -lim
             if lim < x:
                 x = lim
             es[k] = x
-        wb = _sv(S, 192, 3)
+        wb = _sv(S, L.S_WB, 3)
         _matvec(R2, es, wb)
         for k in range(3):
-            lim = frac * IN[IN_B + 5 + k]
+            lim = frac * IN[L.IN_BOUNDS + L.B_RATE + k]
             w_c = lim * math.tanh(wb[k] / lim)
             xi_wc[k] = w_c / K1[k]
-    elif frac > 0.0 and shaping == SH_VECTOR:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
-        wv = _sv(S, 90, 3)
+    elif frac > 0.0 and shaping == L.SH_VECTOR:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
+        wv = _sv(S, L.S_WV, 3)
         n = 0.0
         for k in range(3):
             wv[k] = -R2i[k] / lam
-            x = abs(wv[k]) / (frac * IN[IN_B + 5 + k])
+            x = abs(wv[k]) / (frac * IN[L.IN_BOUNDS + L.B_RATE + k])
             if k == 0 or x > n:
                 n = x
         f = math.tanh(n) / n if n > 0.0 else 1.0
@@ -588,98 +467,98 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         for k in range(3):
             w_c = -R2i[k] / lam  # the body rate (54) asks for, K1 xi_wc
             if frac > 0.0:
-                lim = frac * IN[IN_B + 5 + k]
+                lim = frac * IN[L.IN_BOUNDS + L.B_RATE + k]
                 w_c = lim * math.tanh(w_c / lim)
             xi_wc[k] = w_c / K1[k]
     # terms of zeta_w (34) that do not depend on the filter state
-    tmp = _sv(S, 93, 3)
+    tmp = _sv(S, L.S_TMP, 3)
     for k in range(3):
         tmp[k] = eta_p[k] * xi_p[k]
-    cross = _sv(S, 96, 3)
+    cross = _sv(S, L.S_CROSS, 3)
     _matTvec(R2inv, tmp, cross)
-    Jw = _sv(S, 99, 3)
+    Jw = _sv(S, L.S_JW, 3)
     _matvec(J0, om, Jw)
     tmp[0] = -(om[1] * Jw[2] - om[2] * Jw[1])
     tmp[1] = -(om[2] * Jw[0] - om[0] * Jw[2])
     tmp[2] = -(om[0] * Jw[1] - om[1] * Jw[0])
-    gyro = _sv(S, 102, 3)
+    gyro = _sv(S, L.S_GYRO, 3)
     _matvec(J0inv, tmp, gyro)
-    nominal = int(P_[P_NOMINAL_MOMENT])
-    aero = _sz(S, 105, 3)
-    if nominal == NM_AERO:  # J0^-1 N0: the nominal moment without control
+    nominal = int(P_[L.P_NOMINAL_MOMENT])
+    aero = _sz(S, L.S_AERO, 3)
+    if nominal == L.NM_AERO:  # J0^-1 N0: the nominal moment without control
         forces_moments_k(AF, u, v, w, p, q, r, 0.0, 0.0, 0.0, rho, fm)
         _matvec(J0inv, fm[3:], aero)
     qbar = 0.5 * rho * V2
-    C0 = _sm(S, 108)
+    C0 = _sm(S, L.S_C0)
     control_effectiveness_k(AF, qbar, C0)
-    d_ff = _sz(S, 117, 3)
-    if nominal == NM_CANCEL_TRIM:  # C0 d_ff = -N0(alpha, V; beta = 0, omega = 0, delta = 0)
+    d_ff = _sz(S, L.S_D_FF, 3)
+    if nominal == L.NM_CANCEL_TRIM:  # C0 d_ff = -N0(alpha, V; beta = 0, omega = 0, delta = 0)
         al = math.atan2(w, u)
         ut, wt = V * math.cos(al), V * math.sin(al)
         forces_moments_k(AF, ut, 0.0, wt, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho, fm)
-        kb = P_[P_SIDESLIP_K]
+        kb = P_[L.P_SIDESLIP_K]
         if kb > 0.0:  # blend in that share of the sideslip moments: N0s + kb (N0(u, v, w) - N0s)
-            fb = _sv(S, 120, 6)
+            fb = _sv(S, L.S_FB, 6)
             forces_moments_k(AF, u, v, w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho, fb)
             for k in range(3):
                 fm[3 + k] = fm[3 + k] + kb * (fb[3 + k] - fm[3 + k])
-        Ci = _sm(S, 126)
+        Ci = _sm(S, L.S_CI)
         if not _inv3(C0, Ci):
             return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
         _matvec(Ci, fm[3:], tmp)
         for k in range(3):
             d_ff[k] = -tmp[k]
-    ss_w = _rbf_sq_norm(theta_rbf, CW, P_[P_WIDTH_W])
-    fixed = _sv(S, 135, 3)
+    ss_w = _rbf_sq_norm(theta_rbf, CW, P_[L.P_WIDTH_W])
+    fixed = _sv(S, L.S_FIXED, 3)
     for k in range(3):
         fixed[k] = lam * K1[k] * cross[k] + eta_w[k] * gyro[k] + eta_w[k] * aero[k] + mu_w[k]
-    Bm = _sm(S, 138)  # J0^-1 C0, as nominal_B
+    Bm = _sm(S, L.S_BM)  # J0^-1 C0, as nominal_B
     for i in range(3):
         for j in range(3):
             acc = 0.0
             for k in range(3):
                 acc += J0inv[i, k] * C0[k, j]
             Bm[i, j] = acc
-    if int(P_[P_WEIGHTING]) == W_SCHEDULED:
+    if int(P_[L.P_WEIGHTING]) == L.WT_SCHEDULED:
         for k in range(3):
             acc = 0.0
             for l in range(3):
                 acc += abs(Bm[l, k]) ** two
-            X[X_W + k] = 1.0 / acc
-    gD = P_[P_GD]
+            X[L.X_W + k] = 1.0 / acc
+    gD = P_[L.P_GD]
     if gD > 0.0:  # cancel the estimated moment: B d_D = -D^
-        Bi = _sm(S, 147)
+        Bi = _sm(S, L.S_BI)
         if not _inv3(Bm, Bi):
             return ERR_SINGULAR, 0.0, 0.0, 0.0, 0.0
-        dD = _sv(S, 156, 3)
-        _matvec(Bi, X[X_D : X_D + 3], dD)
+        dD = _sv(S, L.S_DD, 3)
+        _matvec(Bi, X[L.X_D : L.X_D + 3], dD)
         for k in range(3):
             d_ff[k] = d_ff[k] + -dD[k]
-    r1, r2, kappa = P_[P_R1], P_[P_R2], P_[P_KAPPA]
-    Phi_w, beta_w = X[X_PHI_W], X[X_BETA_W]
+    r1, r2, kappa = P_[L.P_R1], P_[L.P_R2], P_[L.P_KAPPA]
+    Phi_w, beta_w = X[L.X_PHI_W], X[L.X_BETA_W]
     bw2 = beta_w * beta_w
     # (55) at y = xi_wd - xi_wc, e_w, Xi_w, zeta_w and delta_0 of (34)
-    y, e_w = _sv(S, 159, 3), _sv(S, 162, 3)
+    y, e_w = _sv(S, L.S_Y, 3), _sv(S, L.S_E_W, 3)
     for k in range(3):
-        y[k] = X[X_XI_WD + k] - xi_wc[k]
-        e_w[k] = xi_w[k] - X[X_XI_WD + k]
+        y[k] = X[L.X_XI_WD + k] - xi_wc[k]
+        e_w[k] = xi_w[k] - X[L.X_XI_WD + k]
     ny = _norm3(y)
-    ya, yb = _sv(S, 165, 3), _sv(S, 168, 3)
-    _powvec(y, ny, P_[P_R1M1], ya)
-    _powvec(y, ny, P_[P_R2M1], yb)
+    ya, yb = _sv(S, L.S_YA, 3), _sv(S, L.S_YB, 3)
+    _powvec(y, ny, P_[L.P_R1M1], ya)
+    _powvec(y, ny, P_[L.P_R2M1], yb)
     n_e = _norm3(e_w)
-    t4, t5 = _sv(S, 171, 3), _sv(S, 174, 3)
-    _powvec(e_w, n_e, P_[P_P_PHI2], t4)
-    _powvec(e_w, n_e, P_[P_Q_PHI2], t5)
-    c2hw1, c2hw2 = P_[P_C2H_W1], P_[P_C2H_W2]
-    Xi_w, zeta_w = _sv(S, 177, 3), _sv(S, 180, 3)
+    t4, t5 = _sv(S, L.S_T4, 3), _sv(S, L.S_T5, 3)
+    _powvec(e_w, n_e, P_[L.P_P_PHI2], t4)
+    _powvec(e_w, n_e, P_[L.P_Q_PHI2], t5)
+    c2hw1, c2hw2 = P_[L.P_C2H_W1], P_[L.P_C2H_W2]
+    Xi_w, zeta_w = _sv(S, L.S_XI_W_RBF, 3), _sv(S, L.S_ZETA_W, 3)
     zz = 0.0
     for k in range(3):
         xi_wd_dot = -kappa * (ya[k] + yb[k])
         Xi_w[k] = e_w[k] * eta_w[k] * ss_w
         zeta_w[k] = (
-            IN[IN_K + 6 + k] * t4[k]
-            + IN[IN_K + 9 + k] * t5[k]
+            IN[L.IN_K4 + k] * t4[k]
+            + IN[L.IN_K5 + k] * t5[k]
             + fixed[k]
             + Phi_w * eta_w[k] * Xi_w[k] / c2hw1
             + eta_w[k] * eta_w[k] * e_w[k] / c2hw2
@@ -688,14 +567,14 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         tmp[k] = e_w[k] / eta_w[k]
     for k in range(3):
         zz += zeta_w[k] * zeta_w[k]
-    Bt_e = _sv(S, 183, 3)
+    Bt_e = _sv(S, L.S_BT_E, 3)
     _matTvec(Bm, tmp, Bt_e)
-    gain = bw2 * zz / math.sqrt(bw2 * n_e * n_e * zz + P_[P_EPS_W])  # (34), E11
-    delta0 = _sv(S, 186, 3)
+    gain = bw2 * zz / math.sqrt(bw2 * n_e * n_e * zz + P_[L.P_EPS_W])  # (34), E11
+    delta0 = _sv(S, L.S_DELTA0, 3)
     for k in range(3):
-        delta0[k] = -X[X_W + k] * Bt_e[k] * gain + d_ff[k]
+        delta0[k] = -X[L.X_W + k] * Bt_e[k] * gain + d_ff[k]
     # adaptive laws (35), (36)
-    gw1, gw2, sw1, sw2 = P_[P_GW1], P_[P_GW2], P_[P_SW1], P_[P_SW2]
+    gw1, gw2, sw1, sw2 = P_[L.P_GW1], P_[L.P_GW2], P_[L.P_SW1], P_[L.P_SW2]
     acc = 0.0
     for k in range(3):
         acc += e_w[k] * eta_w[k] * Xi_w[k]
@@ -705,39 +584,40 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         acc += e_w[k] * zeta_w[k]
     dbeta_w = gw2 * acc - sw2 * gw2 * beta_w
     for k in range(3):
-        o = T_ATT + 6 * k
-        OUT[o], OUT[o + 1], OUT[o + 2] = e_phi[k] - l1 * err[k], nb_rate[k], e_phi[k]
-        OUT[o + 3], OUT[o + 4], OUT[o + 5] = xi_p[k], eta_p[k], mu_p[k]
-        o = T_RATE + 7 * k
-        OUT[o], OUT[o + 1], OUT[o + 2], OUT[o + 3] = xi_w[k], eta_w[k], mu_w[k], xi_wc[k]
-        OUT[o + 4], OUT[o + 5], OUT[o + 6] = X[X_XI_WD + k], e_w[k], zeta_w[k]
-        o = T_SURF + 3 * k
-        OUT[o], OUT[o + 1], OUT[o + 2] = delta0[k], X[X_DELTA_F + k], d_ff[k]
-    OUT[T_TAIL], OUT[T_TAIL + 1] = Phi_w, beta_w
-    OUT[T_TAIL + 2], OUT[T_TAIL + 3], OUT[T_TAIL + 4] = X[X_D], X[X_D + 1], X[X_D + 2]
+        o = L.T_ATT + L.T_ATT_STRIDE * k
+        OUT[o + L.TA_NET], OUT[o + L.TA_NET_RATE], OUT[o + L.TA_E] = e_phi[k] - l1 * err[k], nb_rate[k], e_phi[k]
+        OUT[o + L.TA_XI], OUT[o + L.TA_ETA], OUT[o + L.TA_MU] = xi_p[k], eta_p[k], mu_p[k]
+        o = L.T_RATE + L.T_RATE_STRIDE * k
+        OUT[o + L.TR_XI_W], OUT[o + L.TR_ETA_W], OUT[o + L.TR_MU_W] = xi_w[k], eta_w[k], mu_w[k]
+        OUT[o + L.TR_XI_WC], OUT[o + L.TR_XI_WD] = xi_wc[k], X[L.X_XI_WD + k]
+        OUT[o + L.TR_E_W], OUT[o + L.TR_ZETA_W] = e_w[k], zeta_w[k]
+        o = L.T_SURF + L.T_SURF_STRIDE * k
+        OUT[o + L.TS_DELTA0], OUT[o + L.TS_DELTA_F], OUT[o + L.TS_DELTA_FF] = delta0[k], X[L.X_DELTA_F + k], d_ff[k]
+    OUT[L.T_PHI_W], OUT[L.T_BETA_W] = Phi_w, beta_w
+    OUT[L.T_D_HAT], OUT[L.T_D_HAT + 1], OUT[L.T_D_HAT + 2] = X[L.X_D], X[L.X_D + 1], X[L.X_D + 2]
     # integrate the filters and estimates to t + dt
     if gD > 0.0:  # the moment estimate, projected onto |D^_k| <= D_max (min(max(.)) as Python does it)
-        Dm, sD = P_[P_DMAX], P_[P_SD]
+        Dm, sD = P_[L.P_DMAX], P_[L.P_SD]
         for k in range(3):
-            Dk = X[X_D + k]
-            if P_[P_D_LYAPUNOV] != 0.0:  # Gamma_k eta_w e_w, the proof's weighting
-                Gk = P_[P_GD_P + k]
+            Dk = X[L.X_D + k]
+            if P_[L.P_D_LYAPUNOV] != 0.0:  # Gamma_k eta_w e_w, the proof's weighting
+                Gk = P_[L.P_GAMMA_D + k]
                 rate = Gk * eta_w[k] * e_w[k] - Gk * sD * Dk
             else:  # gamma_D K1 e_w, the rate error
-                rate = gD * (om[k] - K1[k] * X[X_XI_WD + k]) - gD * sD * Dk
+                rate = gD * (om[k] - K1[k] * X[L.X_XI_WD + k]) - gD * sD * Dk
             x = Dk + dt * rate
             if -Dm > x:
                 x = -Dm
             if Dm < x:
                 x = Dm
-            X[X_D + k] = x
-    _filter_step(y, kappa, r1, r2, dt, P_[P_SUBSTEPS], tmp)
+            X[L.X_D + k] = x
+    _filter_step(y, kappa, r1, r2, dt, P_[L.P_SUBSTEPS], tmp)
     for k in range(3):
-        X[X_XI_WD + k] = xi_wc[k] + tmp[k]
-    X[X_PHI_W] = Phi_w + dt * dPhi_w
-    X[X_BETA_W] = beta_w + dt * dbeta_w
-    a_lp = P_[P_A_LP]  # Remark 2: low-pass on delta_0 for the RBF input
+        X[L.X_XI_WD + k] = xi_wc[k] + tmp[k]
+    X[L.X_PHI_W] = Phi_w + dt * dPhi_w
+    X[L.X_BETA_W] = beta_w + dt * dbeta_w
+    a_lp = P_[L.P_A_LP]  # Remark 2: low-pass on delta_0 for the RBF input
     for k in range(3):
-        X[X_DELTA_F + k] = X[X_DELTA_F + k] + a_lp * (delta0[k] - X[X_DELTA_F + k])
-        X[X_LAST_DELTA + k] = delta0[k]
-    return 0, OUT[8], delta0[0], delta0[1], delta0[2]
+        X[L.X_DELTA_F + k] = X[L.X_DELTA_F + k] + a_lp * (delta0[k] - X[L.X_DELTA_F + k])
+        X[L.X_LAST_DELTA + k] = delta0[k]
+    return 0, OUT[L.T_T0], delta0[0], delta0[1], delta0[2]

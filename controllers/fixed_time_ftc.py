@@ -57,6 +57,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, model_validator
 
+from controllers import _ftc_layout as L
 from controllers import register
 from controllers._backstepping import (
     euler_matrices,
@@ -311,9 +312,7 @@ def settling_bound(gains: FixedTimeGains) -> dict[str, float]:
 
 
 # -- the persistent state: one float64 array X, shared with the compiled kernel ------------------
-# layout (controllers/_ftc_kernel.py repeats it): Phi_v, g_v, beta_v, Phi_w, beta_w, xi_wd[3],
-# delta_f[3], last_delta[3], W[3], D^[3]
-_X_SIZE = 20
+# its fields: controllers/_ftc_layout.py (L.X)
 
 
 class _Scalar:
@@ -351,7 +350,9 @@ class _FilterState(_Vec3):
             obj.X[self.i : self.i + 3] = value
 
 
-_NO_MESSAGE = (0.0,) * 7
+_NO_MESSAGE = (0.0,) * L.NB_ROW  # a neighbour's NB row when no message came
+#: the spans of IN the Python side fills: the bounds and their rates, the gains K2..K5 in effect
+_IN_BOUNDS, _IN_GAINS = L.IN.slice("bounds", "bounds_dot"), L.IN.slice("K2", "K5")
 
 
 def _numba_importable() -> bool:
@@ -387,13 +388,14 @@ class FixedTimeFTC(Controller):
 
     GainsModel = FixedTimeGains
 
-    Phi_v, g_v, beta_v, Phi_w, beta_w = (_Scalar(i) for i in range(5))
-    xi_wd = _FilterState(5)
-    delta_f, last_delta, W, D_hat = _Vec3(8), _Vec3(11), _Vec3(14), _Vec3(17)
+    Phi_v, g_v, beta_v = _Scalar(L.X_PHI_V), _Scalar(L.X_G_V), _Scalar(L.X_BETA_V)
+    Phi_w, beta_w = _Scalar(L.X_PHI_W), _Scalar(L.X_BETA_W)
+    xi_wd = _FilterState(L.X_XI_WD)
+    delta_f, last_delta, W, D_hat = _Vec3(L.X_DELTA_F), _Vec3(L.X_LAST_DELTA), _Vec3(L.X_W), _Vec3(L.X_D)
 
     def __init__(self, ctx: ControllerContext, gains: FixedTimeGains) -> None:
         super().__init__(ctx, gains)
-        self.X = np.zeros(_X_SIZE)  # the persistent state (see _Scalar)
+        self.X = np.zeros(L.X_SIZE)  # the persistent state (see _Scalar)
         self.started = False
         af = ctx.airframe
         self.af = af
@@ -477,50 +479,53 @@ class FixedTimeFTC(Controller):
             "eps_w": g.eps_w, "c2h_w1": 2 * g.h_w1**2, "c2h_w2": 2 * g.h_w2**2, "gw1": g.gamma_w[0],
             "gw2": g.gamma_w[1], "sw1": g.sigma_w[0], "sw2": g.sigma_w[1],
             "a_lp": ctx.dt / (g.delta_filter_tau_s + ctx.dt), "substeps": 4.0,
-            "nominal_moment": {"aero": K.NM_AERO, "none": K.NM_NONE, "cancel_trim": K.NM_CANCEL_TRIM}[
+            "nominal_moment": {"aero": L.NM_AERO, "none": L.NM_NONE, "cancel_trim": L.NM_CANCEL_TRIM}[
                 g.nominal_moment],
-            "weighting": {"none": K.W_NONE, "equalise": K.W_EQUALISE, "equalise_scheduled": K.W_SCHEDULED}[
+            "weighting": {"none": L.WT_NONE, "equalise": L.WT_EQUALISE, "equalise_scheduled": L.WT_SCHEDULED}[
                 g.input_weighting],
             "rate_fraction": -1.0 if g.rate_command_fraction is None else g.rate_command_fraction,
-            "sideslip_k": g.sideslip_cancel_fraction, "shaping": {"axis": K.SH_AXIS, "vector": K.SH_VECTOR,
-            "euler": K.SH_EULER}[g.rate_command_shaping], "euler_cap": g.euler_rate_cap,
+            "sideslip_k": g.sideslip_cancel_fraction, "shaping": {"axis": L.SH_AXIS, "vector": L.SH_VECTOR,
+            "euler": L.SH_EULER}[g.rate_command_shaping], "euler_cap": g.euler_rate_cap,
             "gD": g.moment_estimate_gain,
             "sD": g.moment_estimate_leakage, "Dmax": g.moment_estimate_max_radps2,
             "D_lyapunov": 1.0 if g.moment_estimate_weighting == "lyapunov" else 0.0,
-            "GD_p": self._GD[0], "GD_q": self._GD[1], "GD_r": self._GD[2],
+            "Gamma_D": self._GD,
         }  # fmt: skip
-        P = np.array([consts[k] for k in K.P_NAMES], dtype=np.float64)
+        if consts.keys() != L.P.fields.keys():
+            raise AssertionError(f"fixed-time-ftc: the packed constants {sorted(consts)} are not L.P's fields")
+        P = np.empty(L.N_P, dtype=np.float64)
+        for name, value in consts.items():
+            P[L.P.slice(name)] = value
         J0, J0inv = np.array(self.J0, dtype=np.float64), np.array(self.J0inv, dtype=np.float64)
         CV, CW = np.array(self.cv, dtype=np.float64), np.array(self.cw, dtype=np.float64)
         # the neighbours in the order network_error sums them (the weights' order)
         self._nb_ids = list(self.nbr)
         n = len(self._nb_ids)
         NB_W = np.array([float(self.nbr[j]) for j in self._nb_ids], dtype=np.float64)
-        self._C = K.pack_constants(P, K.pack_airframe(self.af), J0, J0inv, CV, CW, NB_W)
+        self._C = L.pack_constants(P, L.pack_airframe(self.af), J0, J0inv, CV, CW, NB_W)
         # the work array: X (the persistent state: self.X becomes a view of it), the inputs, the
         # telemetry, the broadcast's err/err_rate, the kernel's scratch, the neighbours' rows
-        W = self._W = np.zeros(K.work_size(n))
-        W[K.W_X : K.W_X + K.X_SIZE] = self.X
-        self.X = W[K.W_X : K.W_X + K.X_SIZE]
-        self._NB_flat = W[K.W_NB : K.W_NB + 7 * n]  # per neighbour: err, err_rate, 1.0 when received
+        W = self._W = np.zeros(L.work_size(n))
+        W[L.W.slice("X")] = self.X
+        self.X = W[L.W.slice("X")]
         # the rows are written with one struct.pack_into (float64, native order: W's own layout),
         # about half the cost of assigning a list to the numpy slice
         self._NB_pack = struct.Struct(f"={7 * n}d").pack_into
-        self._NB_offset = K.W_NB * W.itemsize
-        self._IN = W[K.W_IN : K.W_IN + K.IN_SIZE]
-        self._MSG = W[K.W_MSG : K.W_MSG + 6]
+        self._NB_offset = L.W_NB * W.itemsize
+        self._IN = W[L.W.slice("IN")]
+        self._MSG = W[L.W.slice("MSG")]
         self._varying_bounds = ctx.schedule is not None
         if not self._varying_bounds:
-            self._IN[K.IN_B : K.IN_B + 16] = self._bounds_values(0.0)
+            self._IN[_IN_BOUNDS] = self._bounds_values(0.0)
         self._scheduled = bool(g.schedule)
         if not self._scheduled:
-            self._IN[K.IN_K : K.IN_K + 12] = self._gains_values(0.0)
-        self._OUT = W[K.W_OUT : K.W_OUT + K.N_TEL]
-        tail = [self.lam, *(self.tmax[k] for k in K.TEL_KEYS[K.T_TAIL + 6 :])]
-        self._OUT[K.T_TAIL + 5 :] = tail
-        self._INFO = W[K.W_INFO : K.W_INFO + 3]
-        self._tel_keys = K.TEL_KEYS
-        self._tel_row_fields = ("t", *K.TEL_KEYS)
+            self._IN[_IN_GAINS] = self._gains_values(0.0)
+        self._OUT = W[L.W.slice("OUT")]
+        constants = {"lambda_i": self.lam, **self.tmax}  # the telemetry that stays the same
+        self._OUT[L.OUT.slice(L.CONSTANT_KEYS[0], L.CONSTANT_KEYS[-1])] = [constants[k] for k in L.CONSTANT_KEYS]
+        self._INFO = W[L.W.slice("INFO")]
+        self._tel_keys = L.TEL_KEYS
+        self._tel_row_fields = ("t", *L.TEL_KEYS)
 
     _bounds_of = staticmethod(attrgetter(*BOUND_FIELDS))
 
@@ -536,15 +541,15 @@ class FixedTimeFTC(Controller):
         """The law at time t (s). After the first tick (which sets the filter state in Python), by
         the compiled kernel when the implementation is numba: this UAV's state, the reference, its
         bounds and its neighbours' messages in, the command and the telemetry out; X updated in
-        place. (The kernel's path is written here, not in a method of its own: one call less per
-        UAV-step.)"""
+        place. (The kernel's path is inline here rather than in a method of its own, which saves a
+        Python call per UAV-step.)"""
         if not self.started or self.implementation != "numba":
             return self._update_python(t, state, reference, neighbours)
         self._msg_of = None
         if self._varying_bounds:
-            self._IN[18:34] = self._bounds_values(t)
+            self._IN[_IN_BOUNDS] = self._bounds_values(t)
         if self._scheduled:
-            self._IN[34:46] = self._gains_values(t)
+            self._IN[_IN_GAINS] = self._gains_values(t)
         if self._nb_ids:  # rows [err, err_rate, received] per neighbour, written in one go
             flat: list[float] = []
             for j in self._nb_ids:
@@ -594,8 +599,8 @@ class FixedTimeFTC(Controller):
         om = [s.p, s.q, s.r]
         # the persistent state, as Python floats (written back to X where the law integrates it)
         X = self.X
-        Phi_v, g_v, beta_v, Phi_w, beta_w = X[:5].tolist()
-        delta_f, delta_prev, W = X[8:11].tolist(), X[11:14].tolist(), X[14:17].tolist()
+        Phi_v, g_v, beta_v, Phi_w, beta_w = self.Phi_v, self.g_v, self.beta_v, self.Phi_w, self.beta_w
+        delta_f, delta_prev, W = self.delta_f, self.last_delta, self.W
         Fx, Fy, Fz, _, _, _ = forces_moments(self.af, u, v, w, s.p, s.q, s.r, *delta_prev, rho)  # F0 of (30)
         tel = self._tel
         # ----- speed loop ------------------------------------------------------------------
@@ -628,7 +633,7 @@ class FixedTimeFTC(Controller):
         dbeta_v = gv3 * xe * alpha - gv3 * sv3 * beta_v
         tel.update(xi_v=xi, eta_v=eta, mu_v=mu, e_v=Vt, alpha_v=alpha, Phi_v=Phi_v, g_v=g_v,
                    beta_v=beta_v, T0=T0)  # fmt: skip
-        X[:3] = (Phi_v + dt * dPhi_v, g_v + dt * dg_v, beta_v + dt * dbeta_v)
+        self.Phi_v, self.g_v, self.beta_v = Phi_v + dt * dPhi_v, g_v + dt * dg_v, beta_v + dt * dbeta_v
         # ----- attitude loop: distributed synchronisation error (25) ------------------------
         err, rate = attitude_error(s, ref)
         l1, l2 = g.lambda1, g.lambda2
@@ -702,8 +707,8 @@ class FixedTimeFTC(Controller):
         B = matmul(self.J0inv, C0)  # J0^-1 C0, as nominal_B
         if g.input_weighting == "equalise_scheduled":
             W = [1.0 / sum(B[l][k] ** 2 for l in range(3)) for k in range(3)]
-            X[14:17] = W
-        D_hat = X[17:20].tolist()
+            self.W = W
+        D_hat = self.D_hat
         if g.moment_estimate_gain > 0.0:  # cancel the estimated moment: B d_D = -D^
             d_D = [-x for x in matvec(inv3(B), D_hat)]
             d_ff = [d_ff[k] + d_D[k] for k in range(3)]
@@ -736,7 +741,7 @@ class FixedTimeFTC(Controller):
             return y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0
 
         if self.started:
-            xi_wd = X[5:8].tolist()
+            xi_wd = self.xi_wd
         else:
             xi_wd = self.xi_wd = self._initial_filter_state(xi_w, xi_wc, B, eta_w, control, d_ff)
         y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0 = control(xi_wd)
@@ -775,8 +780,8 @@ class FixedTimeFTC(Controller):
         tel.update(Phi_w=Phi_w, beta_w=beta_w, D_hat_p=D_hat[0], D_hat_q=D_hat[1], D_hat_r=D_hat[2], lambda_i=lam,
                    **self.tmax)  # fmt: skip
         # integrate the filters and estimates to t + dt
-        X[5:8] = [xi_wc[k] + yk for k, yk in enumerate(filter_step(y, g.kappa_filter, r1, r2, dt))]
-        X[3:5] = (Phi_w + dt * dPhi_w, beta_w + dt * dbeta_w)
+        self.xi_wd = [xi_wc[k] + yk for k, yk in enumerate(filter_step(y, g.kappa_filter, r1, r2, dt))]
+        self.Phi_w, self.beta_w = Phi_w + dt * dPhi_w, beta_w + dt * dbeta_w
         gD = g.moment_estimate_gain
         if gD > 0.0:
             Dm = g.moment_estimate_max_radps2
@@ -786,10 +791,10 @@ class FixedTimeFTC(Controller):
                     dD = Gk * eta_w[k] * e_w[k] - Gk * g.moment_estimate_leakage * D_hat[k]
                 else:  # gamma_D K1 e_w: the rate error
                     dD = gD * (om[k] - K1[k] * xi_wd[k]) - gD * g.moment_estimate_leakage * D_hat[k]
-                X[17 + k] = min(max(D_hat[k] + dt * dD, -Dm), Dm)
+                X[L.X_D + k] = min(max(D_hat[k] + dt * dD, -Dm), Dm)
         a = dt / (g.delta_filter_tau_s + dt)  # Remark 2: low-pass on delta_0 for the RBF input
-        X[8:11] = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]
-        X[11:14] = delta0
+        self.delta_f = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]
+        self.last_delta = delta0
         return Command(T0, delta0[0], delta0[1], delta0[2])
 
     def _terms(self, g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D) -> dict[str, list[float]]:
@@ -894,7 +899,5 @@ class FixedTimeFTC(Controller):
 
 
 def _lambda_min_sym(M) -> float:
-    """Smallest eigenvalue of a symmetric 3x3 matrix (closed form, Smith 1961)."""
-    import numpy as np
-
+    """Smallest eigenvalue of a symmetric 3x3 matrix (numpy.linalg.eigvalsh, LAPACK's symmetric solver)."""
     return float(np.linalg.eigvalsh(np.array(M, dtype=float))[0])

@@ -275,20 +275,50 @@ def test_closed_loop_logs_identical(case):
     assert len(py.records["/uav1/controller"]) >= 999
 
 
-def test_the_kernels_scratch_slots_fit_and_do_not_overlap():
-    """The kernel carves its temporaries from W's scratch at literal offsets (_sv, _sm, _sz): each
-    slot must lie inside SCRATCH_SIZE (numba does not check bounds) and no two may share memory."""
-    import inspect
-    import re
+def test_every_layout_tiles_its_array():
+    """The layout builder gives each field the next free offset: the fields of every array cover it
+    exactly once, and the work and constant arrays hold each sub-array at its full size."""
+    from controllers import _ftc_layout as L
 
-    src = inspect.getsource(K._ftc_step)
-    slots = [(int(o), 9) for o in re.findall(r"_sm\(S, (\d+)\)", src)]
-    slots += [(int(o), int(n)) for o, n in re.findall(r"_s[vz]\(S, (\d+), (\d+)\)", src)]
-    assert len(slots) == len(re.findall(r"_s[vmz]\(", src)) > 40
-    assert "np.empty" not in src and "np.zeros" not in src
-    slots.sort()
-    assert all(a + n <= b for (a, n), (b, _) in zip(slots, slots[1:])), "overlapping scratch slots"
-    assert slots[-1][0] + slots[-1][1] <= K.SCRATCH_SIZE
+    for lay in L.LAYOUTS:
+        cover = [0] * lay.size
+        for o, n in lay.fields.values():
+            for j in range(o, o + n):
+                cover[j] += 1
+        assert cover == [1] * lay.size, lay.name
+    sizes = {"X": L.X.size, "IN": L.IN.size, "OUT": L.OUT.size, "MSG": L.MSG.size, "SCRATCH": L.SCRATCH.size}
+    assert {k: n for k, (_, n) in L.W.fields.items() if k != "INFO"} == sizes
+    assert L.C.fields["P"][1] == L.P.size and L.C.fields["AF"][1] == L.AF.size
+    with pytest.raises(ValueError, match="'x' defined twice"):
+        lay = L.Layout("T")
+        lay.field("x")
+        lay.field("x", 3)
+
+
+def test_the_kernel_writes_its_scratch_before_reading_it_and_leaves_its_inputs():
+    """The kernel's temporaries live in W's scratch (no allocation per call), each written before it
+    is read: the same results and the same W outside the scratch whether the scratch starts zeroed
+    or full of NaN. It writes none of its inputs: the bounds, the gains and the neighbours' rows."""
+    import numpy as np
+
+    from controllers import _ftc_layout as L
+
+    sc = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
+    sim = Simulation(LoadedScenario(sc.model.model_copy(update={"duration_s": 0.02}), sc.path, sc.text), MemorySink())
+    sim.run()  # the controllers past their first tick, on the compiled path
+    c = sim.controllers[1]  # UAV 2: two neighbours
+    scratch = slice(L.W_SCRATCH, L.W_SCRATCH + L.SCRATCH_SIZE)
+    inputs = np.r_[L.W_IN + L.IN.offset("bounds") : L.W_IN + L.IN.size, L.W_NB : c._W.size]
+    assert c._W.size > L.W_NB  # it has neighbours' rows
+    args = c._IN[: L.IN_BOUNDS].tolist()  # the state and the reference of the last tick, as the kernel copied them
+    Wa, Wb = c._W.copy(), c._W.copy()
+    Wa[scratch], Wb[scratch] = 0.0, np.nan
+    before = Wa[inputs].copy()
+    ra, rb = K._ftc_step(Wa, c._C, *args), K._ftc_step(Wb, c._C, *args)
+    assert ra == rb and ra[0] == 0
+    Wa[scratch] = Wb[scratch] = 0.0
+    assert np.array_equal(Wa, Wb)
+    assert np.array_equal(Wa[inputs], before)
 
 
 def test_the_kernels_entry_point_is_its_compiled_code():
