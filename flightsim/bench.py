@@ -14,8 +14,9 @@
      ``time.perf_counter``. This splits the cost per UAV-step into plant, controller (with faults
      and network), sink (JSON encoding, compression, file) and the rest (state checks, margins,
      reference, disturbances, building the log records). The proxies add a little per call;
-     ``instrumentation_overhead_us`` estimates it from an empty timed call. (A proxy's class has no
-     ``advance``: this run steps the plants in turn, where the others advance them all, then read.)
+     ``instrumentation_overhead_us`` estimates it from an empty timed call. (A proxy does not step in
+     phases, ``_Proxy.steps_in_phases``: this run steps the plants in turn, where the others advance
+     them all, then read.)
 
 Then the same JSBSim aircraft are stepped bare (``FGFDMExec.run()`` alone, in the loop's lockstep
 order) for the same number of ticks, :data:`BARE_REPEATS` times; the fastest is the overhead ratio's
@@ -130,6 +131,9 @@ def _timed(fn: Callable[..., Any], bucket: _Timer) -> Callable[..., Any]:
 
 class _Proxy:
     """Forwards every attribute to ``target``; the named methods are timed into ``bucket``."""
+
+    #: a plant seen through a proxy is stepped with its (timed) ``step`` (flightsim.plants.base.Plant)
+    steps_in_phases = False
 
     def __init__(self, target: Any, methods: tuple[str, ...], bucket: _Timer) -> None:
         object.__setattr__(self, "_target", target)

@@ -163,16 +163,15 @@ class _Tick:
             name: [(uav_topic(i, name), dec[uav_topic(i, name)], row_writer(sink, uav_topic(i, name))) for i in ids]
             for name in UAV_TOPICS
         }
-        # plants whose class has advance (see step_plants; a wrapper that forwards attributes to a
-        # plant is stepped with its own step)
-        self.phased = all(callable(getattr(type(p), "advance", None)) for p in self.plants)
+        # every plant advanced, then read (Plant.steps_in_phases; see step_plants)
+        self.phased = all(p.steps_in_phases for p in self.plants)
         self.advances = [p.advance for p in self.plants] if self.phased else []
         self.no_fault = [f.identity for f in self.faults]  # (FaultModel.identity: no map, no position read)
         self.has_nbrs = [bool(sim.neighbours[i]) for i in ids]
         self.tel_rows = [c.telemetry_row for c in self.ctrls]  # (Controller.telemetry_row)
         # the actuator record's fields per UAV, from the plant's first saturated map (its channels)
         self.act_fields: list[tuple[str, ...] | None] = [None] * len(ids)
-        self.prop_rows = [getattr(p, "thrust_map", None) is not None for p in self.plants]
+        self.prop_rows = [p.thrust_map is not None for p in self.plants]  # (Plant.propulsion_row)
         self.fault_cache: list[tuple[object, dict]] = [(None, {})] * len(ids)
         self.schedule, self.const_bounds = sim.schedule, sim.schedule.constant
         reference = sim.reference
@@ -328,8 +327,8 @@ class _Tick:
 
     def step_plants(self, k: int, t: float) -> None:
         """Every plant over [t, t + dt) with its applied command, disturbance d(t) and surface faults;
-        its state read back and its actuator record logged. Plants with ``advance``
-        (flightsim.plants.base.Plant) are all advanced first, then read: JSBSim's frames run back to
+        its state read back and its actuator record logged. Plants that step in phases
+        (flightsim.plants.base.Plant.steps_in_phases) are all advanced first, then read: JSBSim's frames run back to
         back (the same states as stepping each in turn). A plant that raises stops the advancing; the
         UAVs before it are then read and logged as if each had been stepped in turn, and the error
         is raised."""

@@ -477,8 +477,10 @@ def test_scaled_bench_scenarios_are_valid_connected_graphs(n, graph):
 
 # -- the loop's phased stepping (advance every plant, then read the states) ----------------------
 class _Stepped:
-    """A plant seen through a wrapper whose class has no ``advance``: the loop steps it with ``step``
+    """A plant seen through a wrapper that does not step in phases: the loop steps it with ``step``
     (the plain path), UAV by UAV."""
+
+    steps_in_phases = False
 
     def __init__(self, inner) -> None:
         self.inner = inner

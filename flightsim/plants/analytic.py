@@ -15,12 +15,12 @@ from flightsim.aero import forces_moments
 from flightsim.airframe import Airframe
 from flightsim.atmosphere import G0, isa_density
 from flightsim.frames import wrap_pi
-from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
+from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, Plant, State
 
 Vec12 = list[float]
 
 
-class AnalyticPlant:
+class AnalyticPlant(Plant):
     """Analytic plant of one UAV (see module docstring).
 
     ``origin_altitude_m`` is the altitude (m above MSL) of the local NED origin, used for density;

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from typing import Protocol
+from typing import TYPE_CHECKING, ClassVar, Protocol
 
 from flightsim.airframe import Airframe
+
+if TYPE_CHECKING:
+    from flightsim.plants.thrust import ThrustMap
 
 
 @dataclass(slots=True)
@@ -121,19 +124,38 @@ class Plant(Protocol):
     actuators, maps each actuator output through ``surface`` (the surface faults, rho * output +
     bias, clipped to the channel's position limits) and advances the state to t + dt.
     ``actuator`` is what reached the airframe (after the surface faults).
+
+    A plant subclasses this class to inherit the defaults of its optional hooks: ``advance`` with
+    :attr:`steps_in_phases`, and :attr:`thrust_map` with :attr:`propulsion_row`.
     """
 
     airframe: Airframe
     dt: float
+    #: True when ``advance`` then ``state`` is the plant's cheap way to step: the loop then advances
+    #: every plant before it reads any state (flightsim.sim; the JSBSim plant, whose frames then run
+    #: back to back while JSBSim's code and data are in the caches). False (the default): the loop
+    #: calls ``step`` UAV by UAV. A wrapper that forwards attributes to a plant and times ``step``
+    #: sets it False on its own class.
+    steps_in_phases: ClassVar[bool] = False
+    #: A propeller aircraft's map from the thrust command (N) to the throttle
+    #: (flightsim.plants.thrust); when set, the actuator record adds PROPULSION_FIELDS
+    #: (:attr:`propulsion_row`). None (the default): the thrust command acts directly.
+    thrust_map: ThrustMap | None = None
 
     def reset(self, ic: InitialCondition) -> State: ...
 
     def step(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> State: ...
 
-    # Optional: ``advance(applied, disturbance, surface) -> None``, ``step`` without reading the state
-    # back, which ``state`` then reads. When every plant's class has it, the loop advances them all
-    # and then reads their states (flightsim.sim; the JSBSim plant, whose frames then run back to
-    # back while JSBSim's code and data are in the caches).
+    def advance(self, applied: Command, disturbance: Disturbance, surface: ChannelEffects = IDENTITY_EFFECTS) -> None:
+        """``step`` without returning the state, which :attr:`state` then gives (the loop calls it
+        when every plant :attr:`steps_in_phases`). Default: ``step``."""
+        self.step(applied, disturbance, surface)
+
+    @property
+    def propulsion_row(self) -> tuple[float, ...]:
+        """A propeller aircraft's values of PROPULSION_FIELDS (flightsim.plants.thrust) for the
+        actuator record, read when :attr:`thrust_map` is set. Default: () (no propeller)."""
+        return ()
 
     @property
     def state(self) -> State:

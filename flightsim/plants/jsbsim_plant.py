@@ -72,7 +72,7 @@ from flightsim.jsbsim_model import (
     channel_properties,
     generate_xml,
 )
-from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, State
+from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, Disturbance, InitialCondition, Plant, State
 from flightsim.plants.thrust import PROPULSION_FIELDS, ThrustMap  # noqa: F401 (re-exported)
 
 log = logging.getLogger(__name__)
@@ -289,7 +289,7 @@ def generated_model(airframe: Airframe) -> str | None:
 
 
 # -- the plant -------------------------------------------------------------------------------------
-class JSBSimPlant:
+class JSBSimPlant(Plant):
     """JSBSim plant of one UAV (see the module docstring).
 
     ``origin_*`` is the geodetic origin of the local NED frame (deg, deg, m above the ellipsoid,
@@ -297,6 +297,8 @@ class JSBSimPlant:
     mass velocity, NED, m/s); ``turbulence`` a :class:`flightsim.scenario.Turbulence` (or None);
     ``seed`` seeds JSBSim's random generator (reduced modulo 2^31).
     """
+
+    steps_in_phases = True  # advance runs the frame, state reads it back (Plant.steps_in_phases)
 
     def __init__(
         self,
