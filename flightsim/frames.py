@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from flightsim.geometry import euler_to_quaternion  # noqa: F401 (here as before; no numpy in it)
+from flightsim.geometry import euler_to_quaternion  # noqa: F401 (re-exported; no numpy in it)
 
 
 def R1(phi: float, theta: float, psi: float) -> np.ndarray:

@@ -16,8 +16,8 @@ Per directed link (sender j -> receiver i) the scenario can set (``network.links
 - down windows (start_s, end_s]: a message sent at a time t inside one is lost (a message already
   on its way still arrives).
 
-With no link faults every message arrives after one tick, exactly as before
-(:class:`NextTickNetwork`).
+With no link faults every message arrives after one tick, exactly as with
+:class:`NextTickNetwork`.
 """
 
 from __future__ import annotations

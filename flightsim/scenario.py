@@ -27,7 +27,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from flightsim.errors import ScenarioError
 from flightsim.expressions import ExpressionError, parse_expression
-from flightsim.yaml_input import (  # noqa: F401 (the limits and helpers importable from here as before)
+from flightsim.yaml_input import (  # noqa: F401 (the limits and helpers, re-exported)
     MAX_ALIAS_NODES,
     MAX_FILE_BYTES,
     MAX_YAML_DEPTH,

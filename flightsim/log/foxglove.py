@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Any
 
 from flightsim.log.clock import epoch_ns, log_time_ns
 from flightsim.log.contract import uav_topic
-from flightsim.log.foxglove_messages import (  # noqa: F401 (importable from here as before)
+from flightsim.log.foxglove_messages import (  # noqa: F401 (re-exported)
     _POSE,
     COLOURS,
     Q_ENU_NED,

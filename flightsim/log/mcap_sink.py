@@ -2,8 +2,8 @@
 channel. log_time = publish_time = epoch + sim time (ns), written in non-decreasing order.
 
 Payloads are encoded with orjson (compact JSON, NaN and infinities written as null, floats in their
-shortest round-trip form): about ten times faster than the standard library's encoder, which was the
-largest single cost of a run (docs/performance.md).
+shortest round-trip form), about ten times faster than the standard library's encoder on these
+records (docs/performance.md).
 
 Two halves, so that a run can use the machine's second core for its log. On the loop's thread,
 :meth:`McapSink.write` does only the per-message part: ``orjson.dumps`` of the record, appended to a
@@ -432,8 +432,8 @@ def _writer_main() -> None:
         os._exit(1)
     out.write(b"ok\n")
     out.flush()
-    # the file is finished and closed, the answer flushed: exit without the interpreter's shutdown
-    # (freeing every module took ~16 ms, which the loop's close waited for)
+    # the file is finished and closed, the answer flushed: exit without the interpreter's shutdown,
+    # whose freeing of every module the loop's close would wait for (docs/performance.md)
     os._exit(0)
 
 

@@ -193,8 +193,8 @@ class InterfacedJSBSimPlant(JSBSimPlant):
     def actuator(self) -> Command:
         """What reached the airframe: the propulsive body-x force (N) and the surface positions (rad)."""
         if self._act_cache is None:
-            g = self._get_pos
-            self._act_cache = Command(self._get_thrust() * LBF_N, g[0](), g[1](), g[2]())
+            aileron, elevator, rudder = self._get_pos
+            self._act_cache = Command(self._get_thrust() * LBF_N, aileron(), elevator(), rudder())
         return self._act_cache
 
     @property

@@ -49,7 +49,7 @@ import jsbsim
 from flightsim.airframe import CHANNELS, Airframe, aircraft_root, load_airframe
 from flightsim.errors import AircraftError
 from flightsim.frames import R1
-from flightsim.geometry import (  # noqa: F401 (the plant's geodesy, importable from here as before)
+from flightsim.geometry import (  # noqa: F401 (the plant's geodesy, re-exported)
     WGS84_A_M,
     WGS84_B_M,
     LocalFrame,
@@ -664,28 +664,31 @@ class JSBSimPlant(Plant):
         # the read, written here (it runs once per UAV-step, and a call costs more than the
         # arithmetic), with LocalFrame.to_ned and wrap_pi written out: the same operations in the
         # same order
-        g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, g15 = self._get_state
+        # the getters of _STATE_PROPS, named by what they read (ECEF ft, height ft, ft/s, rad, rad/s)
+        ecef_x, ecef_y, ecef_z, h_agl, u_fps, v_fps, w_fps, vt_fps, alpha, beta, phi, theta, psi, p, q, r = (
+            self._get_state
+        )
         fr = self.frame
         (o0, o1, o2), (r0, r1, r2) = fr.origin, fr.R
-        dx, dy, dz = g0() * FT_M - o0, g1() * FT_M - o1, g2() * FT_M - o2
+        dx, dy, dz = ecef_x() * FT_M - o0, ecef_y() * FT_M - o1, ecef_z() * FT_M - o2
         s = self._state = State(
             self._k * self.dt,
             r0[0] * dx + r0[1] * dy + r0[2] * dz,
             r1[0] * dx + r1[1] * dy + r1[2] * dz,
             r2[0] * dx + r2[1] * dy + r2[2] * dz,
-            g3() * FT_M,
-            g4() * FT_M,
-            g5() * FT_M,
-            g6() * FT_M,
-            g7() * FT_M,
-            g8(),
-            g9(),
-            g10(),
-            g11(),
-            (g12() + math.pi) % (2.0 * math.pi) - math.pi,  # wrap_pi
-            g13(),
-            g14(),
-            g15(),
+            h_agl() * FT_M,
+            u_fps() * FT_M,
+            v_fps() * FT_M,
+            w_fps() * FT_M,
+            vt_fps() * FT_M,
+            alpha(),
+            beta(),
+            phi(),
+            theta(),
+            (psi() + math.pi) % (2.0 * math.pi) - math.pi,  # wrap_pi
+            p(),
+            q(),
+            r(),
         )
         return s
 
@@ -694,10 +697,10 @@ class JSBSimPlant(Plant):
         """What reached the airframe over the last step: the actuator outputs computed from the last
         applied command, after the surface faults (thrust N, deflections rad)."""
         if self._act_cache is None:
-            g = self._get_surf
+            thrust, aileron, elevator, rudder = self._get_surf  # after the surface faults, CHANNELS order
             # a propeller aircraft's thrust: what JSBSim's propeller produced (N)
-            T = g[0]() if self.thrust_map is None else self._get_prop[0]() * LBF_N
-            self._act_cache = Command(T, g[1](), g[2](), g[3]())
+            T = thrust() if self.thrust_map is None else self._get_prop[0]() * LBF_N
+            self._act_cache = Command(T, aileron(), elevator(), rudder())
         return self._act_cache
 
     @property
@@ -707,8 +710,8 @@ class JSBSimPlant(Plant):
         flightsim.actuators."""
         # written out per channel (the actuator record asks at 50 Hz per UAV): (output, command) each
         (l0, h0), (l1, h1), (l2, h2), (l3, h3) = self._limit_pairs
-        g0, g1, g2, g3 = self._get_act
-        a0, a1, a2, a3 = g0(), g1(), g2(), g3()
+        out_thrust, out_aileron, out_elevator, out_rudder = self._get_act  # the actuators' outputs, CHANNELS order
+        a0, a1, a2, a3 = out_thrust(), out_aileron(), out_elevator(), out_rudder()
         c = self._applied
         if c is None:  # before the first step: the outputs only
             c0, c1, c2, c3 = a0, a1, a2, a3
