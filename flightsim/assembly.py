@@ -27,7 +27,7 @@ from flightsim.log.contract import UAV_TOPICS, uav_topic
 from flightsim.network import LinkNetwork, LinkSpec, Network
 from flightsim.plants import make_plant
 from flightsim.plants.base import Command, InitialCondition, Plant
-from flightsim.reference import build_reference
+from flightsim.reference import ReferenceSignal, build_reference
 from flightsim.scenario import LoadedScenario, Scenario
 from flightsim.trim import TrimPoint, trim
 from flightsim.uncertainty import apply as apply_uncertainty
@@ -197,7 +197,8 @@ class Assembly:
     a controller, a fault model, a disturbance model and an initial condition; the network, the
     reference, the bounds schedule, the scheduled ``/events`` entries, the per-topic decimation and
     the log epoch. ``plant``, ``controller`` and ``aircraft`` override the scenario's choices (CLI
-    ``--plant``/``--controller``/``--aircraft``); ``network`` replaces the scenario's network.
+    ``--plant``/``--controller``/``--aircraft``); ``network`` replaces the scenario's network and
+    ``reference`` its reference.
     ``instrument(role, uav, obj) -> obj``, when given, is handed each object as it is built (role
     ``"plant"``, ``"controller"`` or ``"faults"`` with the UAV's id; ``"network"`` with uav 0) and
     what it returns is used instead: the way benchmarks time and tests wrap or replace the parts of a
@@ -211,6 +212,7 @@ class Assembly:
         network: Network | None = None,
         aircraft: str | None = None,
         instrument: Instrument | None = None,
+        reference: ReferenceSignal | None = None,
     ) -> None:
         wrap: Instrument = instrument or _as_built
         sc = loaded.model
@@ -236,7 +238,7 @@ class Assembly:
         self.plant_airframe = load_airframe(self.plant_aircraft)
         self.schedule = bounds_of(sc)
         self.bounds = self.schedule.at(0.0)[0]
-        self.reference = build_reference(sc)
+        self.reference: ReferenceSignal = reference or build_reference(sc)
         A = sc.graph.adjacency
         self.ids = list(range(1, self.n + 1))
         nbrs = {i: [j for j in self.ids if A[i - 1][j - 1] > 0] for i in self.ids}

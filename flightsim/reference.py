@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import bisect
 import math
+from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -78,7 +79,21 @@ REFERENCE_FIELDS = tuple(Reference.__slots__)  # type: ignore[attr-defined]
 REFERENCE_RECORD_FIELDS: tuple[str, ...] = ("t", *REFERENCE_FIELDS)
 
 
-class PiecewiseReference:
+class ReferenceSignal(ABC):
+    """The reference the loop hands every controller: V_r (m/s), phi_r, theta_r, psi_r (rad) and their
+    first and second derivatives at a time t (s)."""
+
+    @abstractmethod
+    def __call__(self, t: float) -> Reference:
+        """The reference at ``t`` (s)."""
+
+    def block(self, k0: int, n: int, dt: float) -> list[Reference]:
+        """The references at the ``n`` tick times ``(k0 + i) dt`` (s), i < n (the loop asks for them
+        a block at a time); by default one :meth:`__call__` per tick."""
+        return [self((k0 + i) * dt) for i in range(n)]
+
+
+class PiecewiseReference(ReferenceSignal):
     """Critically damped prefilter over piecewise-constant steps (see module docstring).
 
     ``times`` are segment start times (s, first 0, increasing); ``values[k]`` the (V, phi, theta,

@@ -39,7 +39,7 @@ from flightsim.network import Network
 from flightsim.outcome import EndReason, RunResult, check_state
 from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, ChannelEffects, Command
 from flightsim.plants.thrust import PROPULSION_FIELDS
-from flightsim.reference import REFERENCE_RECORD_FIELDS
+from flightsim.reference import REFERENCE_RECORD_FIELDS, ReferenceSignal
 from flightsim.scenario import LoadedScenario
 
 __all__ = ["REFERENCE_BLOCK_TICKS", "UAV_TOPICS", "EndReason", "RunResult", "Simulation"]
@@ -61,9 +61,16 @@ class Simulation(Assembly):
         network: Network | None = None,
         aircraft: str | None = None,
         instrument: Instrument | None = None,
+        reference: ReferenceSignal | None = None,
     ) -> None:
         super().__init__(
-            loaded, plant=plant, controller=controller, network=network, aircraft=aircraft, instrument=instrument
+            loaded,
+            plant=plant,
+            controller=controller,
+            network=network,
+            aircraft=aircraft,
+            instrument=instrument,
+            reference=reference,
         )
         self.sink = sink
 
@@ -174,10 +181,7 @@ class _Tick:
         self.prop_rows = [p.thrust_map is not None for p in self.plants]  # (Plant.propulsion_row)
         self.fault_cache: list[tuple[object, dict]] = [(None, {})] * len(ids)
         self.schedule, self.const_bounds = sim.schedule, sim.schedule.constant
-        reference = sim.reference
-        self.ref_block = getattr(reference, "block", None) or (
-            lambda k0, n, dt: [reference(j * dt) for j in range(k0, k0 + n)]
-        )
+        self.ref_block = sim.reference.block  # (ReferenceSignal.block)
         self.refs: list = []
         self.ref_start = self.ref_end = 0
         self.bounds = self.schedule.at(0.0)[0]

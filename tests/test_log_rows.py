@@ -19,7 +19,7 @@ from flightsim.log.reader import read_log
 from flightsim.log.sink import MemorySink, TeeSink, row_writer
 from flightsim.margins import MARGIN_RECORD_FIELDS, margins_row
 from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, State
-from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, build_reference
+from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, ReferenceSignal, build_reference
 from flightsim.scenario import load_scenario
 from flightsim.sim import Simulation
 
@@ -259,12 +259,21 @@ def test_the_fast_log_is_the_plain_log_byte_for_byte(tmp_path, base_scenario, wr
         paths[mode] = tmp_path / f"{mode}.mcap"
         mcap = McapSink(paths[mode], 10**18, writer=writer)
         fox = FoxgloveSink.for_scenario(mcap if mode == "fast" else _DictsOnly(mcap), sc, 10**18)
-        sim = Simulation(loaded, fox, plant="analytic")
-        if mode == "plain":
-            sim.reference = sim.reference.__call__  # no block(): one call per tick
+        ref = None if mode == "fast" else _PerTick(build_reference(sc))  # plain: one call per tick
+        sim = Simulation(loaded, fox, plant="analytic", reference=ref)
         assert sim.run().ok
     assert paths["fast"].read_bytes() == paths["plain"].read_bytes()
     assert read_log(paths["fast"])["/uav2/controller"].n == 300  # a record per control tick
+
+
+class _PerTick(ReferenceSignal):
+    """A reference with the interface's default block(): one ``__call__`` per tick."""
+
+    def __init__(self, inner: ReferenceSignal) -> None:
+        self.inner = inner
+
+    def __call__(self, t: float):
+        return self.inner(t)
 
 
 def test_run_log_sink_rows_are_its_dict_records():
