@@ -16,7 +16,7 @@ from flightsim.control import Bounds
 from flightsim.log.foxglove import FoxgloveSink, GeodeticOrigin
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink
 from flightsim.log.reader import read_log
-from flightsim.log.sink import MemorySink, TeeSink, row_writer
+from flightsim.log.sink import LogSink, MemorySink, TeeSink, row_writer
 from flightsim.margins import MARGIN_RECORD_FIELDS, margins_row
 from flightsim.plants.base import COMMAND_RECORD_FIELDS, STATE_FIELDS, State
 from flightsim.reference import REFERENCE_FIELDS, PiecewiseReference, ReferenceSignal, build_reference
@@ -123,12 +123,18 @@ def test_foxglove_rows_derive_the_same_topics(tmp_path, monkeypatch, writer, bat
 
 
 def test_sinks_without_write_row_get_the_dict():
-    class Plain:
+    class Plain(LogSink):  # write alone: LogSink's default write_row hands it the dict
         def __init__(self):
             self.got = []
 
         def write(self, topic, t, record):
             self.got.append((topic, t, record))
+
+        def metadata(self, name, data): ...
+
+        def attach(self, name, data, media_type): ...
+
+        def close(self): ...
 
     p, m = Plain(), MemorySink()
     row_writer(p)("/x", 0.5, ("t", "a"), (0.5, 2.0))
@@ -225,8 +231,9 @@ def test_a_non_finite_state_on_a_tf_tick_ends_the_run_as_non_finite(tmp_path, ba
     assert L["/uav2/state"].n == 5 and L["/uav2/tf"].n == 1  # the loop stopped at uav1's check
 
 
-class _DictsOnly:
-    """A sink that offers only ``write``: the loop falls back on dict records (the plain path)."""
+class _DictsOnly(LogSink):
+    """A sink with ``write`` alone (LogSink's defaults for the rest): the loop's rows reach it as
+    dict records and the Foxglove tf and fix come through ``write`` (the plain path)."""
 
     def __init__(self, inner):
         self.inner = inner

@@ -163,8 +163,7 @@ class FoxgloveSink(LogSink):
         self._row_writers: dict[str, RowWriter] = {}  # write_row's per-topic writers, made at first use
         self._state_writers: dict[str, RowWriter] = {}  # the state topics' writers (row_writer_for)
         # the inner sink's derived topics (McapSink.derived_writer), when its log times are this sink's
-        derived_writer = getattr(inner, "derived_writer", None)
-        self._derived_writer = derived_writer if getattr(inner, "t0_ns", None) == t0_ns else None
+        self._derived_writer = inner.derived_writer if inner.t0_ns == t0_ns else None
         self.t0_ns = t0_ns
         self.ids = list(uav_ids)
         self.origin = origin

@@ -28,9 +28,14 @@ class LogSink(ABC):
       from the last state row in the writer (the Foxglove tf and fix over an :class:`McapSink`), or
       None when the sink cannot (the default): then the record comes through ``write``.
 
-    The loop asks for writers through :func:`row_writer`, which also serves an object with ``write``
-    alone (a test's sink).
+    - ``t0_ns``: the log epoch (ns since the Unix epoch) of a sink that stamps log times itself,
+      else None (the default). A wrapper derives records through ``derived_writer`` only when its
+      own epoch is the inner sink's.
+
+    The loop asks for writers through :func:`row_writer`.
     """
+
+    t0_ns: int | None = None
 
     @abstractmethod
     def write(self, topic: str, t: float, record: dict) -> None: ...
@@ -58,24 +63,10 @@ RowWriter = Callable[[str, float, tuple[str, ...], Sequence[float]], None]
 
 
 def row_writer(sink: LogSink, topic: str | None = None) -> RowWriter:
-    """``sink.write_row`` if the sink has it, else a function writing the row as a dict record.
-
-    With a ``topic``, a sink's ``row_writer_for(topic)`` if it has one: a writer for the rows of that
-    topic only (a wrapper that adds nothing to a topic hands out its inner sink's writer, so the
-    loop's per-tick rows skip a call), called with the same arguments as ``write_row``."""
-    if topic is not None:
-        per_topic = getattr(sink, "row_writer_for", None)
-        if per_topic is not None:
-            return per_topic(topic)
-    wr = getattr(sink, "write_row", None)
-    if wr is not None:
-        return wr
-    write = sink.write
-
-    def as_record(topic: str, t: float, fields: tuple[str, ...], values: Sequence[float]) -> None:
-        write(topic, t, dict(zip(fields, values, strict=True)))
-
-    return as_record
+    """The writer of ``sink``'s rows: ``sink.row_writer_for(topic)`` for one topic's rows (a wrapper
+    that adds nothing to a topic hands out its inner sink's writer, so the loop's per-tick rows skip
+    a call), ``sink.write_row`` without a topic; both called like ``write_row``."""
+    return sink.row_writer_for(topic) if topic is not None else sink.write_row
 
 
 class NullSink(LogSink):
