@@ -285,6 +285,23 @@ def _say(args: argparse.Namespace, label: str) -> None:
         print(label, file=sys.stderr, flush=True)
 
 
+def _baseline_fraction(args: argparse.Namespace, loaded) -> float | None:
+    """``--baseline-rate-fraction``: None (the baselines' own cap), the compared law's fraction
+    (``compared``) or a number."""
+    from flightsim.analysis import compare as C
+
+    v = args.baseline_rate_fraction
+    if v is None:
+        return None
+    if v == "compared":
+        return C.compared_rate_fraction(loaded)
+    try:
+        return float(v)
+    except ValueError:
+        msg = f"--baseline-rate-fraction: expected a number in (0, 1] or 'compared', got {v!r}"
+        raise FlightsimError(msg) from None
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
     import controllers
     from flightsim.analysis import compare as C
@@ -297,6 +314,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         [n.strip() for n in args.controllers.split(",") if n.strip()] if args.controllers else controllers.available()
     )
     C.check_plant(loaded, plant)
+    fraction = _baseline_fraction(args, loaded)
+    loaded = C.with_rate_fraction(loaded, names, fraction)
     out = Path(args.output) if args.output else Path("logs") / f"compare-{loaded.name}-{plant}"
     out.mkdir(parents=True, exist_ok=True)
     runs, logs = {}, {}
@@ -308,7 +327,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
     uav = C.faulty_uav(sc)
     title = f"{loaded.name} on {plant}: {', '.join(names)}"
     table = C.controller_table(runs)
-    table.update(scenario=str(args.scenario), plant=plant, seed=sc.seed, duration_s=sc.duration_s, focus_uav=uav)
+    table.update(scenario=str(args.scenario), plant=plant, seed=sc.seed, duration_s=sc.duration_s, focus_uav=uav,
+                 baseline_rate_fraction=fraction)  # fmt: skip
     md = C.format_controller_table(
         table, f"Controllers on {loaded.name} ({plant}, seed {sc.seed}, {sc.duration_s:g} s)", uav
     )
@@ -498,6 +518,12 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's; controllers keep the nominal)")
     cp.add_argument("--duration", type=float, metavar="S", help="fly S seconds instead of the scenario's duration")
     cp.add_argument("-o", "--output", help="output folder (default logs/compare-<scenario>-<plant>)")
+    cp.add_argument(
+        "--baseline-rate-fraction",
+        metavar="S|compared",
+        help="cap every other controller's body-rate command at S of the bound per axis (their rate_command_fraction; "
+        "'compared': the scenario controller's own fraction); default: each controller's own",
+    )
     cp.add_argument("--no-logs", action="store_true", help="do not write an MCAP log per run")
     cp.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
     cp.set_defaults(func=cmd_compare)

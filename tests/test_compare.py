@@ -116,6 +116,12 @@ def test_in_memory_log_equals_the_mcap_file(tmp_path):
         (["compare", "missing.yaml"], "missing.yaml"),
         (["compare-plants", str(SCENARIOS / "faults_showcase.yaml")], "turbulence.model: dryden needs plant jsbsim"),
         (["compare", TASK2, "--duration", "-1"], "--duration: expected a positive number"),
+        (["compare", TASK2, "--baseline-rate-fraction", "half"], "--baseline-rate-fraction: expected a number in"),
+        (["compare", TASK2, "--baseline-rate-fraction", "1.5"], "--baseline-rate-fraction: expected a number in"),
+        (
+            ["compare", str(SCENARIOS / "paper_task2_printed_law.yaml"), "--baseline-rate-fraction", "compared"],
+            "gains.fixed-time-ftc.rate_command_fraction: expected a number (the compared law's cap), got None",
+        ),
     ],
 )
 def test_bad_input_is_one_line_naming_it(argv, message, tmp_path, capsys):

@@ -124,6 +124,53 @@ def fly(
     return res, mem.log()
 
 
+def compared_rate_fraction(loaded: Any) -> float:
+    """The rate-command fraction s of the scenario's own controller (``controller.name``, the compared
+    law): its gain ``rate_command_fraction`` as validated (the commanded body rate is capped at s F,
+    F the rate bound). One error when that controller has no such gain or flies without a cap."""
+    import controllers
+    from flightsim.errors import FlightsimError
+
+    sc = loaded.model
+    name = sc.controller.name
+    g = controllers.get(name).GainsModel.model_validate(sc.controller.gains.get(name, {}))
+    s = getattr(g, "rate_command_fraction", None)
+    if not isinstance(s, (int, float)):
+        raise FlightsimError(
+            f"--baseline-rate-fraction compared: {loaded.path or loaded.name}: controller.gains.{name}."
+            f"rate_command_fraction: expected a number (the compared law's cap), got {s!r}"
+        )
+    return float(s)
+
+
+def with_rate_fraction(loaded: Any, names: Sequence[str], fraction: float | None) -> Any:
+    """``loaded`` with ``rate_command_fraction: fraction`` in the gains of every controller of ``names``
+    that has that gain, except the scenario's own (``controller.name``): the baselines of
+    ``flightsim compare`` then cap their body-rate command at ``fraction`` of the bound per axis
+    (their shaping, controllers._backstepping.shape_rate_command) instead of their default. The
+    attached scenario text is the file's with a closing comment that names the override (so a log
+    says what its controller was given); ``fraction`` None returns ``loaded`` unchanged."""
+    if fraction is None:
+        return loaded
+    import controllers
+    from flightsim.errors import FlightsimError
+    from flightsim.scenario import LoadedScenario
+
+    if not (math.isfinite(fraction) and 0.0 < fraction <= 1.0):
+        raise FlightsimError(f"--baseline-rate-fraction: expected a number in (0, 1] or 'compared', got {fraction:g}")
+    sc = loaded.model
+    gains = dict(sc.controller.gains)
+    given = []
+    for n in names:
+        if n != sc.controller.name and "rate_command_fraction" in controllers.get(n).GainsModel.model_fields:
+            gains[n] = {**gains.get(n, {}), "rate_command_fraction": float(fraction)}
+            given.append(n)
+    ctl = sc.controller.model_copy(update={"gains": gains})
+    note = (f"\n# flightsim compare --baseline-rate-fraction {fraction:g}: rate_command_fraction {fraction:g} in "
+            f"controller.gains of {', '.join(given) or 'no controller'}\n")  # fmt: skip
+    return LoadedScenario(sc.model_copy(update={"controller": ctl}), loaded.path, loaded.text + note)
+
+
 def faulty_uav(sc: Any) -> int:
     """The UAV Fig. 5 shows: the first UAV named in the scenario's ``faults``, else UAV 1."""
     return int(sc.faults[0].uav) if sc.faults else 1
@@ -389,6 +436,7 @@ def write_json(path: str | Path, data: Any) -> Path:
 
 __all__ = [
     "check_controllers",
+    "compared_rate_fraction",
     "controller_table",
     "faulty_uav",
     "flat_metrics",
@@ -400,4 +448,5 @@ __all__ = [
     "plot_controller_overlay",
     "plot_plant_overlay",
     "with_duration",
+    "with_rate_fraction",
 ]
