@@ -113,17 +113,19 @@ def _check(quoted: dict, fresh: dict, key: str) -> None:
 @pytest.mark.parametrize("key", sorted(json.loads(C.CLAIMS_JSON.read_text())["runs"]))
 def test_quoted_numbers_hold(key):
     quoted = json.loads(C.CLAIMS_JSON.read_text())["runs"][key]
-    if key in C.EXTRA:  # the term split (Python law, slow) is the study's only here
+    if key in C.EXTRA:  # the term split (Python law, slow) is the study's only, unless the run is short
         x = C.EXTRA[key]
-        fresh = C.measure(x["law"], x["task"], x["plant"], terms=False, faults=x.get("faults"), gains=x.get("gains"))
-        _check(
-            {k: v for k, v in quoted.items() if k != "terms_rms"}, C.rounded({"runs": {key: fresh}})["runs"][key], key
-        )
+        terms = C.terms_held(key)
+        fresh = C.measure(x["law"], x["task"], x["plant"], terms=terms, faults=x.get("faults"), gains=x.get("gains"),
+                          scenario=x.get("scenario"), uncertainty=x.get("uncertainty"))  # fmt: skip
+        if not terms:
+            quoted = {k: v for k, v in quoted.items() if k != "terms_rms"}
+        _check(quoted, C.rounded({"runs": {key: fresh}})["runs"][key], key)
         return
     law, task, plant = key.split(".")
     # the term split needs the Python law (slow): checked where the study measured it on the runs that
     # end early (the printed law's), the rest of each run's claims with the compiled law
-    terms = "terms_rms" in quoted and law == "printed"
+    terms = "terms_rms" in quoted and C.terms_held(key)
     if not terms:
         quoted = {k: v for k, v in quoted.items() if k != "terms_rms"}
     _check(quoted, C.rounded({"runs": {key: C.measure(law, task, plant, terms=terms)}})["runs"][key], key)
@@ -171,8 +173,9 @@ def test_moment_estimate_cancels_its_lyapunov_cross_term(weighting):
 @pytest.mark.parametrize("case", [4, 6])
 def test_robustness_claim_holds_on_two_small_cases(case):
     """docs/controller.md, "Scenarios it was not tuned on": every seeded case finishes without a breach,
-    attitude errors <= 0.13 deg and margins >= 0.28 (JSBSim). Held here on the two-UAV cases 4 and 6
-    (the others cost too long for the suite), at the quoted precision (+-0.01)."""
+    attitude errors <= 0.13 deg, margins >= 0.28 and the UAVs synchronised to 0.05 deg (JSBSim). Held
+    here on the two-UAV cases 4 and 6 (the others cost too long for the suite), at the quoted
+    precision (+-0.01)."""
     import random
 
     from flightsim.studies import robustness as R
@@ -187,6 +190,7 @@ def test_robustness_claim_holds_on_two_small_cases(case):
     assert out["min_margin"] >= 0.28 - 0.01, out
     for c in ("phi", "theta", "psi"):
         assert out[f"max_err_{c}"] <= 0.13 + 0.01, (c, out)
+    assert out["max_spread_deg"] <= 0.05 + 0.01, out
 
 
 def test_report_explains_t_max_and_flags_the_vacuous_bounds():

@@ -56,16 +56,30 @@ RUNS = {
 #: - a surface locked in place is case 4 of (12) (rho = 0), which the paper claims and its proof,
 #:   which divides by rho, does not cover (docs/paper-errata.md, E18): UAV 2's aileron held from 6 s;
 #: - the RBF network of (34)-(35) made to act (gamma_w1 1 instead of 1e-6, h_w1 30 instead of 1000).
+#: ``scenario`` replaces the task's file, ``uncertainty`` adds a plant uncertainty block; ``hold_terms``:
+#: tests/test_claims.py holds the term split too (a short run; the Python law is slow).
 EXTRA: dict[str, dict[str, Any]] = {
     "extended.task2_stuck_aileron.analytic": {"law": "extended", "task": "task2", "plant": "analytic", "faults": [
         {"uav": 2, "channel": "aileron", "kind": "lock_in_place", "start_s": 6.0, "end_s": 18.0}]},
     "extended.task1_rbf_acting.analytic": {"law": "extended", "task": "task1", "plant": "analytic",
                                            "gains": {"h_w1": 30.0, "gamma_w": [1.0, 1.0e-7]}, "terms": True},
+    # the high-fidelity aircraft (aircraft/aerosonde-hifi in JSBSim, the controllers on the nominal
+    # aerosonde): the paper's tasks are beyond its propulsion (docs/airframe.md), so its cruise scenario
+    "extended.hifi_cruise.jsbsim": {"law": "extended", "task": "hifi_cruise", "plant": "jsbsim",
+                                    "scenario": "hifi_cruise.yaml", "terms": True, "hold_terms": True},
+    # the project's model uncertainty at 30 % (flightsim/uncertainty.py; as the <task>_uncertain30 entries
+    # of flightsim/data/bands.yaml): per UAV the plant's mass, inertia and 29 derivatives drawn from
+    # uniform [0.7, 1.3], the controllers on the nominal model
+    "extended.task2_uncertain30.jsbsim": {"law": "extended", "task": "task2", "plant": "jsbsim",
+                                          "uncertainty": {"level": 0.3}, "terms": True},
 }  # fmt: skip
 #: the error windows of tests/test_paper_tasks.py: (channel, start s, end s)
 WINDOWS = {
     "task1": [("theta", 9, 12), ("theta", 16, 18), ("phi", 3, 18), ("psi", 3, 18), ("V", 10, 18)],
     "task2": [("phi", 8, 15), ("theta", 8, 15), ("psi", 8, 15), ("phi", 18, 24), ("theta", 18, 24), ("psi", 18, 24)],
+    # scenarios/hifi_cruise.yaml: the 10 deg bank ramped at 4.5 deg/s from 2 s, level again from 6 s,
+    # the 2 m/s speed step at 1 m/s^2 from 2 s; each window from 2 s after its step
+    "hifi_cruise": [("phi", 4, 6), ("phi", 8, 10), ("theta", 4, 10), ("psi", 4, 10), ("V", 6, 10)],
 }
 DEG = 180.0 / math.pi
 #: the topics the claims do not read, off (the controller's telemetry stays at every tick)
@@ -199,16 +213,18 @@ def estimates(log: Any) -> dict[str, float]:
 CHANNELS = {"w": ("aileron", "elevator", "rudder"), "v": ("thrust",)}
 
 
-#: a run that ends early is measured up to this long before its end (s): the last ticks before a
-#: breach, where eta_w -> infinity, would otherwise decide every rms
+#: a run that ends early is measured up to this long before its end (s), or up to half its length when
+#: that is shorter (the hifi cruise ends at 0.088 s): the last ticks before a breach, where
+#: eta_w -> infinity, would otherwise decide every rms
 CUT_BEFORE_END_S = 0.5
 
 
 def term_rms(terms: dict[int, list], dt: float, t_end: float | None = None) -> dict[str, dict[str, float]]:
     """rms over every UAV and tick of each term's share, per channel: {channel: {term: rms}}
-    (deflections in deg, thrust in N); up to ``t_end`` - CUT_BEFORE_END_S when ``t_end`` is given."""
+    (deflections in deg, thrust in N); up to ``t_end`` - min(CUT_BEFORE_END_S, ``t_end`` / 2) when
+    ``t_end`` is given."""
     out: dict[str, dict[str, float]] = {}
-    n = None if t_end is None else max(int((t_end - CUT_BEFORE_END_S) / dt), 1)
+    n = None if t_end is None else max(int((t_end - min(CUT_BEFORE_END_S, 0.5 * t_end)) / dt), 1)
     rows = [r for log in terms.values() for r in log[:n]]
     if not rows:
         return out
@@ -229,19 +245,26 @@ def measure(
     terms: bool = True,
     faults: list | None = None,
     gains: dict | None = None,
+    scenario: str | None = None,
+    uncertainty: dict | None = None,
 ) -> dict[str, Any]:
     """Every claim of one run (law, task, plant), unrounded (SI except angles in deg); ``faults``
-    (scenario entries) replace the task's faults, ``gains`` override fixed-time-ftc's, when given."""
+    (scenario entries) replace the task's faults, ``gains`` override fixed-time-ftc's, ``scenario``
+    (a file of scenarios/) replaces the task's file (``task`` then names its WINDOWS), ``uncertainty``
+    (a scenario ``uncertainty:`` block) is added to the plant, when given."""
     import yaml
 
     from flightsim.analysis.compare import fly
     from flightsim.scenario import LoadedScenario, load_scenario, parse_scenario
 
-    loaded = load_scenario(SCENARIOS / RUNS[(law, task)])
-    if faults is not None or gains is not None:
+    name = scenario or RUNS[(law, task)]
+    loaded = load_scenario(SCENARIOS / name)
+    if faults is not None or gains is not None or uncertainty is not None:
         data = yaml.safe_load(loaded.text)
         if faults is not None:
             data["faults"] = faults
+        if uncertainty is not None:
+            data["uncertainty"] = uncertainty
         data["controller"]["gains"]["fixed-time-ftc"].update(gains or {})
         loaded = LoadedScenario(parse_scenario(data, str(loaded.path)), loaded.path, yaml.safe_dump(data))
     if aircraft is not None:
@@ -252,11 +275,11 @@ def measure(
         res, log = fly(loaded, plant, "fixed-time-ftc", decimation=DECIMATION)
         tl = {}
     sc = loaded.model
-    af = load_airframe(sc.aircraft)
+    af = load_airframe(sc.controller.nominal_aircraft or sc.aircraft)  # the model the law's B and W come from
     rho_air = {i: isa_density(sc.origin.altitude_m + u.initial.position_m.height) for i, u in enumerate(sc.uavs, 1)}
     g = sc.controller.gains["fixed-time-ftc"]
     out: dict[str, Any] = {
-        "scenario": RUNS[(law, task)],
+        "scenario": name,
         "law": log.run.get("law"),
         "additions": log.run.get("additions"),
         "end": res.reason.value,
@@ -282,7 +305,7 @@ def study(plants: tuple[str, ...] = ("jsbsim", "analytic"), aircraft: str | None
     for key, x in EXTRA.items():
         if x["plant"] in plants:
             runs[key] = measure(x["law"], x["task"], x["plant"], aircraft, x.get("terms", False), x.get("faults"),
-                                x.get("gains"))  # fmt: skip
+                                x.get("gains"), x.get("scenario"), x.get("uncertainty"))  # fmt: skip
     af = load_airframe(aircraft or "aerosonde")
     F = tuple(math.radians(x) for x in (10.0, 10.0, 5.0))  # the tasks' rate bounds
     caps = {w: positivity_caps(af, w, F) for w in ("none", "equalise_scheduled")}
@@ -330,6 +353,12 @@ def rounded(claims: dict[str, Any]) -> dict[str, Any]:
             w: {k: rnd("caps", x) for k, x in c.items()} for w, c in claims["positivity_caps"].items()
         }
     return out
+
+
+def terms_held(key: str) -> bool:
+    """Whether tests/test_claims.py flies run ``key`` with the Python law and holds its term split: the
+    printed law's runs (they end early) and the EXTRA runs with ``hold_terms`` (short ones)."""
+    return EXTRA[key].get("hold_terms", False) if key in EXTRA else key.startswith("printed.")
 
 
 def _fmt(x: Any, d: int = 2) -> str:
@@ -396,14 +425,18 @@ def render(claims: dict[str, Any]) -> str:
           "the h_w2 term; filter = -xi_wd'), the feedforward (trim and sideslip) and the moment estimate",
           "-B^-1 D^; the sum of these is the command. beta_effect (not in the sum): command less the command",
           "with beta_w^ at its initial value. Thrust (30): alpha_v's terms, the bias estimate g^_v. deg; N.",
-          f"A run that breaches is measured up to {CUT_BEFORE_END_S:g} s before the breach (eta_w grows without",
-          "bound there and its last ticks would decide every rms).", ""]  # fmt: skip
+          f"A run that breaches is measured up to {CUT_BEFORE_END_S:g} s before the breach, or up to half its length",
+          "when that is shorter (eta_w grows without bound there and its last ticks would decide every rms).",
+          "tests/test_claims.py holds the rows of the printed law's runs and of the extra runs marked `held`;",
+          "the others (the extended law's full runs, flown with the slow Python law) are the study's output.",
+          ""]  # fmt: skip
     for key, r in runs.items():
         if "terms_rms" not in r:
             continue
         tr = r["terms_rms"]
         names = list(tr["aileron"])
-        L += [f"{key}:", "", "| channel | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+        held = " (held)" if terms_held(key) else ""
+        L += [f"{key}{held}:", "", "| channel | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
         for ch in ("aileron", "elevator", "rudder"):
             L.append(f"| {ch} | " + " | ".join(_fmt(tr[ch][n], 3) for n in names) + " |")
         vn = list(tr["thrust"])
