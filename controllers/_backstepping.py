@@ -84,14 +84,16 @@ def euler_matrices(phi: float, theta: float) -> tuple[tuple[tuple[float, ...], .
     return R2, R2inv
 
 
-def shape_rate_command(w_c: Vec3, w_max: Sequence[float], fraction: float | None) -> Vec3:
+def shape_rate_command(w_c: Vec3, w_max: Sequence[float], fraction: float | Sequence[float] | None) -> Vec3:
     """The body-rate command passed through s F tanh(w_c / (s F)) per axis, F the rate bound (rad/s)
-    and s = ``fraction``, so it never asks for a rate outside the constraint (None: unshaped)."""
+    and s = ``fraction`` (one for every axis, or one per axis), so it never asks for a rate outside
+    the constraint (None: unshaped)."""
     if fraction is None:
         return w_c
+    fr = (fraction,) * 3 if isinstance(fraction, (int, float)) else fraction
     out = list(w_c)
     for k in range(3):
-        lim = fraction * w_max[k]
+        lim = fr[k] * w_max[k]
         out[k] = lim * math.tanh(w_c[k] / lim)
     return out
 

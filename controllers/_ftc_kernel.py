@@ -145,6 +145,7 @@ P_NAMES = (
     "p_phi2", "q_phi2", "r1", "r2", "r1m1", "r2m1", "kappa", "eps_w", "c2h_w1", "c2h_w2",
     "gw1", "gw2", "sw1", "sw2", "a_lp", "substeps",
     "nominal_moment", "weighting", "rate_fraction",  # codes below; rate_fraction <= 0: None
+    "rate_fraction_q", "rate_fraction_r",  # the cap's fraction per axis: rate_fraction is p's
     "sideslip_k", "shaping", "euler_cap", "gD", "sD", "Dmax",
     "D_lyapunov", "GD_p", "GD_q", "GD_r",  # the moment estimate's weighting: 1.0 Gamma_k eta_w e_w, else K1 e_w
 )  # fmt: skip
@@ -190,6 +191,8 @@ P_NAMES = (
     P_NOMINAL_MOMENT,
     P_WEIGHTING,
     P_RATE_FRACTION,
+    P_RATE_FRACTION_Q,
+    P_RATE_FRACTION_R,
     P_SIDESLIP_K,
     P_SHAPING,
     P_EULER_CAP,
@@ -278,6 +281,14 @@ def _scale(x, F1, F2, F1d, F2d, res):
     res[1] = (F1 * F2 + x * x) / D2
     res[2] = -x * (F1d * F2 + F1 * F2d + (F2d - F1d) * x) / D2
     return True
+
+
+@jit
+def _rate_fraction(P_, k):
+    """The rate-command cap's fraction s_k of axis k (0 p, 1 q, 2 r)."""
+    if k == 0:
+        return P_[P_RATE_FRACTION]
+    return P_[P_RATE_FRACTION_Q] if k == 1 else P_[P_RATE_FRACTION_R]
 
 
 @jit
@@ -570,15 +581,15 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         wb = _sv(S, 192, 3)
         _matvec(R2, es, wb)
         for k in range(3):
-            lim = frac * IN[IN_B + 5 + k]
+            lim = _rate_fraction(P_, k) * IN[IN_B + 5 + k]
             w_c = lim * math.tanh(wb[k] / lim)
             xi_wc[k] = w_c / K1[k]
-    elif frac > 0.0 and shaping == SH_VECTOR:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
+    elif frac > 0.0 and shaping == SH_VECTOR:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s_k F_k)
         wv = _sv(S, 90, 3)
         n = 0.0
         for k in range(3):
             wv[k] = -R2i[k] / lam
-            x = abs(wv[k]) / (frac * IN[IN_B + 5 + k])
+            x = abs(wv[k]) / (_rate_fraction(P_, k) * IN[IN_B + 5 + k])
             if k == 0 or x > n:
                 n = x
         f = math.tanh(n) / n if n > 0.0 else 1.0
@@ -588,7 +599,7 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         for k in range(3):
             w_c = -R2i[k] / lam  # the body rate (54) asks for, K1 xi_wc
             if frac > 0.0:
-                lim = frac * IN[IN_B + 5 + k]
+                lim = _rate_fraction(P_, k) * IN[IN_B + 5 + k]
                 w_c = lim * math.tanh(w_c / lim)
             xi_wc[k] = w_c / K1[k]
     # terms of zeta_w (34) that do not depend on the filter state

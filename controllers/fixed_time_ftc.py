@@ -149,9 +149,15 @@ class FixedTimeGains(Gains):
     # docs/controller.md): 0 leaves it all to the airframe, 1 cancels it all.
     sideslip_cancel_fraction: float = Field(0.0, ge=0, le=1)
     # Rate-command shaping (an extension, docs/controller.md): the body rate that (54) asks for,
-    # w_c = K1 xi_wc, is passed through s F tanh(w_c / (s F)) with F the rate bound, so the virtual
-    # control never asks for a rate outside the constraint. None is the printed (54).
+    # w_c = K1 xi_wc, is passed through s_k F_k tanh(w_c,k / (s_k F_k)) with F_k the rate bound, so the
+    # virtual control never asks for a rate outside the constraint. ``rate_command_cap`` says where
+    # s_k comes from: "fraction" is s_k = rate_command_fraction on every axis (None: unshaped, the
+    # printed (54)); "derived" is s_k = rate_command_cap_safety times the box of rates on which the
+    # symmetric part of (34)'s eta_w B W B' eta_w^-1 is positive definite (derived_rate_fractions,
+    # from the nominal airframe, W and the rate bounds; rate_command_fraction must then be unset).
+    rate_command_cap: Literal["fraction", "derived"] = "fraction"
     rate_command_fraction: float | None = Field(None, gt=0, le=1)
+    rate_command_cap_safety: float = Field(0.9, gt=0, le=1)
     # How the shaping caps the command: "axis" shapes each axis on its own (the saturation turns
     # the command: a large heading demand leaks -sin(theta) psi_c' into p); "vector" scales the
     # whole w_c by tanh(n)/n, n = max_k |w_c,k| / (s F_k), which keeps its direction (docs/controller.md).
@@ -213,6 +219,11 @@ class FixedTimeGains(Gains):
         if self.law == "printed" and on:
             fields = ", ".join(f"{ADDITIONS[a][0]} ({a})" for a in on)
             raise ValueError(f"law printed: expected every addition off, got {fields}; remove them or set law extended")
+        if self.rate_command_cap == "derived" and self.rate_command_fraction is not None:
+            raise ValueError(
+                f"rate_command_fraction: expected it unset with rate_command_cap derived (the derived cap "
+                f"replaces the fixed fraction), got {self.rate_command_fraction}"
+            )
         if self.law == "extended" and not on:
             raise ValueError(f"law extended: expected at least one addition ({', '.join(ADDITIONS)}), got none")
         for name in ("rbf_centres_v", "rbf_centres_w"):
@@ -232,10 +243,113 @@ ADDITIONS = {
     "trim_feedforward": ("nominal_moment: cancel_trim", lambda g: g.nominal_moment == "cancel_trim"),
     "sideslip_feedforward": ("sideslip_cancel_fraction > 0", lambda g: g.sideslip_cancel_fraction > 0.0),
     "input_weighting": ("input_weighting != none", lambda g: g.input_weighting != "none"),
-    "rate_command_cap": ("rate_command_fraction", lambda g: g.rate_command_fraction is not None),
+    "rate_command_cap": (
+        "rate_command_fraction or rate_command_cap: derived",
+        lambda g: g.rate_command_fraction is not None or g.rate_command_cap == "derived",
+    ),
     "moment_estimate": ("moment_estimate_gain > 0", lambda g: g.moment_estimate_gain > 0.0),
     "trim_start": ("start: trim", lambda g: g.start == "trim"),
 }
+
+
+#: the largest |w_k| / F_k the positivity box is searched to (the scaling of (28) is undefined at 1)
+POSITIVITY_X_MAX = 0.99
+#: points per axis of the grid over [0, edge] on which the box is checked (its corners among them)
+POSITIVITY_GRID = 11
+
+
+def sym_lambda_min(A: np.ndarray, F: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Smallest eigenvalue of the symmetric part of eta_w A eta_w^-1 at the body rates w = x F.
+
+    A = B W B' (3x3 symmetric, any positive scale), F the rate bounds (rad/s, any common positive
+    scale), x of shape (N, 3) the rates as fractions of their bounds. eta_w,k = (F_k^2 + w_k^2) /
+    (F_k^2 - w_k^2)^2 of (28), so (eta A eta^-1)_ij = A_ij eta_i / eta_j and its symmetric part is
+    A_ij cosh(l_i - l_j), l = log eta: it depends on the differences of log eta only."""
+    w = x * F
+    eta = (F * F + w * w) / (F * F - w * w) ** 2
+    lg = np.log(eta)
+    return np.linalg.eigvalsh(A[None, :, :] * np.cosh(lg[:, :, None] - lg[:, None, :]))[:, 0]
+
+
+def sym_positive_definite(A: np.ndarray, F: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Whether sym(eta_w A eta_w^-1) (sym_lambda_min) is positive definite at each of the N rates x
+    (N, 3), by Sylvester's criterion: its three leading principal minors positive."""
+    w = x * F
+    eta = (F * F + w * w) / (F * F - w * w) ** 2
+    lg = np.log(eta)
+    c01, c02, c12 = np.cosh(lg[:, 0] - lg[:, 1]), np.cosh(lg[:, 0] - lg[:, 2]), np.cosh(lg[:, 1] - lg[:, 2])
+    s01, s02, s12 = A[0, 1] * c01, A[0, 2] * c02, A[1, 2] * c12
+    a0, a1, a2 = A[0, 0], A[1, 1], A[2, 2]
+    m2 = a0 * a1 - s01 * s01
+    m3 = a0 * (a1 * a2 - s12 * s12) - s01 * (s01 * a2 - s12 * s02) + s02 * (s01 * s12 - a1 * s02)
+    return (a0 > 0.0) & (m2 > 0.0) & (m3 > 0.0)
+
+
+def positivity_box(A, F, what: str = "fixed-time-ftc") -> dict[str, list[float]]:
+    """Where the feedback term of (34)'s e_w subsystem stays positive: the rates w on which the
+    symmetric part of M = eta_w B W B' eta_w^-1 is positive definite, A = B W B'.
+
+    ``alone``: per axis, the largest |w_k| / F_k with the other rates 0 and sym(M) positive definite
+    on [0, that] (a scan of 1e-3 steps, then bisection to 1e-7; POSITIVITY_X_MAX when it holds up to
+    there). ``box``: s times ``alone`` with the largest s in (0, 1] for which sym(M) is positive
+    definite at every point of a POSITIVITY_GRID^3 grid over the box [0, box_k] (its corners among
+    them; eta_w,k depends on w_k^2, so the signs do not matter), by bisection to 1e-7; ``scale`` = s.
+    Both depend on the shape of A and the ratios of the bounds only (A and F are normalised by
+    their largest eigenvalue and element). Raises ValueError when sym(M) is not positive definite
+    at w = 0, where no cap can help."""
+    A = np.asarray(A, dtype=float)
+    A = A / np.linalg.eigvalsh(A)[-1]
+    F = np.asarray(F, dtype=float)
+    F = F / F.max()
+    if not sym_positive_definite(A, F, np.zeros((1, 3)))[0]:
+        lam0 = float(sym_lambda_min(A, F, np.zeros((1, 3)))[0])
+        raise ValueError(
+            f"{what}: rate_command_cap derived: the symmetric part of eta_w B W B' eta_w^-1 of (34) is not "
+            f"positive definite even at zero body rates (smallest eigenvalue {lam0:.3g}) with rate bounds in "
+            f"the ratio {F[0]:.3g} : {F[1]:.3g} : {F[2]:.3g}; no rate cap restores the condition: expected a "
+            f"fixed rate_command_fraction, or another input_weighting"
+        )
+
+    def along(k: int, xs: np.ndarray) -> np.ndarray:
+        pts = np.zeros((len(xs), 3))
+        pts[:, k] = xs
+        return sym_positive_definite(A, F, pts)
+
+    alone = []
+    xs = np.linspace(0.0, POSITIVITY_X_MAX, int(round(POSITIVITY_X_MAX * 1000)) + 1)
+    for k in range(3):
+        bad = np.nonzero(~along(k, xs))[0]
+        if len(bad) == 0:
+            alone.append(POSITIVITY_X_MAX)
+            continue
+        lo, hi = float(xs[bad[0] - 1]), float(xs[bad[0]])
+        while hi - lo > 1e-7:  # the first sign change, to 1e-7: 33 points of the bracket at a time
+            sub = np.linspace(lo, hi, 33)
+            j = int(np.nonzero(~along(k, sub))[0][0])
+            lo, hi = float(sub[j - 1]), float(sub[j])
+        alone.append(lo)
+    a = np.array(alone)
+    u = np.linspace(0.0, 1.0, POSITIVITY_GRID)
+    unit = np.stack(np.meshgrid(u, u, u, indexing="ij"), axis=-1).reshape(-1, 3)
+
+    def box_ok(s_: float) -> bool:
+        return bool(np.all(sym_positive_definite(A, F, unit * (s_ * a))))
+
+    if box_ok(1.0):
+        s = 1.0
+    else:
+        lo, hi = 0.0, 1.0
+        while hi - lo > 1e-7:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if box_ok(mid) else (lo, mid)
+        s = lo
+    return {"alone": [float(x) for x in a], "box": [float(x) for x in s * a], "scale": [s]}
+
+
+def derived_rate_fractions(A, F, safety: float, what: str = "fixed-time-ftc") -> list[float]:
+    """``rate_command_cap: derived``: s_k = safety x positivity_box(A, F)["box"][k], the fractions of
+    the rate bounds F (rad/s) the virtual rate command of (54) is capped at; A = B W B'."""
+    return [safety * x for x in positivity_box(A, F, what)["box"]]
 
 
 def default_centres(V_trim: float) -> list[list[float]]:
@@ -406,6 +520,20 @@ class FixedTimeFTC(Controller):
         self.cw = gains.rbf_centres_w or default_centres(ctx.trim.V)
         self.tmax = settling_bound(gains)
         b0 = ctx.bounds_at(0.0)[0]  # Gamma_k of the "lyapunov" moment estimate: gamma_D F_k(0)^4
+        # the rate-command cap's fractions s_k of the rate bounds (None: unshaped), and for the derived
+        # cap A = B W B' (nominal B at the trim point; its shape, and so s_k, is the same at any qbar)
+        self._cap_A = self._cap_key = None
+        self._C = None
+        if gains.rate_command_cap == "derived":
+            qbar = 0.5 * ctx.rho_nominal * ctx.trim.V**2
+            B = np.array(nominal_B(af, self.J0inv, qbar))
+            W = np.diag(1.0 / (B**2).sum(0)) if gains.input_weighting != "none" else np.eye(3)
+            self._cap_A = B @ W @ B.T
+            self.rate_fractions = self._derive_fractions((b0.p_max, b0.q_max, b0.r_max))
+        elif gains.rate_command_fraction is not None:
+            self.rate_fractions = [gains.rate_command_fraction] * 3
+        else:
+            self.rate_fractions = None
         self._GD = [gains.moment_estimate_gain * F**4 for F in (b0.p_max, b0.q_max, b0.r_max)]
         #: a list to append the per-term split of each command to (:meth:`_terms`; Python law only), or None
         self.term_log: list[dict[str, list[float]]] | None = None
@@ -417,6 +545,29 @@ class FixedTimeFTC(Controller):
         self._index = ctx.index
         if self.implementation == "numba":
             self._pack()
+
+    def _derive_fractions(self, F) -> list[float]:
+        """derived_rate_fractions for the rate bounds F (rad/s); remembers their ratios (_cap_key)."""
+        self._cap_key = (F[0] / F[2], F[1] / F[2])
+        return derived_rate_fractions(self._cap_A, F, self.gains.rate_command_cap_safety, f"UAV {self.ctx.index}")
+
+    def _fractions_at(self, F) -> list[float] | None:
+        """The cap's fractions for the rate bounds F (rad/s) at this tick. The derived fractions depend
+        on the ratios of the bounds only (positivity_box): recomputed when a ratio has moved by more
+        than 1e-9 relative since the last derivation (time-varying bounds), and copied into the
+        kernel's constants then."""
+        if self._cap_A is None:
+            return self.rate_fractions
+        k0, k1 = self._cap_key
+        r0, r1 = F[0] / F[2], F[1] / F[2]
+        if abs(r0 - k0) <= 1e-9 * k0 and abs(r1 - k1) <= 1e-9 * k1:
+            return self.rate_fractions
+        fr = self.rate_fractions = self._derive_fractions(F)
+        if self._C is not None:
+            K = _load_kernel()
+            for k, name in enumerate(("rate_fraction", "rate_fraction_q", "rate_fraction_r")):
+                self._C[K.C_P + K.P_NAMES.index(name)] = fr[k]
+        return fr
 
     def reset_estimates(self) -> None:
         g = self.gains
@@ -481,7 +632,9 @@ class FixedTimeFTC(Controller):
                 g.nominal_moment],
             "weighting": {"none": K.W_NONE, "equalise": K.W_EQUALISE, "equalise_scheduled": K.W_SCHEDULED}[
                 g.input_weighting],
-            "rate_fraction": -1.0 if g.rate_command_fraction is None else g.rate_command_fraction,
+            "rate_fraction": -1.0 if self.rate_fractions is None else self.rate_fractions[0],
+            "rate_fraction_q": -1.0 if self.rate_fractions is None else self.rate_fractions[1],
+            "rate_fraction_r": -1.0 if self.rate_fractions is None else self.rate_fractions[2],
             "sideslip_k": g.sideslip_cancel_fraction, "shaping": {"axis": K.SH_AXIS, "vector": K.SH_VECTOR,
             "euler": K.SH_EULER}[g.rate_command_shaping], "euler_cap": g.euler_rate_cap,
             "gD": g.moment_estimate_gain,
@@ -542,7 +695,8 @@ class FixedTimeFTC(Controller):
             return self._update_python(t, state, reference, neighbours)
         self._msg_of = None
         if self._varying_bounds:
-            self._IN[18:34] = self._bounds_values(t)
+            bv = self._IN[18:34] = self._bounds_values(t)
+            self._fractions_at(bv[5:8])  # the derived cap's fractions follow the bounds' ratios
         if self._scheduled:
             self._IN[34:46] = self._gains_values(t)
         if self._nb_ids:  # rows [err, err_rate, received] per neighbour, written in one go
@@ -661,18 +815,19 @@ class FixedTimeFTC(Controller):
         R2, R2inv = euler_matrices(s.phi, s.theta)
         R2i = matvec(R2, inner)
         w_c = [-R2i[k] / lam for k in range(3)]  # the body rate (54) asks for, K1 xi_wc
-        if g.rate_command_shaping == "euler" and g.rate_command_fraction is not None:
+        fr = self._fractions_at(w_max)  # s_k of the cap (rate_command_cap), None: unshaped
+        if g.rate_command_shaping == "euler" and fr is not None:
             es = []  # the Euler-rate demand -inner / lam, limited per axis to c F_k before R2
             for k in range(3):
                 lim = g.euler_rate_cap * w_max[k]
                 es.append(min(max(-inner[k] / lam, -lim), lim))
-            w_c = shape_rate_command(matvec(R2, es), w_max, g.rate_command_fraction)
-        elif g.rate_command_shaping == "vector" and g.rate_command_fraction is not None:
-            n = max(abs(w_c[k]) / (g.rate_command_fraction * w_max[k]) for k in range(3))
+            w_c = shape_rate_command(matvec(R2, es), w_max, fr)
+        elif g.rate_command_shaping == "vector" and fr is not None:
+            n = max(abs(w_c[k]) / (fr[k] * w_max[k]) for k in range(3))
             f = math.tanh(n) / n if n > 0.0 else 1.0
             w_c = [x * f for x in w_c]
         else:
-            w_c = shape_rate_command(w_c, w_max, g.rate_command_fraction)
+            w_c = shape_rate_command(w_c, w_max, fr)
         xi_wc = [w_c[k] / K1[k] for k in range(3)]
         # terms of zeta_w (34) that do not depend on the filter state
         K4, K5 = self._gain("K4", t), self._gain("K5", t)

@@ -362,3 +362,146 @@ def test_euler_rate_limit_stops_the_heading_demand_leaking_into_roll():
     bound = lim_p * math.tanh(math.sin(theta) * 2.0 * F[2] / lim_p)  # phi' demand is 0 here
     assert abs(euler[0]) <= bound * (1 + 1e-12)
     assert abs(euler[2]) > 0.9 * 0.7 * F[2]  # the heading demand still gets its rate
+
+
+# --- the derived rate-command cap (rate_command_cap: derived) ---------------------------------------
+
+
+def _brute_lambda_min(af, weighting: str, F, w) -> float:
+    """The smallest eigenvalue of sym(eta_w B W B' eta_w^-1) at the body rates w (rad/s), straight
+    from the definitions: B = J0^-1 C0 at 40 m/s, W of (34)'s input weighting, eta_w of (28)."""
+    import numpy as np
+
+    from flightsim.aero import control_effectiveness
+
+    B = np.linalg.inv(np.array(af.inertia)) @ np.array(control_effectiveness(af, 0.5 * 1.225 * 40.0**2))
+    W = np.eye(3) if weighting == "none" else np.diag([1.0 / sum(B[i, k] ** 2 for i in range(3)) for k in range(3)])
+    eta = np.array([(F[k] ** 2 + w[k] ** 2) / (F[k] ** 2 - w[k] ** 2) ** 2 for k in range(3)])
+    M = np.diag(eta) @ B @ W @ B.T @ np.diag(1.0 / eta)
+    return float(np.linalg.eigvalsh(0.5 * (M + M.T))[0])
+
+
+def _perturbed_aerosonde():
+    af = load_airframe("aerosonde")  # inertia off by +30 % in roll, -20 % in yaw, Jxz x 1.5
+    return dataclasses.replace(af, Jx=1.3 * af.Jx, Jz=0.8 * af.Jz, Jxz=1.5 * af.Jxz)
+
+
+@pytest.mark.parametrize("aircraft", ["aerosonde", "a4", "perturbed"])
+@pytest.mark.parametrize("weighting", ["equalise_scheduled", "none"])
+def test_derived_cap_is_where_the_quadratic_form_of_34_is_positive(aircraft, weighting):
+    """The controller's derived cap against a brute-force eigenvalue computation: at 3000 random
+    rates inside its box (fractions / safety of the bounds) sym(eta_w B W B' eta_w^-1) has a positive
+    smallest eigenvalue; 0.2 % beyond the box along each axis that binds (the others at 0) it has
+    not. The per-axis limits also agree with the claims study's own bisection (positivity_caps)."""
+    import numpy as np
+
+    from flightsim.studies.claims import positivity_caps
+
+    af = _perturbed_aerosonde() if aircraft == "perturbed" else load_airframe(aircraft)
+    base = ctx()
+    c = dataclasses.replace(base, airframe=af, trim=trim(af, 40.0 if aircraft != "a4" else 120.0, base.rho_nominal))
+    safety = 0.9
+    f = FixedTimeFTC(c, FixedTimeGains(rate_command_cap="derived", input_weighting=weighting,
+                                       rate_command_cap_safety=safety))  # fmt: skip
+    F = (c.bounds.p_max, c.bounds.q_max, c.bounds.r_max)
+    box = [s / safety for s in f.rate_fractions]
+    rng = np.random.default_rng(7)
+    for x in rng.uniform(-1.0, 1.0, size=(3000, 3)):
+        w = [x[k] * box[k] * F[k] for k in range(3)]
+        assert _brute_lambda_min(af, weighting, F, w) > 0.0, (x, box)
+    corner = [box[k] * F[k] for k in range(3)]
+    assert _brute_lambda_min(af, weighting, F, corner) > 0.0
+    alone = positivity_caps(af, weighting, F)
+    binding = [k for k, a in enumerate("pqr") if alone[a] is not None]
+    assert binding, "no axis binds: the test would not test the limit"
+    for k in binding:
+        assert box[k] == pytest.approx(alone["pqr"[k]], abs=2e-4)
+        w = [0.0, 0.0, 0.0]
+        w[k] = 1.002 * box[k] * F[k]
+        assert _brute_lambda_min(af, weighting, F, w) < 0.0, k
+
+
+def test_derived_box_where_the_axes_bind_together():
+    """A coupled A = B W B' (all off-diagonals large) and unequal bounds: the box of the axes alone holds
+    indefinite points, so the derived box is that box scaled down (scale < 1); brute force: positive
+    at random points inside it, and indefinite somewhere in the 2 % larger box."""
+    import itertools
+
+    import numpy as np
+
+    from controllers.fixed_time_ftc import positivity_box
+
+    A = np.array([[0.636, -0.634, -0.477], [-0.634, 4.159, 2.047], [-0.477, 2.047, 1.9]])
+    F = np.array([1.0, 1.423, 1.883])
+
+    def lam(x):
+        w = np.asarray(x) * F
+        eta = (F**2 + w**2) / (F**2 - w**2) ** 2
+        M = np.diag(eta) @ A @ np.diag(1.0 / eta)
+        return float(np.linalg.eigvalsh(0.5 * (M + M.T))[0])
+
+    got = positivity_box(A, F)
+    assert got["scale"][0] < 0.9
+    box = np.array(got["box"])
+    grid = [np.array(p) for p in itertools.product(*[np.linspace(0.0, 1.0, 21)] * 3)]
+    assert min(lam(np.array(got["alone"]) * p) for p in grid) < 0.0  # the axes-alone box is not enough
+    rng = np.random.default_rng(1)
+    assert all(lam(x * box) > 0.0 for x in rng.uniform(-1.0, 1.0, size=(3000, 3)))
+    assert min(lam(1.02 * box * p) for p in grid) < 0.0
+
+
+def test_derived_cap_depends_on_the_shape_of_B_and_the_ratios_of_the_bounds_only():
+    """eta_w,k = F_k^-2 g(w_k / F_k), and sym(eta A eta^-1)_ij = A_ij cosh(log eta_i - log eta_j): a
+    common factor on the three bounds, or on B (dynamic pressure), cancels; a change of their ratio
+    does not. So a cap derived once holds for bounds that scale together, and is re-derived when
+    their ratios move (time-varying bounds)."""
+    import numpy as np
+
+    from controllers.fixed_time_ftc import derived_rate_fractions
+
+    c = ctx()
+    f = FixedTimeFTC(c, FixedTimeGains(rate_command_cap="derived", input_weighting="none"))
+    A = f._cap_A
+    F = np.array([c.bounds.p_max, c.bounds.q_max, c.bounds.r_max])
+    ref = derived_rate_fractions(A, F, 0.9)
+    assert ref == f.rate_fractions
+    for k in (0.3, 2.7, 40.0):
+        assert derived_rate_fractions(A, k * F, 0.9) == pytest.approx(ref, abs=1e-9)
+        assert derived_rate_fractions(k * k * A, F, 0.9) == pytest.approx(ref, abs=1e-9)
+    other = derived_rate_fractions(A, F * np.array([1.0, 1.0, 1.6]), 0.9)  # r's bound 8 deg/s: a new ratio
+    assert abs(other[2] - ref[2]) > 0.01
+    # the controller follows: the same fractions at a common scale, re-derived at a new ratio
+    assert f._fractions_at(tuple(2.0 * F)) is f.rate_fractions and f.rate_fractions == ref
+    assert f._fractions_at(tuple(F * np.array([1.0, 1.0, 1.6]))) == pytest.approx(other, abs=1e-12)
+
+
+def test_derived_cap_caps_the_virtual_rate_command():
+    """A large heading error: (54) asks for far more than the bound; with the derived cap each body
+    rate command K1 xi_wc stays within s_k F_k, the s_k from the derivation (not a constant)."""
+    c = ctx()
+    F = (c.bounds.p_max, c.bounds.q_max, c.bounds.r_max)
+    s = state(c.trim, theta=math.radians(3.0))
+    ref = PiecewiseReference([0.0], [(40.0, 0.3, 0.2, 1.5)], (40.0, 0.3, 0.2, 1.5), (1.0, 1.3, 1.3, 1.3))(0.0)
+    f = FixedTimeFTC(c, FixedTimeGains(rate_command_cap="derived", input_weighting="equalise_scheduled"))
+    f.update(0.0, s, ref, {})
+    tel = f.telemetry()
+    wc = [tel[f"xi_wc_{a}"] * F[k] * F[k] for k, a in enumerate("pqr")]  # K1 = F^2 at w = 0
+    fr = f.rate_fractions
+    assert fr[2] < fr[0] < fr[1] < 0.9 and fr[2] < 0.7  # r binds first (docs/controller.md)
+    for k in range(3):  # s F tanh(.) <= s F (equal once the tanh rounds to 1; K1 xi_wc / K1 rounds too)
+        assert abs(wc[k]) <= fr[k] * F[k] * (1.0 + 1e-12)
+    assert abs(wc[2]) > 0.99 * fr[2] * F[2]  # saturated: the cap, not the demand, sets it
+
+
+def test_derived_cap_refuses_what_it_cannot_derive():
+    """With a fixed fraction as well: one message naming the field. An airframe whose form is not
+    positive even at rest (c172p with the equalising W and bounds 10, 10, 5 deg/s): a ValueError
+    at construction naming rate_command_cap, since no cap restores positivity."""
+    with pytest.raises(ValueError, match="rate_command_fraction: expected it unset with rate_command_cap derived"):
+        FixedTimeGains(rate_command_cap="derived", rate_command_fraction=0.7)
+    af = load_airframe("c172p")
+    base = ctx()
+    c = dataclasses.replace(base, airframe=af, trim=trim(af, 50.0, base.rho_nominal))
+    with pytest.raises(ValueError, match="rate_command_cap derived: .* not positive definite even at zero"):
+        FixedTimeFTC(c, FixedTimeGains(rate_command_cap="derived", input_weighting="equalise_scheduled"))
+    FixedTimeFTC(c, FixedTimeGains(rate_command_cap="derived", input_weighting="none"))  # W = I: it is
