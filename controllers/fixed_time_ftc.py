@@ -346,6 +346,16 @@ def positivity_box(A, F, what: str = "fixed-time-ftc") -> dict[str, list[float]]
     return {"alone": [float(x) for x in a], "box": [float(x) for x in s * a], "scale": [s]}
 
 
+def cap_matrix(af, weighting: str) -> np.ndarray:
+    """A = B W B' of the derived cap for the airframe ``af`` and the input weighting of (34):
+    B = J0^-1 C0 at unit dynamic pressure (C0 is linear in it, so B's shape is that of any qbar),
+    W = I (``none``) or diag(1 / |column_k of B|^2) (``equalise``, ``equalise_scheduled``: the same
+    shape at any qbar)."""
+    B = np.linalg.inv(np.array(af.inertia, dtype=float)) @ np.array(control_effectiveness(af, 1.0))
+    W = np.eye(3) if weighting == "none" else np.diag(1.0 / (B**2).sum(0))
+    return B @ W @ B.T
+
+
 def derived_rate_fractions(A, F, safety: float, what: str = "fixed-time-ftc") -> list[float]:
     """``rate_command_cap: derived``: s_k = safety x positivity_box(A, F)["box"][k], the fractions of
     the rate bounds F (rad/s) the virtual rate command of (54) is capped at; A = B W B'."""
@@ -521,14 +531,11 @@ class FixedTimeFTC(Controller):
         self.tmax = settling_bound(gains)
         b0 = ctx.bounds_at(0.0)[0]  # Gamma_k of the "lyapunov" moment estimate: gamma_D F_k(0)^4
         # the rate-command cap's fractions s_k of the rate bounds (None: unshaped), and for the derived
-        # cap A = B W B' (nominal B at the trim point; its shape, and so s_k, is the same at any qbar)
+        # cap A = B W B' of the nominal airframe (cap_matrix)
         self._cap_A = self._cap_key = None
         self._C = None
         if gains.rate_command_cap == "derived":
-            qbar = 0.5 * ctx.rho_nominal * ctx.trim.V**2
-            B = np.array(nominal_B(af, self.J0inv, qbar))
-            W = np.diag(1.0 / (B**2).sum(0)) if gains.input_weighting != "none" else np.eye(3)
-            self._cap_A = B @ W @ B.T
+            self._cap_A = cap_matrix(af, gains.input_weighting)
             self.rate_fractions = self._derive_fractions((b0.p_max, b0.q_max, b0.r_max))
         elif gains.rate_command_fraction is not None:
             self.rate_fractions = [gains.rate_command_fraction] * 3

@@ -80,7 +80,8 @@ controller:
       input_weighting: equalise_scheduled
       nominal_moment: cancel_trim
       sideslip_cancel_fraction: 0.5
-      rate_command_fraction: 0.7
+      rate_command_cap: derived
+      rate_command_cap_safety: 0.9
       rate_command_shaping: euler
       moment_estimate_gain: 150
       moment_estimate_weighting: lyapunov

@@ -34,10 +34,11 @@ graph:
 
 reference:
   # Steps are ramped (3 m/s^2, 3.5 deg/s) then smoothed by a critically damped 2nd-order filter
-  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s. 3.5 deg/s is
-  # the yaw rate fixed-time-ftc commands at most (rate_command_fraction 0.7 x 5 deg/s), so the
-  # reference never asks for a heading rate the controller will not command; wn = 10 rad/s keeps
-  # the smoothing of the ramp's corners short (docs/controller.md).
+  # (flightsim/reference.py): the rates stay inside |q| < 10 deg/s and |r| < 5 deg/s. 3.5 deg/s was
+  # chosen as the yaw rate of the extended law's former fixed cap (0.7 x 5 deg/s); it is kept as the
+  # task's reference: the derived cap (rate_command_cap: derived) commands at most about 2.97 deg/s
+  # of yaw rate, so psi lags the ramp by up to about 1 deg (docs/controller.md); wn = 10 rad/s keeps
+  # the smoothing of the ramp's corners short.
   prefilter:
     speed_natural_frequency_radps: 2.0
     speed_max_rate_mps2: 3.0
@@ -82,7 +83,8 @@ controller:
       input_weighting: equalise_scheduled
       nominal_moment: cancel_trim
       sideslip_cancel_fraction: 0.5
-      rate_command_fraction: 0.7
+      rate_command_cap: derived
+      rate_command_cap_safety: 0.9
       rate_command_shaping: euler
       moment_estimate_gain: 150
       moment_estimate_weighting: lyapunov

@@ -131,11 +131,12 @@ def test_quoted_numbers_hold(key):
 
 @pytest.mark.parametrize("weighting", ["lyapunov", "rate_error"])
 def test_moment_estimate_cancels_its_lyapunov_cross_term(weighting):
-    """Along a trajectory (Task 2, extended law, through the yaw ramp where |r| nears 0.7 F_r), the
+    """Along a trajectory (Task 2, extended law, through the yaw ramp where |r| nears its cap 0.6 F_r), the
     numerical derivative of L_D = sum_k (D_k - D^_k)^2 / (2 Gamma_k) for a constant D must equal
     -sum_k (D_k - D^_k) eta_w,k e_w,k, the term it has to cancel in the e_w subsystem's Lyapunov
     function (docs/controller.md). Gamma_k = gamma_D F_k^4. The "lyapunov" weighting satisfies it
-    to the Euler step; the rate-error weighting K1 e_w does not once the rates are away from 0."""
+    exactly once the explicit Euler step's own term is accounted for (to 1e-6 relative, rounding); the
+    rate-error weighting K1 e_w does not once the rates are away from 0."""
     import numpy as np
     import yaml
 
@@ -159,20 +160,23 @@ def test_moment_estimate_cancels_its_lyapunov_cross_term(weighting):
     L = ((D - Dh) ** 2 / (2 * Gam)).sum(1)
     dL = (L[1:] - L[:-1]) / dt  # over tick n -> n + 1
     cross = -((D - Dh[:-1]) * eta[:-1] * e[:-1]).sum(1)
-    m = (c.t[:-1] > 5.5) & (np.abs(cross) > 1e-3 * np.abs(cross).max())  # the ramp; |r| up to 0.7 F_r
-    assert np.max(np.abs(np.degrees(log.uav(2).state.r))) > 3.0
-    rel = np.abs(dL[m] - cross[m]) / np.abs(cross[m])
+    m = (c.t[:-1] > 5.5) & (np.abs(cross) > 1e-3 * np.abs(cross).max())  # the ramp; |r| up to 0.6 F_r
+    assert np.max(np.abs(np.degrees(log.uav(2).state.r))) > 2.5
+    # explicit Euler adds its own step term exactly: L(n+1) - L(n) = -(D - D^_n) . dD^ / Gamma + |dD^|^2 / (2 Gamma)
+    step = (((Dh[1:] - Dh[:-1]) ** 2) / (2 * Gam)).sum(1) / dt
+    rel = np.abs(dL[m] - step[m] - cross[m]) / np.abs(cross[m])
     if weighting == "lyapunov":
-        assert np.median(rel) < 1e-3 and np.max(rel) < 0.05
+        assert np.max(rel) < 1e-6
     else:
         assert np.max(rel) > 0.3  # K1 / eta_w differs from F^4 by (F^2 - w^2)^3 / ((F^2 + w^2) F^4)
 
 
-@pytest.mark.parametrize("case", [4, 6])
-def test_robustness_claim_holds_on_two_small_cases(case):
-    """docs/controller.md, "Scenarios it was not tuned on": every seeded case finishes without a breach,
-    attitude errors <= 0.13 deg and margins >= 0.28 (JSBSim). Held here on the two-UAV cases 4 and 6
-    (the others cost too long for the suite), at the quoted precision (+-0.01)."""
+@pytest.mark.parametrize("case,margin", [(4, 0.19), (6, 0.26)])
+def test_robustness_claim_holds_on_two_small_cases(case, margin):
+    """docs/controller.md, "Scenarios it was not tuned on": the two-UAV cases 4 and 6 (the others cost
+    too long for the suite) finish without a breach with attitude errors <= 0.13 deg (JSBSim), and with
+    the derived rate-command cap their margins are 0.19 and 0.26 (0.31 with the former fixed 0.7: the
+    derived cap lets p and q come closer to their bounds); at the quoted precision (+-0.01)."""
     import random
 
     from flightsim.studies import robustness as R
@@ -184,7 +188,7 @@ def test_robustness_claim_holds_on_two_small_cases(case):
     assert len(data["uavs"]) == 2
     out = R.measure(data, "jsbsim")
     assert out["end"] == "finished", out
-    assert out["min_margin"] >= 0.28 - 0.01, out
+    assert abs(out["min_margin"] - margin) <= 0.01, out
     for c in ("phi", "theta", "psi"):
         assert out[f"max_err_{c}"] <= 0.13 + 0.01, (c, out)
 
@@ -213,4 +217,34 @@ def test_positivity_caps_hold():
         fresh = C.positivity_caps(load_airframe("aerosonde"), w, F)
         for k, v in caps.items():
             _close(v, fresh[k], C.DECIMALS["caps"], f"{w} {k}")
-    assert quoted["equalise_scheduled"]["r"] < 0.7  # the shipped cap on r lies beyond it (docs/controller.md)
+    assert quoted["equalise_scheduled"]["r"] < 0.7  # the former fixed cap 0.7 on r lay beyond it
+
+
+def test_derived_caps_hold_and_fly():
+    """The derived cap docs/claims.md quotes, recomputed; its box agrees with the claims study's own
+    per-axis bisection where an axis binds; and what the shipped controller of Task 2 commands is
+    the quoted cap (each UAV's rate_fractions), under the edge of the positivity condition."""
+    from controllers.fixed_time_ftc import FixedTimeFTC
+    from flightsim.airframe import load_airframe
+    from flightsim.log.sink import MemorySink
+    from flightsim.scenario import load_scenario
+    from flightsim.sim import Simulation
+
+    claims = json.loads(C.CLAIMS_JSON.read_text())
+    F = tuple(math.radians(x) for x in (10.0, 10.0, 5.0))
+    fresh = C.derived_caps(load_airframe("aerosonde"), F)
+    for w, caps in claims["derived_caps"].items():
+        for k, v in caps.items():
+            _close(v, fresh[w][k], C.DECIMALS["caps"], f"{w} {k}")
+        for a in "pqr":
+            alone = claims["positivity_caps"][w][a]
+            if alone is not None:
+                assert caps[f"box_{a}"] == pytest.approx(alone, abs=0.011), (w, a)
+                assert caps[f"cap_{a}"] < alone
+    loaded = load_scenario(C.SCENARIOS / C.RUNS[("extended", "task2")])
+    sim = Simulation(loaded, MemorySink(), plant="analytic")  # built, not flown: the analytic plants hold nothing
+    q = claims["derived_caps"]["equalise_scheduled"]
+    for c in sim.controllers:
+        assert isinstance(c, FixedTimeFTC)
+        for k, a in enumerate("pqr"):
+            _close(q[f"cap_{a}"], c.rate_fractions[k], C.DECIMALS["caps"], a)

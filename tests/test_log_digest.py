@@ -34,12 +34,12 @@ VERSION_FIELDS = ("flightsim_version", "jsbsim_version", "numpy_version", "pytho
 #: (scenario, plant, duration in s) -> the digests of its log.
 RUNS = {
     ("paper_task1_penetration.yaml", "analytic", "1.0"): {
-        "records": "c55e39e2b86b4d82b104594aa92c42b6b06994f594c7f2fc0a125edc2dbc1021",
-        "file": "54d8501570bcc4cea0f0141ac122166120b76f152ab7cbcae41482f8dfe6cb46",
+        "records": "da0ad5ab3cda8f26fd93732c93a9605d8801cb910d8158f84654401dc4cd74d2",
+        "file": "ac3eef81a3dcfae76d614c1fbf52be9fee634be91b56b8cadab920bc11144b98",
     },
     ("paper_task2_turn_climb.yaml", "jsbsim", "1.0"): {
-        "records": "8e7a1df97710435b4c20a5ee38ecba3eaf77cdf6bd5f735e23461bbd21e4b0cc",
-        "file": "d21a85043c00548e88ffa8b0050863ef02327ee71e4bc6f0cefc7e0805681a6c",
+        "records": "c0d49f76ee9efddf46c4e813bd1f5d185cf9a6d5e607f5a277bf7f59c76435c9",
+        "file": "0d1d954eb27745393c4aa7f1c951d753c19b8d9b81cf637b843f8e5ad0eee5dc",
     },
 }
 

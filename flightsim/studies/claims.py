@@ -291,7 +291,26 @@ def study(plants: tuple[str, ...] = ("jsbsim", "analytic"), aircraft: str | None
         "plants": list(plants),
         "runs": runs,
         "positivity_caps": caps,
+        "derived_caps": derived_caps(af, F),
     }
+
+
+def derived_caps(airframe: Any, F: tuple[float, float, float]) -> dict[str, dict[str, float]]:
+    """The extended law's ``rate_command_cap: derived`` for each W: the controller's positivity box
+    (controllers.fixed_time_ftc.positivity_box: per-axis limits scaled until sym(M) is positive definite
+    on a grid with the box's corners; fractions of the bounds, ``box_scale`` the scale) and the cap
+    s_k = safety x box_k it commands at most, with the shipped tasks' safety factor."""
+    from controllers.fixed_time_ftc import cap_matrix, positivity_box
+    from flightsim.scenario import load_scenario
+
+    g = load_scenario(SCENARIOS / RUNS[("extended", "task2")]).model.controller.gains["fixed-time-ftc"]
+    safety = float(g.get("rate_command_cap_safety", 0.9))
+    out = {}
+    for w in ("none", "equalise_scheduled"):
+        b = positivity_box(cap_matrix(airframe, w), F)
+        out[w] = {**{f"box_{a}": b["box"][k] for k, a in enumerate("pqr")}, "box_scale": b["scale"][0],
+                  **{f"cap_{a}": safety * b["box"][k] for k, a in enumerate("pqr")}, "safety": safety}  # fmt: skip
+    return out
 
 
 #: how many decimals each quantity is quoted with (docs/claims.md); the test enforces +-1 unit of the
@@ -325,6 +344,8 @@ def rounded(claims: dict[str, Any]) -> dict[str, Any]:
         return v
 
     out = {**claims, "runs": {k: {f: rnd(f, x) for f, x in r.items()} for k, r in claims["runs"].items()}}
+    if "derived_caps" in claims:
+        out["derived_caps"] = {w: {k: rnd("caps", x) for k, x in c.items()} for w, c in claims["derived_caps"].items()}
     if "positivity_caps" in claims:
         out["positivity_caps"] = {
             w: {k: rnd("caps", x) for k, x in c.items()} for w, c in claims["positivity_caps"].items()
@@ -380,6 +401,17 @@ def render(claims: dict[str, Any]) -> str:
               "| W | p | q | r |", "|---|---|---|---|"]  # fmt: skip
         for w, c in caps.items():
             L.append(f"| {w} | " + " | ".join(_fmt(c[k]) for k in "pqr") + " |")
+    dc = claims.get("derived_caps")
+    if dc:
+        L += ["", "The extended law's `rate_command_cap: derived` (controllers/fixed_time_ftc.py, `positivity_box`):",
+              "the box of rates (fractions of the bounds, every axis at once) on which sym(M) is positive definite",
+              "at every point of an 11^3 grid with its corners (the per-axis limits times box scale; 0.99: the",
+              "search's end), and the cap = safety x box that the virtual rate command of (54) is held to:", "",
+              "| W | box p | box q | box r | box scale | safety | cap p | cap q | cap r |",
+              "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+        for w, c in dc.items():
+            L.append(f"| {w} | " + " | ".join(_fmt(c[k]) for k in ("box_p", "box_q", "box_r", "box_scale", "safety",
+                                                                      "cap_p", "cap_q", "cap_r")) + " |")  # fmt: skip
     L += ["", "## How far the adaptive estimates moved", "",
           "Largest |Phi_w^| (35), |Phi_v^| (31), |g_v^| (32), |D^| (rad/s^2) over every UAV and tick; beta^ at the",
           "end of the run over its initial value (largest over the UAVs; 1: it did not move).", "",

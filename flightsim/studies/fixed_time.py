@@ -11,7 +11,9 @@ level (every case here) phi' = p, theta' = q and psi' = r, so E needs at least E
 F_rate the bound on p, q or r (10, 10, 5 deg/s by default). Where that floor is above T_max the
 bound is out of reach by the constraints themselves; those cases are flown long enough to settle
 (2 E / F_rate + 10 s) so their settling time is still measured. The controller commands at most
-s F_rate (``rate_command_fraction`` s), which raises the floor to E / (s F_rate): the "cap floor".
+s F_rate (s = ``rate_command_fraction``, or with ``rate_command_cap: derived`` the derived fraction
+of the axis, controllers.fixed_time_ftc.derived_rate_fractions), which raises the floor to
+E / (s F_rate): the "cap floor".
 
     python -m flightsim.studies.fixed_time [--plant analytic|jsbsim] [--json] [--gains JSON] [--figure PNG]
 """
@@ -22,7 +24,8 @@ import argparse
 import json
 import math
 
-from controllers.fixed_time_ftc import FixedTimeGains, settling_bound
+from controllers.fixed_time_ftc import FixedTimeGains, cap_matrix, derived_rate_fractions, settling_bound
+from flightsim.airframe import load_airframe
 from flightsim.sim import RunResult
 from flightsim.studies.common import fly, paper_gains, series, settling_time
 
@@ -76,6 +79,19 @@ def settle(kind: str, size: float, gains: dict, duration: float, plant: str) -> 
     return settling_time(t[:n], err, 0.5), res
 
 
+def cap_fractions(gains: dict) -> dict[str, float] | None:
+    """The rate-command cap's fraction per Euler angle's rate (phi: p, theta: q, psi: r), or None."""
+    g = FixedTimeGains.model_validate(gains)
+    if g.rate_command_cap == "derived":
+        F = [math.radians(RATE_BOUND_DEGPS[k]) for k in ("phi", "theta", "psi")]
+        fr = derived_rate_fractions(cap_matrix(load_airframe("aerosonde"), g.input_weighting), F,
+                                    g.rate_command_cap_safety)  # fmt: skip
+        return dict(zip(("phi", "theta", "psi"), fr))
+    if g.rate_command_fraction is None:
+        return None
+    return dict.fromkeys(("phi", "theta", "psi"), g.rate_command_fraction)
+
+
 def run(plant: str, gains: dict) -> list[dict]:
     rows = []
     sizes = {"V": [-20.0, -10.0, -5.0, -1.0, 1.0, 5.0, 10.0, 20.0, 30.0],
@@ -83,10 +99,11 @@ def run(plant: str, gains: dict) -> list[dict]:
              "theta": [1.0, 5.0, 10.0, 20.0, 30.0, 40.0, 55.0],
              "psi": [1.0, 5.0, 10.0, 30.0, 45.0, 90.0, 170.0]}  # fmt: skip
     T_max = settling_bound(FixedTimeGains.model_validate(gains))["T_max_w_error"]
+    fracs = cap_fractions(gains)
     for kind, vals in sizes.items():
         for size in vals:
             floor = rate_floor_s(kind, size)
-            frac = gains.get("rate_command_fraction")
+            frac = None if fracs is None or kind == "V" else fracs[kind]
             cap_floor = None if floor is None or frac is None else floor / frac
             long = floor is not None and max(floor, cap_floor or 0.0) > T_max
             duration = max(DURATION_S, 2.0 * floor + 10.0) if long else DURATION_S
