@@ -57,7 +57,7 @@ jit = numba.njit(cache=True, nogil=True)
 #: :data:`controllers._ftc_layout.LAYOUT_DIGEST` of the layout this file's code was compiled for.
 #: numba's cache is keyed on this file and keeps the layout's offsets as they were when it compiled,
 #: so a change of the layout is also an edit here (update the value), which invalidates the cache.
-COMPILED_FOR_LAYOUT = "45240af2819225fc"
+COMPILED_FOR_LAYOUT = "d913fc869a21ca17"
 if L.LAYOUT_DIGEST != COMPILED_FOR_LAYOUT:
     raise RuntimeError(
         f"controllers/_ftc_kernel.py: COMPILED_FOR_LAYOUT is {COMPILED_FOR_LAYOUT!r}, the layout's digest is "
@@ -433,7 +433,7 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
     R2inv[2, 0], R2inv[2, 1], R2inv[2, 2] = 0.0, sf / ct, cf / ct
     R2i = _sv(S, L.S_R2I, 3)
     _matvec(R2, inner, R2i)
-    frac = P_[L.P_RATE_FRACTION]
+    frac = P_[L.P_RATE_FRACTION]  # p's fraction; <= 0: no cap on any axis
     xi_wc = _sv(S, L.S_XI_WC, 3)
     shaping = int(P_[L.P_SHAPING])
     if frac > 0.0 and shaping == L.SH_EULER:  # the Euler-rate demand limited per axis, R2, then per body axis
@@ -449,7 +449,7 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         wb = _sv(S, L.S_WB, 3)
         _matvec(R2, es, wb)
         for k in range(3):
-            lim = frac * IN[L.IN_BOUNDS + L.B_RATE + k]
+            lim = P_[L.P_RATE_FRACTION + k] * IN[L.IN_BOUNDS + L.B_RATE + k]
             w_c = lim * math.tanh(wb[k] / lim)
             xi_wc[k] = w_c / K1[k]
     elif frac > 0.0 and shaping == L.SH_VECTOR:  # w_c tanh(n) / n, n = max_k |w_c,k| / (s F_k)
@@ -457,7 +457,7 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         n = 0.0
         for k in range(3):
             wv[k] = -R2i[k] / lam
-            x = abs(wv[k]) / (frac * IN[L.IN_BOUNDS + L.B_RATE + k])
+            x = abs(wv[k]) / (P_[L.P_RATE_FRACTION + k] * IN[L.IN_BOUNDS + L.B_RATE + k])
             if k == 0 or x > n:
                 n = x
         f = math.tanh(n) / n if n > 0.0 else 1.0
@@ -467,7 +467,7 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         for k in range(3):
             w_c = -R2i[k] / lam  # the body rate (54) asks for, K1 xi_wc
             if frac > 0.0:
-                lim = frac * IN[L.IN_BOUNDS + L.B_RATE + k]
+                lim = P_[L.P_RATE_FRACTION + k] * IN[L.IN_BOUNDS + L.B_RATE + k]
                 w_c = lim * math.tanh(w_c / lim)
             xi_wc[k] = w_c / K1[k]
     # terms of zeta_w (34) that do not depend on the filter state

@@ -277,7 +277,7 @@ P_A_LP = P.field("a_lp")  # dt / (tau + dt) of Remark 2's low-pass
 P_SUBSTEPS = P.field("substeps")  # RK4 sub-steps of the filter
 P_NOMINAL_MOMENT = P.field("nominal_moment")  # NM_* below
 P_WEIGHTING = P.field("weighting")  # WT_* below
-P_RATE_FRACTION = P.field("rate_fraction")  # the rate-command cap s; <= 0: none
+P_RATE_FRACTION = P.field("rate_fraction", 3)  # the rate-command cap s_k per axis p, q, r; <= 0: none
 P_SIDESLIP_K = P.field("sideslip_k")  # sideslip_cancel_fraction
 P_SHAPING = P.field("shaping")  # SH_* below
 P_EULER_CAP = P.field("euler_cap")  # euler_rate_cap
