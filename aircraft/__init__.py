@@ -1,4 +1,4 @@
-"""Aircraft data shipped with flightsim.
+"""Aircraft data shipped with flightsim: the data package ``flightsim.aircraft`` (this folder).
 
 Each sub-folder ``<name>/`` holds ``airframe.yaml`` (the single source of truth for the
 airframe's numbers, read by the analytic plant and by the controllers' nominal model) and,

@@ -25,11 +25,11 @@ from typing import Annotated, ClassVar
 
 from pydantic import Field
 
-from controllers._scaling import inv3, matmul, matTvec, matvec
 from flightsim.aero import control_effectiveness, forces_moments
 from flightsim.airframe import Airframe
 from flightsim.atmosphere import G0
 from flightsim.control import Controller, ControllerContext, Gains, Message, attitude_error
+from flightsim.controllers._scaling import inv3, matmul, matTvec, matvec
 from flightsim.plants.base import Command, State
 from flightsim.reference import Reference
 

@@ -42,9 +42,16 @@ from typing import ClassVar
 
 from pydantic import Field, model_validator
 
-from controllers import register
-from controllers._backstepping import LUMPED_TELEMETRY, CascadeController, CascadeGains, Vec3, leaky_step, three
 from flightsim.control import ControllerContext
+from flightsim.controllers import register
+from flightsim.controllers._backstepping import (
+    LUMPED_TELEMETRY,
+    CascadeController,
+    CascadeGains,
+    Vec3,
+    leaky_step,
+    three,
+)
 
 SURFACES = ("aileron", "elevator", "rudder")
 

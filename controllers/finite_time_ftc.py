@@ -39,9 +39,16 @@ from typing import ClassVar
 
 from pydantic import Field
 
-from controllers import register
-from controllers._backstepping import LUMPED_TELEMETRY, CascadeController, CascadeGains, Vec3, leaky_step, three
-from controllers._scaling import sig
+from flightsim.controllers import register
+from flightsim.controllers._backstepping import (
+    LUMPED_TELEMETRY,
+    CascadeController,
+    CascadeGains,
+    Vec3,
+    leaky_step,
+    three,
+)
+from flightsim.controllers._scaling import sig
 
 
 class FiniteTimeGains(CascadeGains):

@@ -57,8 +57,11 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from controllers import register
-from controllers._backstepping import (
+from flightsim.aero import control_effectiveness, forces_moments
+from flightsim.atmosphere import G0
+from flightsim.control import BOUND_FIELDS, Controller, ControllerContext, Gains, Message, attitude_error, message
+from flightsim.controllers import register
+from flightsim.controllers._backstepping import (
     euler_matrices,
     gyro_accel,
     lambda_i,
@@ -67,10 +70,7 @@ from controllers._backstepping import (
     shape_rate_command,
     speed_drift,
 )
-from controllers._scaling import inv3, matmul, matTvec, matvec, norm, powvec, scale, sig
-from flightsim.aero import control_effectiveness, forces_moments
-from flightsim.atmosphere import G0
-from flightsim.control import BOUND_FIELDS, Controller, ControllerContext, Gains, Message, attitude_error, message
+from flightsim.controllers._scaling import inv3, matmul, matTvec, matvec, norm, powvec, scale, sig
 from flightsim.plants.base import Command, State
 from flightsim.reference import Reference
 
@@ -360,7 +360,7 @@ def _numba_importable() -> bool:
 
 def _load_kernel():
     """controllers._ftc_kernel (imports numba), or ImportError."""
-    from controllers import _ftc_kernel
+    from flightsim.controllers import _ftc_kernel
 
     return _ftc_kernel
 

@@ -27,8 +27,8 @@ of the virtual rate command (``rate_command_fraction``, shared with ``fixed-time
 
 from __future__ import annotations
 
-from controllers import register
-from controllers._backstepping import CascadeController, CascadeGains
+from flightsim.controllers import register
+from flightsim.controllers._backstepping import CascadeController, CascadeGains
 
 
 class NonlinearGains(CascadeGains):

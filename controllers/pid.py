@@ -19,9 +19,9 @@ from collections.abc import Mapping
 
 from pydantic import Field
 
-from controllers import register
 from flightsim.aero import control_effectiveness
 from flightsim.control import Controller, ControllerContext, Gains, Message
+from flightsim.controllers import register
 from flightsim.frames import wrap_pi
 from flightsim.plants.base import Command, State
 from flightsim.reference import Reference

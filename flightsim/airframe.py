@@ -121,10 +121,9 @@ class Airframe:
 
 
 def aircraft_root() -> Path:
-    """Folder holding the shipped aircraft: the ``aircraft`` package installed beside ``flightsim``
-    (the same folder in a source tree, an editable and a regular install). Found through
-    ``flightsim``'s own location, never by importing ``aircraft``, so a folder named ``aircraft`` in
-    the working directory cannot shadow it."""
+    """Folder holding the shipped aircraft: the data package ``flightsim.aircraft`` (the repository's
+    ``aircraft/``), found through importlib.resources (:func:`flightsim.resources.shipped_dir`), never
+    through the working directory."""
     from flightsim.resources import shipped_dir
 
     return shipped_dir("aircraft")

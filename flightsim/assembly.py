@@ -12,8 +12,7 @@ import platform
 from collections.abc import Callable
 from typing import Any
 
-import controllers
-from flightsim import __version__
+from flightsim import __version__, controllers
 from flightsim.airframe import Airframe, aircraft_root, load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import BoundsSchedule, Controller, ControllerContext

@@ -422,7 +422,8 @@ def peak_rss_mb(scenario_path: str | Path, duration_s: float, plant: str, contro
         "print(ru(resource.RUSAGE_SELF).ru_maxrss, ru(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
     )
     out = subprocess.run(
-        [sys.executable, "-c", code, str(scenario_path), repr(duration_s), plant, controller],
+        # -P: the child imports the flightsim this process runs, not a source tree in the working directory
+        [sys.executable, "-P", "-c", code, str(scenario_path), repr(duration_s), plant, controller],
         check=True,
         capture_output=True,
         text=True,

@@ -102,7 +102,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     sc = loaded.model
     plant = args.plant or sc.plant
     ctrl = args.controller or sc.controller.name
-    import controllers
+    from flightsim import controllers
 
     if plant == "analytic" and sc.environment.turbulence.model != "none":
         raise FlightsimError(
@@ -286,7 +286,7 @@ def _say(args: argparse.Namespace, label: str) -> None:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    import controllers
+    from flightsim import controllers
     from flightsim.analysis import compare as C
 
     _check_aircraft_option(args)
@@ -429,7 +429,7 @@ class _ControllerNames(str):
     (importing every controller takes a second or two): argparse formats a help with ``%``."""
 
     def __mod__(self, params: object) -> str:
-        import controllers
+        from flightsim import controllers
 
         return f"{self}: {', '.join(controllers.available())}"
 

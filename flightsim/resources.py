@@ -1,8 +1,15 @@
-"""The data shipped beside the ``flightsim`` package: ``aircraft/``, ``scenarios/`` and ``sweeps/``.
+"""The files shipped inside the ``flightsim`` package, found through :mod:`importlib.resources`.
 
-Each is a data-only package installed next to ``flightsim`` (the same folders in a source tree, an
-editable and a regular install), found through ``flightsim``'s own location and never by importing
-it first, so a folder of the same name in the working directory cannot shadow it.
+Four folders, all package data of ``flightsim`` (pyproject.toml ``[tool.setuptools]``):
+
+- ``aircraft``, ``scenarios``, ``sweeps``: the data packages ``flightsim.aircraft``,
+  ``flightsim.scenarios`` and ``flightsim.sweeps``, the repository's top-level ``aircraft/``,
+  ``scenarios/`` and ``sweeps/`` installed inside the namespace (``package-dir``);
+- ``data``: ``flightsim/data/`` (the CI bands, the claims study's numbers, the Foxglove layout).
+
+The same calls work in a regular install (site-packages/flightsim/...) and an editable one (the
+repository's folders); they never read the working directory, and a folder of the same name there
+cannot shadow them.
 """
 
 from __future__ import annotations
@@ -11,14 +18,20 @@ from importlib.resources import files
 from pathlib import Path
 
 #: The shipped data folders.
-SHIPPED = ("aircraft", "scenarios", "sweeps")
+SHIPPED = ("aircraft", "scenarios", "sweeps", "data")
 
 
 def shipped_dir(name: str) -> Path:
-    """Folder of the shipped data package ``name`` (one of :data:`SHIPPED`)."""
+    """Folder of the shipped data ``name`` (one of :data:`SHIPPED`) on disk."""
     if name not in SHIPPED:
         raise ValueError(f"shipped data: expected one of {', '.join(SHIPPED)}, got {name!r}")
-    here = Path(__file__).resolve().parent.parent / name
-    if (here / "__init__.py").is_file():
-        return here
-    return Path(str(files(name)))  # unusual layouts: fall back to the import system
+    res = files("flightsim") / "data" if name == "data" else files(f"flightsim.{name}")
+    path = Path(str(res))
+    if not path.is_dir():
+        raise FileNotFoundError(f"shipped data {name!r}: {path} is not a folder (flightsim installed from a zip?)")
+    return path
+
+
+def data_file(name: str) -> Path:
+    """Path of the file ``name`` in ``flightsim/data/`` (it need not exist: a study writes its own)."""
+    return shipped_dir("data") / name

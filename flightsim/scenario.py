@@ -580,7 +580,7 @@ def _check_reference(sc: Scenario, bounds: _ConstraintBounds, errs: list[str]) -
 def _check_controller(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
     """``controller``: a registered name; gains only for registered controllers, each valid for its
     controller's GainsModel."""
-    import controllers
+    from flightsim import controllers
 
     names = controllers.available()
     if sc.controller.name not in names:

@@ -1,2 +1,2 @@
-"""Shipped scenarios (YAML), installed as package data so that the CLI and the studies find them
-through flightsim.resources.shipped_dir."""
+"""Shipped scenarios (YAML): the data package ``flightsim.scenarios`` (this folder, mapped into the
+namespace by pyproject.toml), found through flightsim.resources.shipped_dir."""

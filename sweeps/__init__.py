@@ -1,2 +1,2 @@
-"""Shipped sweeps (YAML), installed as package data so that the CLI and the studies find them
-through flightsim.resources.shipped_dir."""
+"""Shipped sweeps (YAML): the data package ``flightsim.sweeps`` (this folder, mapped into the
+namespace by pyproject.toml), found through flightsim.resources.shipped_dir."""

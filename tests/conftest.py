@@ -3,18 +3,27 @@
 from __future__ import annotations
 
 import copy
+import sys
 from pathlib import Path
 
 import pytest
 import yaml
 from hypothesis import settings
 
+from flightsim.resources import shipped_dir
+
 # No timed assertions: hypothesis's per-example deadline fails a correct test on a loaded machine.
 settings.register_profile("flightsim", deadline=None)
 settings.load_profile("flightsim")
 
+#: The repository (its pyproject.toml, docs, foxglove/); the shipped data is read from the installed
+#: package (SCENARIOS), so the tests see the layout a user gets.
 ROOT = Path(__file__).resolve().parents[1]
-SCENARIOS = ROOT / "scenarios"
+SCENARIOS = shipped_dir("scenarios")
+#: argv head of a child Python that imports the flightsim under test (the installed one): ``-P`` keeps
+#: the child's working directory off sys.path, where the repository's source tree would shadow a
+#: regular install (flightsim/__init__.py refuses that with one ImportError).
+PYTHON = (sys.executable, "-P")
 
 BASE = {
     "name": "unit",

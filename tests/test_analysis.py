@@ -161,7 +161,7 @@ def test_a_figure_for_each_shipped_scenario(path, tmp_path):
 def test_adaptive_figure_names_are_estimates_the_controller_logs():
     """Every estimate the adaptive figure plots is a logged fixed-time-ftc telemetry key, the
     moment estimate D^ included (a renamed key would silently drop its panel)."""
-    from controllers._ftc_kernel import TEL_KEYS
     from flightsim.analysis.plots import ADAPTIVE_FIELDS
+    from flightsim.controllers._ftc_kernel import TEL_KEYS
 
     assert {"D_hat_p", "D_hat_q", "D_hat_r", "Phi_w", "beta_w"} <= set(ADAPTIVE_FIELDS) <= set(TEL_KEYS)

@@ -12,13 +12,18 @@ import pytest
 import scipy.linalg
 import yaml
 
-import controllers
 from conftest import BASE, SCENARIOS
-from controllers._backstepping import CascadeController
-from controllers.finite_time_ftc import FiniteTimeFTC, FiniteTimeGains, attitude_settling_bound, settling_bound
+from flightsim import controllers
 from flightsim.airframe import load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import Bounds, ControllerContext
+from flightsim.controllers._backstepping import CascadeController
+from flightsim.controllers.finite_time_ftc import (
+    FiniteTimeFTC,
+    FiniteTimeGains,
+    attitude_settling_bound,
+    settling_bound,
+)
 from flightsim.log.sink import MemorySink
 from flightsim.plants.base import State
 from flightsim.reference import PiecewiseReference

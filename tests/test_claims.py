@@ -18,8 +18,8 @@ import math
 import pytest
 from pydantic import ValidationError
 
-from controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
 from flightsim.analysis.plots import command_split as plot_split
+from flightsim.controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
 from flightsim.studies import claims as C
 from flightsim.studies.common import paper_gains
 

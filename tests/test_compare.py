@@ -9,8 +9,8 @@ import math
 import numpy as np
 import pytest
 
-import controllers
 from conftest import SCENARIOS
+from flightsim import controllers
 from flightsim.analysis import compare as C
 from flightsim.cli import main
 from flightsim.log.reader import read_log

@@ -14,11 +14,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from conftest import SCENARIOS
-from controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains
 from flightsim.aero import control_effectiveness, forces_moments
 from flightsim.airframe import load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import Bounds, BoundsSchedule, Controller, ControllerContext, Message
+from flightsim.controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains
 from flightsim.errors import ConstraintViolation
 from flightsim.log.sink import MemorySink
 from flightsim.plants.base import State
@@ -27,7 +27,7 @@ from flightsim.scenario import LoadedScenario, load_scenario
 from flightsim.sim import Simulation
 from flightsim.trim import trim
 
-K = pytest.importorskip("controllers._ftc_kernel", reason="numba is not installed")
+K = pytest.importorskip("flightsim.controllers._ftc_kernel", reason="numba is not installed")
 AF = load_airframe("aerosonde")
 A = K.pack_airframe(AF)
 
@@ -187,7 +187,7 @@ def test_kernel_raises_the_python_constraint_violation():
 
 def test_implementation_selection(monkeypatch):
     assert FixedTimeFTC(_ctx(), FixedTimeGains()).implementation == "numba"  # auto, numba installed
-    import controllers.fixed_time_ftc as ftc
+    import flightsim.controllers.fixed_time_ftc as ftc
 
     monkeypatch.setattr(ftc, "_numba_importable", lambda: False)
     assert FixedTimeFTC(_ctx(), FixedTimeGains()).implementation == "python"
@@ -298,8 +298,8 @@ def test_the_kernels_entry_point_is_its_compiled_code():
 
     import numpy as np
 
-    import controllers._ftc_kernel as K
-    from controllers.fixed_time_ftc import _kernel_entry
+    import flightsim.controllers._ftc_kernel as K
+    from flightsim.controllers.fixed_time_ftc import _kernel_entry
 
     entry = _kernel_entry(K)
     assert entry is not K._ftc_step and callable(entry)

@@ -8,12 +8,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import controllers
-from controllers._scaling import scale, sig
-from controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains, filter_step, settling_bound
+from flightsim import controllers
 from flightsim.airframe import load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import Bounds, ControllerContext, Message
+from flightsim.controllers._scaling import scale, sig
+from flightsim.controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains, filter_step, settling_bound
 from flightsim.errors import ConstraintViolation
 from flightsim.plants.base import State
 from flightsim.reference import PiecewiseReference

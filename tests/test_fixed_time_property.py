@@ -6,7 +6,7 @@ the rate constraints allow, and without reaching a constraint."""
 
 import pytest
 
-from controllers.fixed_time_ftc import FixedTimeGains, settling_bound
+from flightsim.controllers.fixed_time_ftc import FixedTimeGains, settling_bound
 from flightsim.studies.common import paper_gains
 from flightsim.studies.fixed_time import rate_floor_s, settle
 

@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
-from conftest import ROOT, write_scenario
+from conftest import ROOT, SCENARIOS, write_scenario
 from flightsim.frames import R1
 from flightsim.log.contract import FOXGLOVE_TOPICS, FOXGLOVE_UAV_TOPICS, foxglove_schema, foxglove_schema_name
 from flightsim.log.foxglove import GeodeticOrigin, enu_flu_quaternion, layout, open_log
 from flightsim.log.reader import read_log
+from flightsim.resources import data_file
 from flightsim.scenario import load_scenario
 from flightsim.sim import Simulation
 
@@ -154,7 +155,7 @@ def test_foxglove_log_is_deterministic(fox_log):
 def test_shipped_layout_is_generated_and_names_topics_the_log_has(fox_log):
     from flightsim.log.foxglove import layout_json
 
-    for shipped in (ROOT / "foxglove" / "flightsim-layout.json", ROOT / "flightsim" / "data" / "flightsim-layout.json"):
+    for shipped in (ROOT / "foxglove" / "flightsim-layout.json", data_file("flightsim-layout.json")):
         assert shipped.read_text() == layout_json(3), f"{shipped}: regenerate with flightsim layout --uavs 3 -o ..."
     L = read_log(fox_log[0])
     cfg = layout(2)["configById"]
@@ -206,8 +207,8 @@ def test_layout_command_writes_the_layout_of_n_uavs_and_of_a_scenario(tmp_path, 
     assert main(["layout", "--uavs", "6", "--app", "lichtblick", "-o", str(out)]) == 0
     assert json.loads(out.read_text()) == layout(6, app="lichtblick")
     capsys.readouterr()
-    assert main(["layout", str(ROOT / "scenarios" / "fixed_time_single.yaml")]) == 0
-    n = len(load_scenario(ROOT / "scenarios" / "fixed_time_single.yaml").model.uavs)
+    assert main(["layout", str(SCENARIOS / "fixed_time_single.yaml")]) == 0
+    n = len(load_scenario(SCENARIOS / "fixed_time_single.yaml").model.uavs)
     assert json.loads(capsys.readouterr().out) == layout(n)
     assert main(["layout", "--uavs", "2", "--follow", "3"]) == 1
     assert "--follow: expected a UAV from 1 to 2, got 3" in capsys.readouterr().err

@@ -9,7 +9,6 @@ import errno
 import os
 import signal
 import subprocess
-import sys
 import textwrap
 import time
 from pathlib import Path
@@ -17,7 +16,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, SCENARIOS, sigint_as_in_a_terminal, write_scenario
+from conftest import PYTHON, SCENARIOS, sigint_as_in_a_terminal, write_scenario
 from flightsim import scenario as S
 from flightsim import yaml_input
 from flightsim.cli import main
@@ -27,11 +26,11 @@ from flightsim.log.reader import LogError, read_log
 from flightsim.scenario import ScenarioError, check_times, load_scenario
 from flightsim.sim import Simulation
 
-ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+ENV = dict(os.environ)
 
 
 def _cli(*args: str, cwd: Path | None = None, **kw) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "flightsim", *args], cwd=cwd, env=ENV, text=True,
+    return subprocess.Popen([*PYTHON, "-m", "flightsim", *args], cwd=cwd, env=ENV, text=True,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)  # fmt: skip
 
 
@@ -156,7 +155,7 @@ def test_an_alias_bomb_is_refused_under_a_memory_ceiling(tmp_path, base_scenario
         sys.exit(main(["validate", {str(p)!r}]))
         """
     )
-    r = subprocess.run([sys.executable, "-c", code], env=ENV, capture_output=True, text=True, timeout=120)
+    r = subprocess.run([*PYTHON, "-c", code], env=ENV, capture_output=True, text=True, timeout=120)
     assert r.returncode == 1, r.stderr
     (line,) = r.stderr.splitlines()
     assert line.startswith(f"{p}: line ") and f"expand to more than {S.MAX_ALIAS_NODES} nodes" in line
@@ -320,7 +319,7 @@ def test_a_full_file_system_through_the_cli(tmp_path, base_scenario):
     try:
         base_scenario["duration_s"] = 10.0
         p = write_scenario(tmp_path, base_scenario)
-        r = subprocess.run([sys.executable, "-m", "flightsim", "run", str(p), "-o", str(mnt / "x.mcap"), "-q"],
+        r = subprocess.run([*PYTHON, "-m", "flightsim", "run", str(p), "-o", str(mnt / "x.mcap"), "-q"],
                            env=ENV, capture_output=True, text=True, timeout=300)  # fmt: skip
         assert r.returncode == 1
         assert r.stderr.splitlines()[-1].startswith(f"error: {mnt / 'x.mcap'}: cannot write the log: No space left")
@@ -419,7 +418,7 @@ def test_usage_errors_exit_1_and_the_first_minutes(capsys, monkeypatch):
     with pytest.raises(SystemExit):
         main(["run", "--help"])
     h = " ".join(capsys.readouterr().out.split())
-    import controllers
+    from flightsim import controllers
 
     assert "registered: " + ", ".join(controllers.available()) in h
     assert "flightsim report LOG" in h and "--force" in h and "--no-limits" in h
@@ -442,7 +441,7 @@ def test_a_real_ctrl_c_during_set_up_leaves_no_log(tmp_path, base_scenario):
     out = tmp_path / "logs" / "x.mcap"
     argv = ["run", str(p), "-o", str(out)]
     code = f"import sys, flightsim.cli as c; c.SETUP_NOTICE_S = 0.01; sys.exit(c.main({argv!r}))"
-    proc = subprocess.Popen([sys.executable, "-c", code], env=ENV, text=True, stdout=subprocess.PIPE,
+    proc = subprocess.Popen([*PYTHON, "-c", code], env=ENV, text=True, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, preexec_fn=sigint_as_in_a_terminal)  # fmt: skip
     assert proc.stderr.readline().startswith("setting up:")
     proc.send_signal(signal.SIGINT)

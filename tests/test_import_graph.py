@@ -6,15 +6,27 @@ modules of its strongly connected component."""
 from __future__ import annotations
 
 import ast
+import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-#: The repository folders that hold the package's modules.
-PACKAGES = ("flightsim", "controllers", "aircraft", "scenarios", "sweeps")
+#: The repository folders that hold the package's modules -> the package each installs as
+#: (pyproject.toml package-dir: controllers/ is flightsim.controllers, ...).
+FOLDERS = {
+    "flightsim": "flightsim",
+    **{
+        folder: pkg
+        for pkg, folder in tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"][
+            "package-dir"
+        ].items()
+    },
+}
+PACKAGES = tuple(FOLDERS)
 
 
 def module_name(path: Path) -> str:
-    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    folder, *rest = path.relative_to(ROOT).with_suffix("").parts
+    parts = [*FOLDERS[folder].split("."), *rest]
     if parts[-1] == "__init__":
         parts.pop()
     return ".".join(parts)
@@ -30,6 +42,15 @@ def _runtime_nodes(tree: ast.AST):
             todo.extend(node.orelse)
             continue
         todo.extend(ast.iter_child_nodes(node))
+
+
+def imported_names(path: Path):
+    """The absolute module names of the imports in ``path`` that run (relative ones left out)."""
+    for node in _runtime_nodes(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            yield from (a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and not node.level and node.module:
+            yield node.module
 
 
 def import_graph() -> dict[str, set[str]]:
@@ -103,7 +124,24 @@ def test_cycles_are_found():
 def test_the_package_has_no_import_cycle():
     graph = import_graph()
     assert "flightsim.sim" in graph and "flightsim.events" in graph["flightsim.sim"]
+    assert "flightsim.controllers" in graph["flightsim.controllers.pid"]
+    assert "flightsim.controllers._backstepping" in graph["flightsim.controllers.nonlinear"]
+    assert "flightsim.controllers" in graph["flightsim.assembly"]
     assert cycles(graph) == []
+
+
+def test_nothing_imports_a_repository_folder_by_its_folder_name():
+    """``controllers``, ``aircraft``, ... exist only inside flightsim once installed: an import of the bare
+    name would fail there (and be missing from the graph above)."""
+    bare = set(FOLDERS) - {"flightsim"}
+    found = [
+        (p.relative_to(ROOT).as_posix(), name)
+        for folder in (*FOLDERS, "tests")
+        for p in (ROOT / folder).rglob("*.py")
+        for name in imported_names(p)
+        if name.split(".")[0] in bare
+    ]
+    assert found == []
 
 
 def test_the_loop_does_not_import_the_mcap_backend():

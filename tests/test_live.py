@@ -7,12 +7,11 @@ import re
 import signal
 import struct
 import subprocess
-import sys
 
 import pytest
 from mcap.reader import make_reader
 
-from conftest import ROOT, sigint_as_in_a_terminal, write_scenario
+from conftest import PYTHON, ROOT, sigint_as_in_a_terminal, write_scenario
 from flightsim.cli import main
 from flightsim.log.foxglove import open_log
 from flightsim.log.live import LiveServer, SdkSink
@@ -28,7 +27,7 @@ SUBPROTOCOL = "foxglove.sdk.v1"
 def _start(tmp_path, data: dict, *extra: str) -> tuple[subprocess.Popen, str]:
     """``flightsim run --live --port 0`` of ``data`` in a child (Ctrl-C as in a terminal); the URL it prints."""
     p = write_scenario(tmp_path, data)
-    cmd = [sys.executable, "-m", "flightsim", "run", str(p), "--live", "--port", "0", "-o", str(tmp_path / "live.mcap")]
+    cmd = [*PYTHON, "-m", "flightsim", "run", str(p), "--live", "--port", "0", "-o", str(tmp_path / "live.mcap")]
     proc = subprocess.Popen(
         [*cmd, *extra], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         preexec_fn=sigint_as_in_a_terminal,

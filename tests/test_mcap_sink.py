@@ -3,15 +3,13 @@ plain McapWriter calls, a complete and readable log after a run that fails, and 
 failures surfacing in the run's process."""
 
 import io
-import os
 import subprocess
-import sys
 import textwrap
 
 import pytest
 from mcap.reader import SeekingReader
 
-from conftest import ROOT, AtCall, raising, wrapping, write_scenario
+from conftest import PYTHON, AtCall, raising, wrapping, write_scenario
 from flightsim.log.mcap_sink import BATCH_MESSAGES, McapSink, WriterError, log_time_ns
 from flightsim.log.mcap_writer import McapWriter
 from flightsim.log.reader import read_log
@@ -171,8 +169,7 @@ def test_the_log_opens_when_the_runs_process_dies_without_closing(tmp_path):
         os._exit(3)
         """
     )
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
-    rc = subprocess.run([sys.executable, "-c", code], env=env, timeout=120).returncode
+    rc = subprocess.run([*PYTHON, "-c", code], timeout=120).returncode
     assert rc == 3
     for _ in range(200):  # the writer finishes in the background
         try:

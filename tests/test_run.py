@@ -6,13 +6,12 @@ import math
 import os
 import signal
 import subprocess
-import sys
 
 import jsonschema
 import numpy as np
 import pytest
 
-from conftest import SCENARIOS, AtCall, raising, sigint_as_in_a_terminal, wrapping, write_scenario
+from conftest import PYTHON, SCENARIOS, AtCall, raising, sigint_as_in_a_terminal, wrapping, write_scenario
 from flightsim.cli import main
 from flightsim.errors import ConstraintViolation
 from flightsim.log.mcap_sink import McapSink, epoch_ns
@@ -253,7 +252,7 @@ def test_console_script_runs_in_a_subprocess(tmp_path, base_scenario):
     p = write_scenario(tmp_path, base_scenario)
     env = dict(os.environ)
     r = subprocess.run(
-        [sys.executable, "-m", "flightsim", "run", str(p), "-o", "out.mcap", "-q"],
+        [*PYTHON, "-m", "flightsim", "run", str(p), "-o", "out.mcap", "-q"],
         cwd=tmp_path,
         capture_output=True,
         text=True,
@@ -312,7 +311,7 @@ def test_sigint_to_the_cli_leaves_a_log_that_opens(tmp_path, base_scenario):
     base_scenario["duration_s"] = 600.0  # far longer than the test waits
     p = write_scenario(tmp_path, base_scenario)
     out = tmp_path / "cut.mcap"
-    proc = subprocess.Popen([sys.executable, "-m", "flightsim", "run", str(p), "-o", str(out), "-q"],
+    proc = subprocess.Popen([*PYTHON, "-m", "flightsim", "run", str(p), "-o", str(out), "-q"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=sigint_as_in_a_terminal)  # fmt: skip
 

@@ -17,7 +17,7 @@ import yaml
 from conftest import BASE
 from flightsim.analysis.metrics import metrics_of
 from flightsim.campaigns.plots import plot_results, success_by_severity
-from flightsim.campaigns.runner import JSONL, run_local, run_one, run_sweep
+from flightsim.campaigns.runner import JSONL, _check_ray_working_directory, run_local, run_one, run_sweep
 from flightsim.campaigns.spec import SweepError, expand, load_sweep, run_seed, set_path
 from flightsim.cli import main
 from flightsim.log.foxglove import open_log
@@ -191,8 +191,11 @@ def test_team_generates_uavs_and_topologies(tmp_path: Path) -> None:
 # -- engines ---------------------------------------------------------------------------------------
 
 
-def test_local_and_ray_engines_give_identical_rows(tmp_path: Path) -> None:
+def test_local_and_ray_engines_give_identical_rows(tmp_path: Path, monkeypatch) -> None:
     ray = pytest.importorskip("ray", reason="ray is not installed (pip install '.[ray]'; CI installs it)")
+    # Ray puts the driver's working directory first on its workers' sys.path: not the repository, whose
+    # flightsim/ is a source tree, but a folder without one (the workers import the installed flightsim)
+    monkeypatch.chdir(tmp_path)
     ls = load_sweep(_write(tmp_path, SMALL))
     local = run_sweep(ls, tmp_path / "local", engine="local", workers=2, progress=False)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
@@ -263,6 +266,22 @@ def test_a_resumed_sweep_flies_only_what_is_missing(tmp_path: Path) -> None:
     assert len(json.loads((out / "results.json").read_text())["rows"]) == 4
 
 
+def test_ray_engine_refuses_a_source_tree_in_the_working_directory(tmp_path, monkeypatch, capsys):
+    import flightsim
+
+    (tmp_path / "flightsim").mkdir()
+    (tmp_path / "flightsim" / "__init__.py").write_text("")
+    monkeypatch.chdir(tmp_path)
+    p = _write(tmp_path, {"runs": [{}]})
+    assert main(["sweep", str(p), "--engine", "ray", "-o", str(tmp_path / "o"), "-q"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: --engine ray: Ray workers import from the working directory first, and {tmp_path}")
+    assert err.endswith("or install the source tree with pip install -e .")
+    # the folder holding the flightsim this process runs is not refused (an editable install's repository)
+    monkeypatch.chdir(Path(flightsim.__file__).resolve().parents[1])
+    _check_ray_working_directory(Path.cwd())
+
+
 def test_ray_engine_without_ray_is_a_clear_error(tmp_path: Path, monkeypatch, capsys) -> None:
     import builtins
 
@@ -320,5 +339,5 @@ def test_ci_runs_the_readme_test_command_with_the_ray_extra() -> None:
     root = Path(__file__).resolve().parents[1]
     readme = (root / "README.md").read_text()
     command = next(line for line in readme.splitlines() if line.startswith("pip install") and "pytest" in line)
-    assert command == 'pip install ".[test,ray]" && python -m pytest'
+    assert command == 'pip install ".[test,ray]" && pytest'
     assert command in (root / ".ci" / "run").read_text().splitlines()

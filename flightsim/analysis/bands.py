@@ -37,9 +37,10 @@ from typing import Any
 
 from flightsim.analysis.compare import DEG, flat_metrics, unit_of
 from flightsim.errors import FlightsimError
+from flightsim.resources import data_file, shipped_dir
 
 #: The committed bands (package data).
-BANDS_FILE = Path(__file__).resolve().parents[1] / "data" / "bands.yaml"
+BANDS_FILE = data_file("bands.yaml")
 #: The log rates of the CI runs: every topic the metrics read at every tick, the controller's
 #: telemetry (read only for its T_max fields, logged from the first tick) and the topics no metric
 #: reads once; so the CI metrics equal those of a full log (``flightsim compare-plants``).
@@ -105,7 +106,6 @@ def task_scenario(bands: Mapping[str, Any], entry: str) -> Any:
     plant on the shipped file itself (the nominal model, no uncertainty)."""
     import json
 
-    from flightsim.resources import shipped_dir
     from flightsim.scenario import LoadedScenario, ScenarioError, parse_scenario, read_yaml
 
     task = bands["tasks"][entry]

@@ -68,7 +68,7 @@ def check_plant(loaded: Any, plant: str) -> None:
 
 def check_controllers(names: Sequence[str]) -> list[str]:
     """``names`` if every one is registered; else one error naming the unknown ones and the known."""
-    import controllers
+    from flightsim import controllers
     from flightsim.errors import FlightsimError
 
     known = controllers.available()

@@ -245,6 +245,21 @@ def run_local(specs: list[RunSpec], workers: int, on_row: OnRow) -> None:
                 pending.append(s)
 
 
+def _check_ray_working_directory(cwd: Path) -> None:
+    """Ray puts the driver's working directory first on its workers' sys.path: a ``flightsim`` source
+    tree there that is not the flightsim this process imported would be the workers' (and refuse to
+    import, flightsim/__init__.py), so each run would fail as ``worker_lost``; one error instead."""
+    import flightsim
+
+    tree = cwd / "flightsim"
+    if (tree / "__init__.py").is_file() and tree.resolve() != Path(flightsim.__file__).resolve().parent:
+        raise FlightsimError(
+            f"--engine ray: Ray workers import from the working directory first, and {tree} is a source tree, "
+            f"not the installed flightsim this sweep runs ({Path(flightsim.__file__).parent}): run the sweep from "
+            "another folder, or install the source tree with pip install -e ."
+        )
+
+
 def run_ray(specs: list[RunSpec], workers: int | None, address: str | None, on_row: OnRow) -> None:
     """Fly ``specs`` as Ray tasks (one CPU each). Uses the Ray the caller initialised, else starts
     one: locally with ``workers`` CPUs, or joined to the cluster at ``address``. At most ``workers``
@@ -255,6 +270,7 @@ def run_ray(specs: list[RunSpec], workers: int | None, address: str | None, on_r
         raise FlightsimError(
             '--engine ray needs Ray, which is not installed: pip install "flightsim[ray]" (or use --engine local)'
         ) from None
+    _check_ray_working_directory(Path.cwd())
     started = False
     if not ray.is_initialized():
         kw: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}

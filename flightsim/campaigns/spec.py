@@ -295,7 +295,7 @@ def _check(sw: Sweep, src: str) -> list[str]:
             if d.choice is not None and not d.choice:
                 bad(f"{where}.choice", "expected at least one value")
     if sw.controller is not None:
-        import controllers
+        from flightsim import controllers
 
         if sw.controller not in controllers.available():
             bad("controller", f"expected one of {controllers.available()}, got {sw.controller!r}")

@@ -37,11 +37,11 @@ import numpy as np
 from flightsim.aero import control_effectiveness
 from flightsim.airframe import load_airframe
 from flightsim.atmosphere import isa_density
-from flightsim.resources import shipped_dir
+from flightsim.resources import data_file, shipped_dir
 
 SCENARIOS = shipped_dir("scenarios")
 ROOT = Path(__file__).resolve().parents[2]
-CLAIMS_JSON = Path(__file__).resolve().parents[1] / "data" / "claims.json"
+CLAIMS_JSON = data_file("claims.json")
 CLAIMS_MD = ROOT / "docs" / "claims.md"
 
 #: (law, task) -> scenario file

@@ -22,7 +22,7 @@ import argparse
 import json
 import math
 
-from controllers.fixed_time_ftc import FixedTimeGains, settling_bound
+from flightsim.controllers.fixed_time_ftc import FixedTimeGains, settling_bound
 from flightsim.sim import RunResult
 from flightsim.studies.common import fly, paper_gains, series, settling_time
 
