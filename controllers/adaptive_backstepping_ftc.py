@@ -11,7 +11,7 @@ The effectiveness laws are normalised gradient laws (Ioannou and Sun, Robust Ada
 the fourth power of the airspeed (B ~ qbar and the trim deflection grows with speed) and, measured,
 the elevator estimate went unstable at 58 m/s in Task 1 with gamma_theta = 5.
 
-Structure: :class:`controllers._backstepping.CascadeController` (the same errors, command filter and
+Structure: :class:`flightsim.controllers._backstepping.CascadeController` (the same errors, command filter and
 nominal inversion as ``nonlinear``, linear error feedback) plus certainty-equivalence estimates of
 the actuator fault model of (12), (16), applied = rho command + bias, and of a lumped uncertainty:
 

@@ -6,7 +6,7 @@ UAVs with prescribed performance," J. Franklin Inst., vol. 357, no. 16, pp. 1183
 (backstepping with fractional-power error terms for finite-time convergence of the synchronisation
 errors, adaptive compensation of the faults and disturbances).
 
-Structure: :class:`controllers._backstepping.CascadeController` (the paper's errors (25), the command
+Structure: :class:`flightsim.controllers._backstepping.CascadeController` (the paper's errors (25), the command
 filter and the nominal inversion shared with ``nonlinear``) with finite-time stabilising terms,
 one exponent 0 < a < 1 for all loops, and sigma-modified estimates of the lumped uncertainty (the
 faults' effect B((rho - 1) delta + bias), disturbances and model error, one per loop axis):

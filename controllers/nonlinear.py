@@ -5,7 +5,7 @@ In the spirit of the paper's comparison [31]: O. Espen, S. Rune and K. Raymond, 
 waypoint tracking of a fixed-wing UAV," IFAC Proc., vol. 46, no. 30, pp. 126-133, 2015 (the
 reference list's spelling; a model-based nonlinear cascade that inverts the known dynamics and
 proves asymptotic stability with a quadratic Lyapunov function). The structure followed here,
-:class:`controllers._backstepping.CascadeController` with linear feedback, per UAV:
+:class:`flightsim.controllers._backstepping.CascadeController` with linear feedback, per UAV:
 
     e_V = V - V_r,   T = (V_r' - k_V e_V - f_V) / zeta_V                      (2), as (30) splits it
     e = lambda1 phi~_i + lambda2 sum_j a_ij (phi~_i - phi~_j)                 (25)
@@ -32,7 +32,7 @@ from flightsim.controllers._backstepping import CascadeController, CascadeGains
 
 
 class NonlinearGains(CascadeGains):
-    """Gains of ``nonlinear``: those of :class:`~controllers._backstepping.CascadeGains`."""
+    """Gains of ``nonlinear``: those of :class:`~flightsim.controllers._backstepping.CascadeGains`."""
 
 
 @register("nonlinear")

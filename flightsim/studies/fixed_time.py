@@ -4,7 +4,7 @@ One UAV, no neighbours, constant references (no prefilter transient): the initia
 from the reference by an error of growing size, in speed and in each Euler angle, up to close to
 the constraint bounds. Measured: the time after which the error stays inside a band (0.5 m/s,
 0.5 deg), the minimum normalised constraint margin, and the bounds T_max of Lemma 1 computed from
-the gains (`controllers.fixed_time_ftc.settling_bound`).
+the gains (`flightsim.controllers.fixed_time_ftc.settling_bound`).
 
 For an attitude error E the rate constraint alone sets a floor that no controller can beat: wings
 level (every case here) phi' = p, theta' = q and psi' = r, so E needs at least E / F_rate with
