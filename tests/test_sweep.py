@@ -266,20 +266,20 @@ def test_a_resumed_sweep_flies_only_what_is_missing(tmp_path: Path) -> None:
     assert len(json.loads((out / "results.json").read_text())["rows"]) == 4
 
 
-def test_ray_engine_refuses_a_source_tree_in_the_working_directory(tmp_path, monkeypatch, capsys):
+def test_ray_engine_refuses_a_source_tree_in_the_working_directory(tmp_path) -> None:
+    """Ray workers would import tmp_path/flightsim (Ray puts the driver's working directory first on
+    their sys.path): one error before any run, instead of every run lost."""
     import flightsim
+    from flightsim.errors import FlightsimError
 
     (tmp_path / "flightsim").mkdir()
     (tmp_path / "flightsim" / "__init__.py").write_text("")
-    monkeypatch.chdir(tmp_path)
-    p = _write(tmp_path, {"runs": [{}]})
-    assert main(["sweep", str(p), "--engine", "ray", "-o", str(tmp_path / "o"), "-q"]) == 1
-    err = capsys.readouterr().err.strip()
-    assert err.startswith(f"error: --engine ray: Ray workers import from the working directory first, and {tmp_path}")
-    assert err.endswith("or install the source tree with pip install -e .")
+    with pytest.raises(FlightsimError) as e:
+        _check_ray_working_directory(tmp_path)
+    assert str(e.value).startswith(f"--engine ray: Ray workers import from the working directory first, and {tmp_path}")
+    assert str(e.value).endswith("or install the source tree with pip install -e .")
     # the folder holding the flightsim this process runs is not refused (an editable install's repository)
-    monkeypatch.chdir(Path(flightsim.__file__).resolve().parents[1])
-    _check_ray_working_directory(Path.cwd())
+    _check_ray_working_directory(Path(flightsim.__file__).resolve().parents[1])
 
 
 def test_ray_engine_without_ray_is_a_clear_error(tmp_path: Path, monkeypatch, capsys) -> None:
