@@ -9,6 +9,7 @@ import shutil
 import pytest
 import yaml
 
+from conftest import SCENARIOS
 from flightsim.aircraft_interface import load_interface
 from flightsim.airframe import aircraft_root, load_airframe, parse_airframe
 from flightsim.analysis.compare import fly, with_duration
@@ -123,7 +124,7 @@ def test_reset_puts_surfaces_and_thrust_where_the_ic_says():
 def test_short_closed_loop_c172p_run():
     """Three c172p on JSBSim under fixed-time-ftc for 3 s: UAV 1's initial 1 deg roll error is
     removed, nothing breaches (the margins stay positive)."""
-    sc = with_duration(load_scenario(str(aircraft_root().parent / "scenarios" / "c172p_turn_climb.yaml")), 3.0)
+    sc = with_duration(load_scenario(str(SCENARIOS / "c172p_turn_climb.yaml")), 3.0)
     res, log = fly(sc, "jsbsim", "fixed-time-ftc", None)
     assert res.ok, res.message
     s = log["/uav1/state"]

@@ -18,6 +18,7 @@ import math
 import pytest
 from pydantic import ValidationError
 
+from conftest import ROOT
 from flightsim.analysis.plots import command_split as plot_split
 from flightsim.controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
 from flightsim.studies import claims as C
@@ -83,7 +84,7 @@ def test_term_split_sums_to_the_command():
 
 def test_claims_md_is_claims_json_rendered():
     data = json.loads(C.CLAIMS_JSON.read_text())
-    assert C.render(data) == C.CLAIMS_MD.read_text()
+    assert C.render(data) == (ROOT / "docs" / "claims.md").read_text()
 
 
 def _close(quoted, fresh, decimals: int, where: str) -> None:

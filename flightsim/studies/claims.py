@@ -40,9 +40,11 @@ from flightsim.atmosphere import isa_density
 from flightsim.resources import data_file, shipped_dir
 
 SCENARIOS = shipped_dir("scenarios")
-ROOT = Path(__file__).resolve().parents[2]
+#: the package data the tests hold the documentation to
 CLAIMS_JSON = data_file("claims.json")
-CLAIMS_MD = ROOT / "docs" / "claims.md"
+#: docs/claims.md of the repository: only beside a source checkout installed with ``pip install -e .``
+#: (a regular install has no docs/; tests/test_claims.py reads the repository's)
+CLAIMS_MD = Path(__file__).resolve().parents[2] / "docs" / "claims.md"
 
 #: (law, task) -> scenario file
 RUNS = {
@@ -419,11 +421,14 @@ def main() -> None:
     ap.add_argument("--md", default=None, help=f"output Markdown (default {CLAIMS_MD}, or none with --aircraft)")
     ap.add_argument("--json", default=None, help=f"output JSON (default {CLAIMS_JSON}, or none with --aircraft)")
     a = ap.parse_args()
+    md_path = a.md or (None if a.aircraft else CLAIMS_MD)
+    js_path = a.json or (None if a.aircraft else CLAIMS_JSON)
+    if md_path == CLAIMS_MD and not CLAIMS_MD.parent.is_dir():
+        ap.error(f"{CLAIMS_MD.parent} does not exist: the shipped claims are rewritten from a source checkout "
+                 "installed with pip install -e . (or give --md and --json)")  # fmt: skip
     claims = rounded(study(tuple(p.strip() for p in a.plants.split(",") if p.strip()), a.aircraft))
     text = json.dumps(claims, indent=1, sort_keys=True) + "\n"
     md = render(json.loads(text))  # from the JSON as written, so that the two agree (tests/test_claims.py)
-    md_path = a.md or (None if a.aircraft else CLAIMS_MD)
-    js_path = a.json or (None if a.aircraft else CLAIMS_JSON)
     if md_path:
         Path(md_path).write_text(md)
     if js_path:
