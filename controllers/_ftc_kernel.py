@@ -49,7 +49,7 @@ import math
 
 import numba
 
-from controllers import _ftc_layout as L
+from flightsim.controllers import _ftc_layout as L
 
 jit = numba.njit(cache=True, nogil=True)
 

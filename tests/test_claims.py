@@ -18,8 +18,9 @@ import math
 import pytest
 from pydantic import ValidationError
 
-from controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
+from conftest import ROOT
 from flightsim.analysis.plots import command_split as plot_split
+from flightsim.controllers.fixed_time_ftc import ADDITIONS, FixedTimeGains
 from flightsim.studies import claims as C
 from flightsim.studies.common import paper_gains
 
@@ -83,7 +84,7 @@ def test_term_split_sums_to_the_command():
 
 def test_claims_md_is_claims_json_rendered():
     data = json.loads(C.CLAIMS_JSON.read_text())
-    assert C.render(data) == C.CLAIMS_MD.read_text()
+    assert C.render(data) == (ROOT / "docs" / "claims.md").read_text()
 
 
 def _close(quoted, fresh, decimals: int, where: str) -> None:
@@ -228,8 +229,8 @@ def test_derived_caps_hold_and_fly():
     """The derived cap docs/claims.md quotes, recomputed; its box agrees with the claims study's own
     per-axis bisection where an axis binds; and what the shipped controller of Task 2 commands is
     the quoted cap (each UAV's rate_fractions), under the edge of the positivity condition."""
-    from controllers.fixed_time_ftc import FixedTimeFTC
     from flightsim.airframe import load_airframe
+    from flightsim.controllers.fixed_time_ftc import FixedTimeFTC
     from flightsim.log.sink import MemorySink
     from flightsim.scenario import load_scenario
     from flightsim.sim import Simulation

@@ -8,12 +8,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import controllers
-from controllers._scaling import scale, sig
-from controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains, filter_step, settling_bound
+from flightsim import controllers
 from flightsim.airframe import load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import Bounds, ControllerContext, Message
+from flightsim.controllers._scaling import scale, sig
+from flightsim.controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains, filter_step, settling_bound
 from flightsim.errors import ConstraintViolation
 from flightsim.plants.base import State
 from flightsim.reference import PiecewiseReference
@@ -429,7 +429,7 @@ def test_derived_box_where_the_axes_bind_together():
 
     import numpy as np
 
-    from controllers.fixed_time_ftc import positivity_box
+    from flightsim.controllers.fixed_time_ftc import positivity_box
 
     A = np.array([[0.636, -0.634, -0.477], [-0.634, 4.159, 2.047], [-0.477, 2.047, 1.9]])
     F = np.array([1.0, 1.423, 1.883])
@@ -457,7 +457,7 @@ def test_derived_cap_depends_on_the_shape_of_B_and_the_ratios_of_the_bounds_only
     their ratios move (time-varying bounds)."""
     import numpy as np
 
-    from controllers.fixed_time_ftc import derived_rate_fractions
+    from flightsim.controllers.fixed_time_ftc import derived_rate_fractions
 
     c = ctx()
     f = FixedTimeFTC(c, FixedTimeGains(rate_command_cap="derived", input_weighting="none"))

@@ -68,7 +68,7 @@ def check_plant(loaded: Any, plant: str) -> None:
 
 def check_controllers(names: Sequence[str]) -> list[str]:
     """``names`` if every one is registered; else one error naming the unknown ones and the known."""
-    import controllers
+    from flightsim import controllers
     from flightsim.errors import FlightsimError
 
     known = controllers.available()
@@ -128,7 +128,7 @@ def compared_rate_fraction(loaded: Any) -> float:
     """The rate-command fraction s of the scenario's own controller (``controller.name``, the compared
     law): its gain ``rate_command_fraction`` as validated (the commanded body rate is capped at s F,
     F the rate bound). One error when that controller has no such gain or flies without a cap."""
-    import controllers
+    from flightsim import controllers
     from flightsim.errors import FlightsimError
 
     sc = loaded.model
@@ -152,7 +152,7 @@ def with_rate_fraction(loaded: Any, names: Sequence[str], fraction: float | None
     says what its controller was given); ``fraction`` None returns ``loaded`` unchanged."""
     if fraction is None:
         return loaded
-    import controllers
+    from flightsim import controllers
     from flightsim.errors import FlightsimError
     from flightsim.scenario import LoadedScenario
 

@@ -63,7 +63,7 @@ DEG = 180.0 / math.pi
 
 def controllers_in_order(compared: str) -> list[str]:
     """The compared law, the cited baselines, then every other registered controller."""
-    import controllers
+    from flightsim import controllers
 
     rest = [n for n in controllers.available() if n != compared and n not in CITED]
     return [compared, *CITED, *rest]
@@ -133,7 +133,7 @@ def measure(task: str, caps: str, plant: str, runs: dict | None = None) -> dict[
     """One table: every controller flown on ``task`` with ``caps``, its rows and its ranking
     (unrounded). ``runs`` (controller -> (RunResult, RunLog)) reuses runs already flown on the same
     scenario (a controller the caps do not change flies the same run)."""
-    import controllers
+    from flightsim import controllers
     from flightsim.analysis.compare import faulty_uav
 
     base = scenario(task, "own", [])
