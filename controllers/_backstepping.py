@@ -118,6 +118,10 @@ def nominal_B(af: Airframe, J0inv, qbar: float) -> list[list[float]]:
     return matmul(J0inv, control_effectiveness(af, qbar))
 
 
+#: a rate-command fraction of a bound, in (0, 1]
+_Fraction = Annotated[float, Field(gt=0, le=1)]
+
+
 class CommandFilter:
     """First-order command filter x' = (u - x)/tau per axis (dynamic surface control): gives the
     filtered virtual control and its derivative, so no analytic derivative of the virtual control is
@@ -170,7 +174,15 @@ class CascadeGains(Gains):
     # unshaped); the element of fixed-time-ftc's rate_command_fraction with rate_command_shaping
     # "axis". fixed-time-ftc ships 0.7 with the Euler-rate limit ("euler"); these baselines keep 0.8
     # per axis, under which they were measured (docs/comparison.md)
-    rate_command_fraction: float | None = Field(0.8, gt=0, le=1)
+    rate_command_fraction: (
+        Annotated[float, Field(gt=0, le=1)]
+        | tuple[
+            Annotated[float, Field(gt=0, le=1)],
+            Annotated[float, Field(gt=0, le=1)],
+            Annotated[float, Field(gt=0, le=1)],
+        ]
+        | None
+    ) = 0.8  # one fraction for every axis, or (p, q, r)
 
 
 class CascadeController(Controller):

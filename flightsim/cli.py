@@ -285,9 +285,9 @@ def _say(args: argparse.Namespace, label: str) -> None:
         print(label, file=sys.stderr, flush=True)
 
 
-def _baseline_fraction(args: argparse.Namespace, loaded) -> float | None:
-    """``--baseline-rate-fraction``: None (the baselines' own cap), the compared law's fraction
-    (``compared``) or a number."""
+def _baseline_fraction(args: argparse.Namespace, loaded) -> tuple[float, float, float] | None:
+    """``--baseline-rate-fraction``: None (the baselines' own cap), the compared law's fractions per
+    body axis (``compared``) or one number for every axis, as (s_p, s_q, s_r)."""
     from flightsim.analysis import compare as C
 
     v = args.baseline_rate_fraction
@@ -296,7 +296,7 @@ def _baseline_fraction(args: argparse.Namespace, loaded) -> float | None:
     if v == "compared":
         return C.compared_rate_fraction(loaded)
     try:
-        return float(v)
+        return (float(v),) * 3
     except ValueError:
         msg = f"--baseline-rate-fraction: expected a number in (0, 1] or 'compared', got {v!r}"
         raise FlightsimError(msg) from None

@@ -120,7 +120,7 @@ def test_in_memory_log_equals_the_mcap_file(tmp_path):
         (["compare", TASK2, "--baseline-rate-fraction", "1.5"], "--baseline-rate-fraction: expected a number in"),
         (
             ["compare", str(SCENARIOS / "paper_task2_printed_law.yaml"), "--baseline-rate-fraction", "compared"],
-            "gains.fixed-time-ftc.rate_command_fraction: expected a number (the compared law's cap), got None",
+            "rate_command_fraction: expected a number or rate_command_cap: derived (the compared law's cap), got None",
         ),
     ],
 )

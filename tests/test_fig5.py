@@ -92,26 +92,43 @@ def test_task2_ranking_holds(task2_fresh):
     margins = [r["min_margin"] for r in cited.values()]
     _within(rk["cited_margin"][0], min(margins), 10.0**-F.DECIMALS, "cited margin low")
     _within(rk["cited_margin"][1], max(margins), 10.0**-F.DECIMALS, "cited margin high")
-    # the prose of docs/comparison.md that is not generated: the speed loop is the worse one, and the
-    # compared law keeps the states closer to their bounds than the cited baselines
+    # the prose of docs/comparison.md that is not generated: the speed loop is the worse one; the
+    # compared law's heading lags the ramp behind a cited baseline's under their own caps; and it keeps
+    # the states at least as far from their bounds as the cited baselines
     assert min(v) > 1.0
-    assert me["min_margin"] < min(margins)
+    assert min(r["psi_rmse"] for r in cited.values()) < me["psi_rmse"]
+    assert me["min_margin"] >= min(margins)
 
 
 def test_compare_hands_the_baselines_the_compared_law_fraction():
     """``flightsim compare --baseline-rate-fraction compared``: the baselines' gains get the compared
     law's rate_command_fraction; the compared law and pid (no such gain) are left as they were, and
     the attached text names the override."""
-    from flightsim.analysis.compare import compared_rate_fraction, with_rate_fraction
+    from flightsim.analysis.compare import compared_rate_fraction, fraction_text, with_rate_fraction
 
     loaded = F.scenario("task2", "own", [])
     names = F.controllers_in_order(QUOTED["compared"])
     s = compared_rate_fraction(loaded)
     out = with_rate_fraction(loaded, names, s)
     g = out.model.controller.gains
+    # the shipped law derives its fractions from (34)'s positivity condition: the shipped controller's own
+    ctl = _shipped_controller(loaded)
+    assert s == pytest.approx(tuple(ctl.rate_fractions), abs=1e-12)
     for n in F.CITED:
-        assert g[n]["rate_command_fraction"] == s
+        assert tuple(g[n]["rate_command_fraction"]) == s
     assert "pid" not in g or "rate_command_fraction" not in g["pid"]
     assert g[QUOTED["compared"]] == loaded.model.controller.gains[QUOTED["compared"]]
-    assert out.text.startswith(loaded.text) and f"--baseline-rate-fraction {s:g}" in out.text
-    assert QUOTED["measurements"]["task2.compared"]["baseline_rate_fraction"] == s
+    assert out.text.startswith(loaded.text) and f"--baseline-rate-fraction {fraction_text(s)}" in out.text
+    assert QUOTED["measurements"]["task2.compared"]["baseline_rate_fraction"] == pytest.approx(list(s), abs=1e-3)
+
+
+def _shipped_controller(loaded):
+    """UAV 1's controller as the run builds it (its rate_fractions, as the kernel gets them)."""
+    from flightsim.assembly import Assembly
+
+    asm = Assembly(loaded, plant="analytic")
+    try:
+        return asm.controllers[0]
+    finally:
+        for p in asm.plants:
+            p.close()

@@ -124,29 +124,51 @@ def fly(
     return res, mem.log()
 
 
-def compared_rate_fraction(loaded: Any) -> float:
-    """The rate-command fraction s of the scenario's own controller (``controller.name``, the compared
-    law): its gain ``rate_command_fraction`` as validated (the commanded body rate is capped at s F,
-    F the rate bound). One error when that controller has no such gain or flies without a cap."""
+def compared_rate_fraction(loaded: Any) -> tuple[float, float, float]:
+    """The rate-command fractions (s_p, s_q, s_r) of the scenario's own controller (``controller.name``,
+    the compared law): the commanded body rate is capped at s_k F_k, F_k the rate bound. Its gain
+    ``rate_command_fraction`` on every axis, or with ``rate_command_cap: derived`` (fixed-time-ftc) the
+    fractions the law derives from (34)'s positivity condition for the scenario's nominal airframe
+    and its rate bounds at t = 0 (controllers.fixed_time_ftc.derived_rate_fractions). One error when
+    that controller has no cap."""
     from flightsim import controllers
     from flightsim.errors import FlightsimError
 
     sc = loaded.model
     name = sc.controller.name
     g = controllers.get(name).GainsModel.model_validate(sc.controller.gains.get(name, {}))
+    if getattr(g, "rate_command_cap", None) == "derived":
+        from flightsim.airframe import load_airframe
+        from flightsim.assembly import bounds_of
+        from flightsim.controllers.fixed_time_ftc import cap_matrix, derived_rate_fractions
+
+        af = load_airframe(sc.controller.nominal_aircraft or sc.aircraft)
+        b = bounds_of(sc).at(0.0)[0]
+        A = cap_matrix(af, g.input_weighting)
+        p, q, r = derived_rate_fractions(A, (b.p_max, b.q_max, b.r_max), g.rate_command_cap_safety)
+        return (p, q, r)
     s = getattr(g, "rate_command_fraction", None)
     if not isinstance(s, (int, float)):
         raise FlightsimError(
             f"--baseline-rate-fraction compared: {loaded.path or loaded.name}: controller.gains.{name}."
-            f"rate_command_fraction: expected a number (the compared law's cap), got {s!r}"
+            f"rate_command_fraction: expected a number or rate_command_cap: derived (the compared law's cap), "
+            f"got {s!r}"
         )
-    return float(s)
+    return (float(s),) * 3
 
 
-def with_rate_fraction(loaded: Any, names: Sequence[str], fraction: float | None) -> Any:
-    """``loaded`` with ``rate_command_fraction: fraction`` in the gains of every controller of ``names``
-    that has that gain, except the scenario's own (``controller.name``): the baselines of
-    ``flightsim compare`` then cap their body-rate command at ``fraction`` of the bound per axis
+def fraction_text(fraction: float | Sequence[float]) -> str:
+    """``fraction`` (s_p, s_q, s_r, or one for every axis) as text: one number when the three are
+    equal, else p/q/r."""
+    if isinstance(fraction, (int, float)):
+        return f"{fraction:g}"
+    return f"{fraction[0]:g}" if len(set(fraction)) == 1 else "/".join(f"{x:.3g}" for x in fraction)
+
+
+def with_rate_fraction(loaded: Any, names: Sequence[str], fraction: Sequence[float] | None) -> Any:
+    """``loaded`` with ``rate_command_fraction: fraction`` (s_p, s_q, s_r) in the gains of every
+    controller of ``names`` that has that gain, except the scenario's own (``controller.name``): the
+    baselines of ``flightsim compare`` then cap their body-rate command at s_k of the bound of axis k
     (their shaping, controllers._backstepping.shape_rate_command) instead of their default. The
     attached scenario text is the file's with a closing comment that names the override (so a log
     says what its controller was given); ``fraction`` None returns ``loaded`` unchanged."""
@@ -156,17 +178,22 @@ def with_rate_fraction(loaded: Any, names: Sequence[str], fraction: float | None
     from flightsim.errors import FlightsimError
     from flightsim.scenario import LoadedScenario
 
-    if not (math.isfinite(fraction) and 0.0 < fraction <= 1.0):
-        raise FlightsimError(f"--baseline-rate-fraction: expected a number in (0, 1] or 'compared', got {fraction:g}")
+    fraction = tuple(float(x) for x in fraction)
+    if len(fraction) != 3 or not all(math.isfinite(x) and 0.0 < x <= 1.0 for x in fraction):
+        raise FlightsimError(
+            f"--baseline-rate-fraction: expected a number in (0, 1] or 'compared', got {fraction_text(fraction)}"
+        )
     sc = loaded.model
     gains = dict(sc.controller.gains)
     given = []
+    value = fraction[0] if len(set(fraction)) == 1 else fraction
     for n in names:
         if n != sc.controller.name and "rate_command_fraction" in controllers.get(n).GainsModel.model_fields:
-            gains[n] = {**gains.get(n, {}), "rate_command_fraction": float(fraction)}
+            gains[n] = {**gains.get(n, {}), "rate_command_fraction": value}
             given.append(n)
     ctl = sc.controller.model_copy(update={"gains": gains})
-    note = (f"\n# flightsim compare --baseline-rate-fraction {fraction:g}: rate_command_fraction {fraction:g} in "
+    txt = fraction_text(fraction)
+    note = (f"\n# flightsim compare --baseline-rate-fraction {txt}: rate_command_fraction {txt} in "
             f"controller.gains of {', '.join(given) or 'no controller'}\n")  # fmt: skip
     return LoadedScenario(sc.model_copy(update={"controller": ctl}), loaded.path, loaded.text + note)
 
@@ -437,6 +464,7 @@ def write_json(path: str | Path, data: Any) -> Path:
 __all__ = [
     "check_controllers",
     "compared_rate_fraction",
+    "fraction_text",
     "controller_table",
     "faulty_uav",
     "flat_metrics",

@@ -249,6 +249,8 @@ def render(data: dict[str, Any]) -> str:
     """The generated block of docs/comparison.md (BEGIN to END, both included) from the rounded data."""
     ms = data["measurements"]
     compared = data["compared"]
+    from flightsim.analysis.compare import fraction_text
+
     frac = ms.get("task2.compared", {}).get("baseline_rate_fraction")
     L = [BEGIN, "", f"Plant: {data['plant']}. Every controller flies the scenario as shipped (its own gains; "
          f"`{compared}` its committed ones). Errors against the prefiltered reference, over the whole run "
@@ -259,8 +261,8 @@ def render(data: dict[str, Any]) -> str:
           "again):", "", *_table(data, "task2.own"), "", "The ranking drawn from it (tests/test_fig5.py holds "
           "each statement and number):", "", *_statements(data, "task2.own"), ""]  # fmt: skip
     if "task2.compared" in ms:
-        L += [f"**Task 2, the baselines given `{compared}`'s rate-command fraction** ({frac:g} of the bound per "
-              "body axis, their own shaping; `flightsim compare --baseline-rate-fraction compared`). Study "
+        L += [f"**Task 2, the baselines given `{compared}`'s rate-command fractions** ({fraction_text(frac)} of "
+              "the p, q, r bounds, their own shaping; `flightsim compare --baseline-rate-fraction compared`). Study "
               "output, not flown by the suite; rerun the study to check it:", "", *_table(data, "task2.compared"),
               "", *_statements(data, "task2.compared"), ""]  # fmt: skip
     if "task1.own" in ms:
