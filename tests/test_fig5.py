@@ -20,13 +20,14 @@ import json
 
 import pytest
 
+from conftest import ROOT
 from flightsim.studies import fig5 as F
 
 QUOTED = json.loads(F.FIG5_JSON.read_text())
 
 
 def test_comparison_md_block_is_fig5_json_rendered():
-    assert F.doc_block(F.COMPARISON_MD.read_text()) == F.render(QUOTED)
+    assert F.doc_block((ROOT / "docs" / "comparison.md").read_text()) == F.render(QUOTED)
     assert set(QUOTED["held_by_test"]) == set(F.HELD) <= set(QUOTED["measurements"])
 
 

@@ -8,10 +8,11 @@ import pytest
 
 from flightsim.controllers.fixed_time_ftc import FixedTimeGains, settling_bound
 from flightsim.studies.common import paper_gains
-from flightsim.studies.fixed_time import rate_floor_s, settle
+from flightsim.studies.fixed_time import cap_fractions, rate_floor_s, settle
 
 GAINS = paper_gains()
 T = settling_bound(FixedTimeGains.model_validate(GAINS))
+CAPS = cap_fractions(GAINS)  # the rate-command cap's fraction per Euler rate (phi: p, theta: q, psi: r)
 
 
 def _settle(kind: str, size: float, duration: float = 14.0) -> tuple[float, str]:
@@ -19,16 +20,33 @@ def _settle(kind: str, size: float, duration: float = 14.0) -> tuple[float, str]
     return ts, res.reason.value
 
 
-@pytest.mark.parametrize(("kind", "sizes"), [("phi", (5.0, 40.0)), ("theta", (5.0, 40.0)), ("psi", (5.0, 30.0))])
+def _cap_floor_s(kind: str, size: float) -> float:
+    """The least time (s) the law's own rate-command cap allows for an attitude error of ``size`` deg:
+    the rate constraint's floor over the cap's fraction of that axis."""
+    return rate_floor_s(kind, size) / CAPS[kind]
+
+
+@pytest.mark.parametrize(("kind", "sizes"), [("phi", (5.0, 40.0)), ("theta", (5.0, 40.0)), ("psi", (5.0, 25.0))])
 def test_attitude_errors_settle_under_T_max_w(kind, sizes):
     times = []
     for size in sizes:
-        assert rate_floor_s(kind, size) < T["T_max_w_error"]  # within reach of the rate bounds
+        assert _cap_floor_s(kind, size) < T["T_max_w_error"]  # within reach of the cap and the rate bounds
         ts, end = _settle(kind, size)
         assert end == "finished"
         assert ts < T["T_max_w_error"], (kind, size, ts)
         times.append(ts)
     assert times[0] < times[1]  # rate-limited: a larger error takes longer, still under the bound
+
+
+def test_a_heading_error_beyond_the_caps_reach_settles_after_T_max_w():
+    """docs/controller.md ("Open"): with the derived cap (r at 0.59 of its 5 deg/s bound) a 30 deg
+    heading error cannot settle before 30 / 2.97 = 10.1 s, past T_max,w = 9.9 s: Lemma 1's bound is
+    not met where the cap binds, and the run shows it."""
+    floor = _cap_floor_s("psi", 30.0)
+    assert floor > T["T_max_w_error"]
+    ts, end = _settle("psi", 30.0)
+    assert end == "finished"
+    assert T["T_max_w_error"] < floor <= ts, (floor, ts)
 
 
 def test_speed_errors_settle_under_T_max_v():

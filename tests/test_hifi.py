@@ -249,15 +249,16 @@ def test_bumpless_start_on_a_plant_that_is_not_the_nominal(controller):
 
 def test_paper_task_on_hifi_breaches_at_once_as_documented():
     """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches UAV 2's roll-rate bound at
-    0.182 s with the shipped controller, the elevator started bumpless at the plant's trim (full
-    throttle gives -8 N at 40 m/s; the rudder the nominal allocates rolls the 2012 airframe)."""
+    0.176 s with the shipped controller (extended law, derived rate-command cap), the elevator
+    started bumpless at the plant's trim (full throttle gives -8 N at 40 m/s; the rudder the nominal
+    allocates rolls the 2012 airframe)."""
     from conftest import SCENARIOS
     from flightsim.analysis.compare import fly
     from flightsim.scenario import load_scenario
 
     loaded = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
     res, log = fly(loaded, "jsbsim", "fixed-time-ftc", aircraft="aerosonde-hifi")
-    assert res.reason.value == "constraint_breached" and res.t_end == pytest.approx(0.182, abs=0.001)
+    assert res.reason.value == "constraint_breached" and res.t_end == pytest.approx(0.176, abs=0.001)
     assert "uav2: constraint on p" in res.message
     act = log.uav(1).actuator
     assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0

@@ -303,6 +303,9 @@ def main() -> None:
     ap.add_argument("--no-write", action="store_true", help="print only (no JSON, docs or figures written)")
     ap.add_argument("--render-only", action="store_true", help="rewrite the docs block from the JSON, fly nothing")
     a = ap.parse_args()
+    if not a.no_write and not COMPARISON_MD.is_file():
+        ap.error(f"{COMPARISON_MD} does not exist: the shipped Fig. 5 block is rewritten from a source checkout "
+                 "(pip install -e .); use --no-write to print only")  # fmt: skip
     if a.render_only:
         text = COMPARISON_MD.read_text()
         COMPARISON_MD.write_text(text.replace(doc_block(text), render(json.loads(FIG5_JSON.read_text()))))
