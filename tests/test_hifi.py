@@ -247,21 +247,28 @@ def test_bumpless_start_on_a_plant_that_is_not_the_nominal(controller):
     assert log.uav(2).command["elevator"][0] == pytest.approx(de_plant, abs=math.radians(0.01))
 
 
-def test_paper_task_on_hifi_breaches_at_once_as_documented():
-    """docs/airframe.md: on aerosonde-hifi the paper's Task 1 breaches UAV 2's roll-rate bound at
+@pytest.mark.parametrize("task", ["paper_task1_penetration", "paper_task2_turn_climb"])
+def test_paper_task_on_hifi_breaches_at_once_as_documented(task):
+    """docs/airframe.md: on aerosonde-hifi both paper tasks breach UAV 2's roll-rate bound at
     0.176 s with the shipped controller (extended law, derived rate-command cap), the elevator
     started bumpless at the plant's trim (full throttle gives -8 N at 40 m/s; the rudder the nominal
-    allocates rolls the 2012 airframe)."""
+    allocates rolls the 2012 airframe), while on the analytic plant with the nominal model (the CI
+    baseline) both tasks finish inside their bounds: the real difference CI holds for hifi."""
     from conftest import SCENARIOS
     from flightsim.analysis.compare import fly
     from flightsim.scenario import load_scenario
 
-    loaded = load_scenario(SCENARIOS / "paper_task1_penetration.yaml")
+    loaded = load_scenario(SCENARIOS / f"{task}.yaml")
     res, log = fly(loaded, "jsbsim", "fixed-time-ftc", aircraft="aerosonde-hifi")
     assert res.reason.value == "constraint_breached" and res.t_end == pytest.approx(0.176, abs=0.001)
     assert "uav2: constraint on p" in res.message
     act = log.uav(1).actuator
     assert act["throttle"][0] == 1.0 and act["thrust_saturated"][0] == 1.0 and act["thrust"][0] < -8.0
+    # the analytic nominal over the same first second: inside every bound
+    from flightsim.analysis.compare import with_duration
+
+    res_a, _ = fly(with_duration(loaded, 1.0), "analytic", "fixed-time-ftc")
+    assert res_a.ok and min(res_a.min_margin.values()) > 0.2, res_a
 
 
 def test_cruise_breach_of_the_shipped_controller_starts_at_its_throttle_cut():
