@@ -177,10 +177,10 @@ def test_moment_estimate_cancels_its_lyapunov_cross_term(weighting):
 @pytest.mark.parametrize("case,margin", [(4, 0.19), (6, 0.26)])
 def test_robustness_claim_holds_on_two_small_cases(case, margin):
     """docs/controller.md, "Scenarios it was not tuned on": the two-UAV cases 4 and 6 (the others cost
-    too long for the suite) finish without a breach with attitude errors <= 0.13 deg and the UAVs
-    synchronised to 0.05 deg (JSBSim), and with the derived rate-command cap their margins are 0.19
-    and 0.26 (0.31 with the former fixed 0.7: the derived cap lets p and q come closer to their
-    bounds); at the quoted precision (+-0.01)."""
+    too long for the suite) finish without a breach with the table's rows: attitude errors and the
+    spread across UAVs 0.05 deg or less (JSBSim), margins 0.19 and 0.26 under the derived
+    rate-command cap (0.31 with the former fixed 0.7: the derived cap lets p and q come closer to
+    their bounds); at the quoted precision (+-0.01)."""
     import random
 
     from flightsim.studies import robustness as R
@@ -194,7 +194,7 @@ def test_robustness_claim_holds_on_two_small_cases(case, margin):
     assert out["end"] == "finished", out
     assert abs(out["min_margin"] - margin) <= 0.01, out
     for c in ("phi", "theta", "psi"):
-        assert out[f"max_err_{c}"] <= 0.13 + 0.01, (c, out)
+        assert out[f"max_err_{c}"] <= 0.05 + 0.01, (c, out)
     assert out["max_spread_deg"] <= 0.05 + 0.01, out
 
 
