@@ -383,12 +383,12 @@ def _merge(windows: list[tuple[float, float]]) -> list[tuple[float, float]]:
 def plot_controller_overlay(logs: Mapping[str, Any], uav: int, path: str | Path, title: str) -> Path:
     """Fig. 5 style: phi, theta, psi (deg) of UAV ``uav`` for every controller (``logs`` maps a
     controller to its RunLog), with the prefiltered reference and the UAV's fault windows shaded."""
-    from flightsim.analysis.plots import _STYLE, _pyplot, fault_windows
+    from flightsim.analysis.plots import _STYLE, _figure_legend, _pyplot, fault_windows
 
     plt = _pyplot()
     path = Path(path)
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(3, 1, figsize=(6.4, 6.0), sharex=True)
+        fig, axes = plt.subplots(3, 1, figsize=(6.4, 6.4), sharex=True, layout="constrained")
         ref_log = next(iter(logs.values()))
         windows = _merge([w for ws in fault_windows(ref_log, uav).values() for w in ws])
         for ax, ch in zip(axes, ("phi", "theta", "psi")):
@@ -401,7 +401,7 @@ def plot_controller_overlay(logs: Mapping[str, Any], uav: int, path: str | Path,
             for n, (a, b) in enumerate(windows):
                 ax.axvspan(a, b, color="tab:red", alpha=0.12, label="fault" if n == 0 else None)
             ax.set_ylabel({"phi": r"$\phi$", "theta": r"$\theta$", "psi": r"$\psi$"}[ch] + " (deg)")
-        axes[0].legend(loc="best", ncol=2)
+        _figure_legend(fig, axes)  # below the axes, where it hides no line
         axes[-1].set_xlabel("t (s)")
         fig.suptitle(title, fontsize=9)
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -414,7 +414,7 @@ def plot_plant_overlay(logs: Mapping[str, Any], out_dir: str | Path, title: str)
     """V, phi, theta, psi of every UAV on each plant (``logs`` maps a plant to its RunLog; solid
     JSBSim, dashed analytic; deg for angles) and their difference (JSBSim - analytic, on JSBSim's
     times). Returns the two files."""
-    from flightsim.analysis.plots import _STYLE, _pyplot
+    from flightsim.analysis.plots import _STYLE, _figure_legend, _pyplot
 
     plt = _pyplot()
     out = Path(out_dir)
@@ -424,8 +424,8 @@ def plot_plant_overlay(logs: Mapping[str, Any], out_dir: str | Path, title: str)
     ids = sorted(set.intersection(*(set(log.uav_ids()) for log in logs.values())))
     files = []
     with plt.rc_context(_STYLE):
-        fig, axes = plt.subplots(2, 2, figsize=(7.2, 5.0), sharex=True)
-        dfig, daxes = plt.subplots(2, 2, figsize=(7.2, 5.0), sharex=True)
+        fig, axes = plt.subplots(2, 2, figsize=(7.2, 5.4), sharex=True, layout="constrained")
+        dfig, daxes = plt.subplots(2, 2, figsize=(7.2, 5.4), sharex=True, layout="constrained")
         for ax, dax, ch in zip(axes.flat, daxes.flat, CHANNELS):
             k = 1.0 if ch == "V" else DEG
             unit = "m/s" if ch == "V" else "deg"
@@ -439,10 +439,10 @@ def plot_plant_overlay(logs: Mapping[str, Any], out_dir: str | Path, title: str)
                     dax.plot(a.t, (wrap(d) if ch != "V" else d) * k, color=f"C{(i - 1) % 10}", label=f"UAV{i}")
             ax.set_ylabel(f"{ch} ({unit})")
             dax.set_ylabel(f"{ch}: {names[0]} - {names[-1]} ({unit})")
-            ax.legend(loc="best", fontsize=6)
-            dax.legend(loc="best")
         for a in (*axes[1], *daxes[1]):
             a.set_xlabel("t (s)")
+        _figure_legend(fig, axes)  # one legend below each figure, where it hides no line
+        _figure_legend(dfig, daxes)
         fig.suptitle(title, fontsize=9)
         dfig.suptitle(title + ": difference", fontsize=9)
         for f_, name in ((fig, "plants_states.png"), (dfig, "plants_difference.png")):
