@@ -363,6 +363,17 @@ def derived_rate_fractions(A, F, safety: float, what: str = "fixed-time-ftc") ->
     return [safety * x for x in positivity_box(A, F, what)["box"]]
 
 
+def rate_fractions_for(gains: FixedTimeGains, af, F, what: str = "fixed-time-ftc") -> list[float] | None:
+    """The rate-command cap's fractions (s_p, s_q, s_r) of the rate bounds F (rad/s) that ``gains``
+    give for the nominal airframe ``af``: derived (derived_rate_fractions of cap_matrix), the fixed
+    ``rate_command_fraction`` on every axis, or None (unshaped, the printed (54))."""
+    if gains.rate_command_cap == "derived":
+        return derived_rate_fractions(cap_matrix(af, gains.input_weighting), F, gains.rate_command_cap_safety, what)
+    if gains.rate_command_fraction is not None:
+        return [gains.rate_command_fraction] * 3
+    return None
+
+
 def default_centres(V_trim: float) -> list[list[float]]:
     """Seven RBF centres along the speed axis about the trim speed, everything else zero."""
     return [[V_trim + dv, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0] for dv in (-30, -20, -10, 0, 10, 20, 30)]
@@ -536,13 +547,11 @@ class FixedTimeFTC(Controller):
         # cap A = B W B' of the nominal airframe (cap_matrix)
         self._cap_A = self._cap_key = None
         self._C = None
-        if gains.rate_command_cap == "derived":
+        F0 = (b0.p_max, b0.q_max, b0.r_max)
+        self.rate_fractions = rate_fractions_for(gains, af, F0, f"UAV {ctx.index}")
+        if gains.rate_command_cap == "derived":  # re-derived when the bounds' ratios move (_fractions_at)
             self._cap_A = cap_matrix(af, gains.input_weighting)
-            self.rate_fractions = self._derive_fractions((b0.p_max, b0.q_max, b0.r_max))
-        elif gains.rate_command_fraction is not None:
-            self.rate_fractions = [gains.rate_command_fraction] * 3
-        else:
-            self.rate_fractions = None
+            self._cap_key = (F0[0] / F0[2], F0[1] / F0[2])
         self._GD = [gains.moment_estimate_gain * F**4 for F in (b0.p_max, b0.q_max, b0.r_max)]
         #: a list to append the per-term split of each command to (:meth:`_terms`; Python law only), or None
         self.term_log: list[dict[str, list[float]]] | None = None

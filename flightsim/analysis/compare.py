@@ -140,12 +140,11 @@ def compared_rate_fraction(loaded: Any) -> tuple[float, float, float]:
     if getattr(g, "rate_command_cap", None) == "derived":
         from flightsim.airframe import load_airframe
         from flightsim.assembly import bounds_of
-        from flightsim.controllers.fixed_time_ftc import cap_matrix, derived_rate_fractions
+        from flightsim.controllers.fixed_time_ftc import rate_fractions_for
 
-        af = load_airframe(sc.controller.nominal_aircraft or sc.aircraft)
         b = bounds_of(sc).at(0.0)[0]
-        A = cap_matrix(af, g.input_weighting)
-        p, q, r = derived_rate_fractions(A, (b.p_max, b.q_max, b.r_max), g.rate_command_cap_safety)
+        af = load_airframe(sc.controller.nominal_aircraft or sc.aircraft)
+        p, q, r = rate_fractions_for(g, af, (b.p_max, b.q_max, b.r_max))
         return (p, q, r)
     s = getattr(g, "rate_command_fraction", None)
     if not isinstance(s, (int, float)):

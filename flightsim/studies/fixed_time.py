@@ -25,7 +25,7 @@ import json
 import math
 
 from flightsim.airframe import load_airframe
-from flightsim.controllers.fixed_time_ftc import FixedTimeGains, cap_matrix, derived_rate_fractions, settling_bound
+from flightsim.controllers.fixed_time_ftc import FixedTimeGains, rate_fractions_for, settling_bound
 from flightsim.sim import RunResult
 from flightsim.studies.common import fly, paper_gains, series, settling_time
 
@@ -81,15 +81,9 @@ def settle(kind: str, size: float, gains: dict, duration: float, plant: str) -> 
 
 def cap_fractions(gains: dict) -> dict[str, float] | None:
     """The rate-command cap's fraction per Euler angle's rate (phi: p, theta: q, psi: r), or None."""
-    g = FixedTimeGains.model_validate(gains)
-    if g.rate_command_cap == "derived":
-        F = [math.radians(RATE_BOUND_DEGPS[k]) for k in ("phi", "theta", "psi")]
-        fr = derived_rate_fractions(cap_matrix(load_airframe("aerosonde"), g.input_weighting), F,
-                                    g.rate_command_cap_safety)  # fmt: skip
-        return dict(zip(("phi", "theta", "psi"), fr))
-    if g.rate_command_fraction is None:
-        return None
-    return dict.fromkeys(("phi", "theta", "psi"), g.rate_command_fraction)
+    F = [math.radians(RATE_BOUND_DEGPS[k]) for k in ("phi", "theta", "psi")]
+    fr = rate_fractions_for(FixedTimeGains.model_validate(gains), load_airframe("aerosonde"), F)
+    return None if fr is None else dict(zip(("phi", "theta", "psi"), fr))
 
 
 def run(plant: str, gains: dict) -> list[dict]:
