@@ -57,7 +57,7 @@ jit = numba.njit(cache=True, nogil=True)
 #: :data:`controllers._ftc_layout.LAYOUT_DIGEST` of the layout this file's code was compiled for.
 #: numba's cache is keyed on this file and keeps the layout's offsets as they were when it compiled,
 #: so a change of the layout is also an edit here (update the value), which invalidates the cache.
-COMPILED_FOR_LAYOUT = "0c09f87c84d06d2c"
+COMPILED_FOR_LAYOUT = "49cca51fe4271ad0"
 if L.LAYOUT_DIGEST != COMPILED_FOR_LAYOUT:
     raise RuntimeError(
         f"controllers/_ftc_kernel.py: COMPILED_FOR_LAYOUT is {COMPILED_FOR_LAYOUT!r}, the layout's digest is "
@@ -369,6 +369,8 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
         T0 = T0 - (known - rVd) / zeta
     if P_[L.P_GAMMA_V] > 0.0:  # the speed integral, cancelled outside (30): zeta_v T = -D^_v
         T0 = T0 - X[L.X_DV] / zeta
+    if P_[L.P_KP_V] > 0.0:  # the speed proportional term, outside (30): zeta_v T = -k_P (V - V_r)
+        T0 = T0 - P_[L.P_KP_V] * Vt / zeta
     gv1, gv2, gv3, sv1, sv2, sv3 = P_[L.P_GV1], P_[L.P_GV2], P_[L.P_GV3], P_[L.P_SV1], P_[L.P_SV2], P_[L.P_SV3]
     dPhi_v = gv1 * xe * vXi / (c2h1 * V2) - gv1 * sv1 * Phi_v
     dg_v = gv2 * abs(xe) * zeta - gv2 * sv2 * g_v

@@ -294,6 +294,7 @@ P_DV_MAX = P.field("Dv_max")  # speed_integral_max_mps2
 P_SPEED_FF = P.field("speed_ff")  # 1.0: speed_feedforward (the known acceleration cancelled outside (30))
 P_T_LO = P.field("T_lo")  # the thrust actuator's range, N (the speed integral is held beyond it)
 P_T_HI = P.field("T_hi")
+P_KP_V = P.field("kp_v")  # speed_proportional_gain, 1/s (0: off)
 N_P = P.size
 NM_AERO, NM_NONE, NM_CANCEL_TRIM = 0, 1, 2  # nominal_moment: aero, none, cancel_trim
 WT_NONE, WT_EQUALISE, WT_SCHEDULED = 0, 1, 2  # input_weighting: none, equalise, equalise_scheduled

@@ -128,6 +128,11 @@ class FixedTimeGains(Gains):
     # (V_r' - known) / zeta_v outside (30)'s tanh, so that the trim thrust and the thrust a speed ramp needs
     # do not have to come from a speed error. False: the printed (30).
     speed_feedforward: bool = False
+    # Speed proportional term (an extension of (30), issue 26, docs/controller.md): the thrust
+    # -k_P (V - V_r) / zeta_v added outside (30)'s tanh, so that zeta_v T carries -k_P V~: in the proof's
+    # step for (30) it adds -k_P xi_v eta_v V~ <= 0 (xi_v has the sign of V~, eta_v > 0) to L', a damping
+    # that the relay-like tanh of (30) (quadratic in V~ near 0) does not give. 0 (the default): the printed (30).
+    speed_proportional_gain: float = Field(0.0, ge=0)
     speed_integral_max_mps2: float = Field(2.0, gt=0)
     # attitude loop (25)-(29), (54), (55), (34)-(36)
     lambda1: float = Field(1.0, gt=0)
@@ -173,6 +178,11 @@ class FixedTimeGains(Gains):
     rate_command_cap: Literal["fraction", "derived"] = "fraction"
     rate_command_fraction: float | None = Field(None, gt=0, le=1)
     rate_command_cap_safety: float = Field(0.9, gt=0, le=1)
+    # The derived cap's ceiling (an addition, issue 26, docs/controller.md): s_k = min(safety x box_k,
+    # rate_command_cap_max). Near a rate bound eta_w grows as (1 + s^2) / (1 - s^2)^2 / F^2, and the
+    # loop's gains with it (the moment estimate's integral gain with its square); the ceiling keeps the
+    # commanded rates where they stay within a decade of their values at w = 0. None: no ceiling.
+    rate_command_cap_max: float | None = Field(None, gt=0, le=1)
     # How the shaping caps the command: "axis" shapes each axis on its own (the saturation turns
     # the command: a large heading demand leaks -sin(theta) psi_c' into p); "vector" scales the
     # whole w_c by tanh(n)/n, n = max_k |w_c,k| / (s F_k), which keeps its direction (docs/controller.md).
@@ -243,6 +253,11 @@ class FixedTimeGains(Gains):
                 f"rate_command_fraction: expected it unset with rate_command_cap derived (the derived cap "
                 f"replaces the fixed fraction), got {self.rate_command_fraction}"
             )
+        if self.rate_command_cap_max is not None and self.rate_command_cap != "derived":
+            raise ValueError(
+                f"rate_command_cap_max: expected it with rate_command_cap: derived (it is the derived cap's ceiling), "
+                f"got {self.rate_command_cap_max} with rate_command_cap: {self.rate_command_cap}"
+            )
         if self.law == "extended" and not on:
             raise ValueError(f"law extended: expected at least one addition ({', '.join(ADDITIONS)}), got none")
         for name in ("rbf_centres_v", "rbf_centres_w"):
@@ -266,9 +281,11 @@ ADDITIONS = {
         "rate_command_fraction or rate_command_cap: derived",
         lambda g: g.rate_command_fraction is not None or g.rate_command_cap == "derived",
     ),
+    "rate_command_ceiling": ("rate_command_cap_max", lambda g: g.rate_command_cap_max is not None),
     "moment_estimate": ("moment_estimate_gain > 0", lambda g: g.moment_estimate_gain > 0.0),
     "speed_integral": ("speed_integral_gain > 0", lambda g: g.speed_integral_gain > 0.0),
     "speed_feedforward": ("speed_feedforward: true", lambda g: g.speed_feedforward),
+    "speed_proportional": ("speed_proportional_gain > 0", lambda g: g.speed_proportional_gain > 0.0),
     "trim_start": ("start: trim", lambda g: g.start == "trim"),
 }
 
@@ -383,12 +400,18 @@ def derived_rate_fractions(A, F, safety: float, what: str = "fixed-time-ftc") ->
     return [safety * x for x in positivity_box(A, F, what)["box"]]
 
 
+def capped_fractions(fractions: list[float], ceiling: float | None) -> list[float]:
+    """The derived fractions s_k limited to ``rate_command_cap_max`` (None: unchanged)."""
+    return list(fractions) if ceiling is None else [min(x, ceiling) for x in fractions]
+
+
 def rate_fractions_for(gains: FixedTimeGains, af, F, what: str = "fixed-time-ftc") -> list[float] | None:
     """The rate-command cap's fractions (s_p, s_q, s_r) of the rate bounds F (rad/s) that ``gains``
     give for the nominal airframe ``af``: derived (derived_rate_fractions of cap_matrix), the fixed
     ``rate_command_fraction`` on every axis, or None (unshaped, the printed (54))."""
     if gains.rate_command_cap == "derived":
-        return derived_rate_fractions(cap_matrix(af, gains.input_weighting), F, gains.rate_command_cap_safety, what)
+        fr = derived_rate_fractions(cap_matrix(af, gains.input_weighting), F, gains.rate_command_cap_safety, what)
+        return capped_fractions(fr, gains.rate_command_cap_max)
     if gains.rate_command_fraction is not None:
         return [gains.rate_command_fraction] * 3
     return None
@@ -593,7 +616,8 @@ class FixedTimeFTC(Controller):
     def _derive_fractions(self, F) -> list[float]:
         """derived_rate_fractions for the rate bounds F (rad/s); remembers their ratios (_cap_key)."""
         self._cap_key = (F[0] / F[2], F[1] / F[2])
-        return derived_rate_fractions(self._cap_A, F, self.gains.rate_command_cap_safety, f"UAV {self.ctx.index}")
+        fr = derived_rate_fractions(self._cap_A, F, self.gains.rate_command_cap_safety, f"UAV {self.ctx.index}")
+        return capped_fractions(fr, self.gains.rate_command_cap_max)
 
     def _fractions_at(self, F) -> list[float] | None:
         """The cap's fractions for the rate bounds F (rad/s) at this tick. The derived fractions depend
@@ -684,6 +708,7 @@ class FixedTimeFTC(Controller):
             "D_ratio_max": g.moment_estimate_gain_ratio_max, "F0sq": self._F0sq,
             "Gamma_D": self._GD, "Gamma_v": self._GV, "Dv_max": g.speed_integral_max_mps2,
             "speed_ff": 1.0 if g.speed_feedforward else 0.0, "T_lo": self._T_range[0], "T_hi": self._T_range[1],
+            "kp_v": g.speed_proportional_gain,
         }  # fmt: skip
         if consts.keys() != L.P.fields.keys():
             raise AssertionError(f"fixed-time-ftc: the packed constants {sorted(consts)} are not L.P's fields")
@@ -832,6 +857,10 @@ class FixedTimeFTC(Controller):
         if g.speed_integral_gain > 0.0:  # the speed integral, cancelled outside (30): zeta_v T = -D^_v
             T_int = D_v / zeta
             T0 = T0 - T_int
+        T_p = 0.0
+        if g.speed_proportional_gain > 0.0:  # the speed proportional term, outside (30): zeta_v T = -k_P V~
+            T_p = g.speed_proportional_gain * Vt / zeta
+            T0 = T0 - T_p
         gv1, gv2, gv3 = g.gamma_v
         sv1, sv2, sv3 = g.sigma_v
         dPhi_v = gv1 * xe * vXi / (2 * g.h_v1**2 * V2) - gv1 * sv1 * Phi_v
@@ -966,7 +995,7 @@ class FixedTimeFTC(Controller):
             d_D = [0.0] * 3 if g.moment_estimate_gain <= 0.0 else [-x for x in matvec(inv3(B), D_hat)]
             zparts = (K4, K5, K1, cross, gyro, aero, mu_w, eta_w, Phi_w, Xi_w, e_w, xi_wd_dot, zeta_w)
             self.term_log.append(
-                self._terms(g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, -T_ff, -T_int)
+                self._terms(g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, -T_ff, -T_int, -T_p)
             )
         # adaptive laws (35), (36)
         gw1, gw2 = g.gamma_w
@@ -1017,7 +1046,7 @@ class FixedTimeFTC(Controller):
         return Command(T0, delta0[0], delta0[1], delta0[2])
 
     def _terms(
-        self, g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, T_ff=0.0, T_int=0.0
+        self, g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, T_ff=0.0, T_int=0.0, T_p=0.0
     ) -> dict[str, list[float]]:
         """The command split by the term of (30) and (34) that produced it (``term_log``).
 
@@ -1053,12 +1082,13 @@ class FixedTimeFTC(Controller):
             beta_w**2 / math.sqrt(beta_w**2 * n_e * n_e * zz + g.eps_w)
         )
         out["w.beta_effect"] = [fb[k] * scale_b for k in range(3)]
-        first = T0 - T_ff - T_int + g_v * math.tanh(xe * g_v * zeta / g.eps_v)
+        first = T0 - T_ff - T_int - T_p + g_v * math.tanh(xe * g_v * zeta / g.eps_v)
         for name, a in parts_v.items():
             out[f"v.{name}"] = [first * a / alpha if alpha != 0.0 else 0.0]
-        out["v.bias_estimate"] = [T0 - T_ff - T_int - first]
+        out["v.bias_estimate"] = [T0 - T_ff - T_int - T_p - first]
         out["v.feedforward"] = [T_ff]
         out["v.speed_integral"] = [T_int]
+        out["v.speed_proportional"] = [T_p]
         bv0 = g.beta_v0
         out["v.beta_effect"] = [first - (-(alpha * bv0 / zeta) * math.tanh(xe * alpha * bv0 / g.eps_v))]
         return out

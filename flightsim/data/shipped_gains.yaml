@@ -28,6 +28,7 @@ aerosonde:
     sideslip_cancel_fraction: 0.5
     rate_command_cap: derived
     rate_command_cap_safety: 0.9
+    rate_command_cap_max: 0.6
     rate_command_shaping: euler
     moment_estimate_gain: 150
     moment_estimate_weighting: lyapunov
