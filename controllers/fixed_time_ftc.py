@@ -995,7 +995,9 @@ class FixedTimeFTC(Controller):
             d_D = [0.0] * 3 if g.moment_estimate_gain <= 0.0 else [-x for x in matvec(inv3(B), D_hat)]
             zparts = (K4, K5, K1, cross, gyro, aero, mu_w, eta_w, Phi_w, Xi_w, e_w, xi_wd_dot, zeta_w)
             self.term_log.append(
-                self._terms(g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, -T_ff, -T_int, -T_p)
+                self._terms(
+                    g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, -T_ff, -T_int, -T_p
+                )
             )
         # adaptive laws (35), (36)
         gw1, gw2 = g.gamma_w

@@ -51,6 +51,7 @@ def measure(out: Path, count: int, workers: int | None = None) -> dict[str, Any]
     res = run_benchmark(out, laws=laws(), families=list(FAMILIES), plant="jsbsim", split="train", count=count,
                         workers=workers, progress=False)  # fmt: skip
     rows = []
+    ok = [r for r in res.rows if r["ok"]]
     for s in summarise(res.rows):
         fails = [r for r in res.rows if r["param.law"] == s["law"] and r["param.family"] == s["family"]
                  and not r["ok"]]  # fmt: skip
@@ -58,8 +59,8 @@ def measure(out: Path, count: int, workers: int | None = None) -> dict[str, Any]
         rows.append({"law": s["law"], "family": s["family"], "runs": s["runs"], "successes": s["successes"],
                      "wilson_lo": lo, "wilson_hi": hi, "seeds": "-".join(str(x) for x in s["seeds"]),
                      "failures": [f"seed {r['param.draw_seed']}: {r['message'].split(': ', 1)[-1]}" for r in fails],
-                     "min_margin_ok": min((r["min_margin"] for r in res.rows if r["param.law"] == s["law"]
-                                           and r["param.family"] == s["family"] and r["ok"]), default=None)})  # fmt: skip
+                     "min_margin_ok": min((r["min_margin"] for r in ok if r["param.law"] == s["law"]
+                                           and r["param.family"] == s["family"]), default=None)})  # fmt: skip
     return {"split": "train", "plant": "jsbsim", "aircraft": "aerosonde", "count": count, "rows": rows,
             "candidates": {CANDIDATES[k][0]: CANDIDATES[k][1] for k in CANDIDATES}}  # fmt: skip
 
