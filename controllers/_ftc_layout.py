@@ -89,6 +89,7 @@ X_LAST_DELTA = X.field("last_delta", 3)  # the last command's deflections (F0 of
 X_W = X.field("W", 3)  # input weights of (34) (1.0 each in the printed law)
 X_D = X.field("D_hat", 3)  # the moment estimate D^, rad/s^2 (an addition)
 X_DV = X.field("D_hat_v")  # the speed integral's estimate D^_v, m/s^2 (an addition)
+X_STARTED = X.field("started")  # 1.0 once the first tick has set the filter state xi_wd, else 0.0
 X_SIZE = X.size
 
 # -- IN: one tick's inputs ------------------------------------------------------------------------
@@ -218,6 +219,17 @@ S_BT_E = SCRATCH.field("Bt_e", 3)
 S_DELTA0 = SCRATCH.field("delta0", 3)
 S_ES = SCRATCH.field("euler_rate_demand", 3)
 S_WB = SCRATCH.field("w_c_euler", 3)
+S_ALPHA_PARTS = SCRATCH.field("alpha_parts", 6)  # alpha_v of (30) by term: fixed-time, rbf, nominal, young, -V_r', mu
+S_SPEED = SCRATCH.field("speed", 3)  # zeta_v, the speed feedforward's and the speed integral's thrust (N)
+S_XI_WD = SCRATCH.field("xi_wd", 3)  # the filter state of (55) at t
+S_XI_WD_DOT = SCRATCH.field("xi_wd_dot", 3)  # its rate, the right side of (55)
+S_E_ETA = SCRATCH.field("e_over_eta", 3)  # eta_w^-1 e_w
+S_GAIN = SCRATCH.field("gain")  # the scalar gain of (34), E11
+S_M = SCRATCH.field("trim_M", 9)  # the first tick's trim start: W B' eta^-1
+S_MINV = SCRATCH.field("trim_Minv", 9)
+S_U_DIR = SCRATCH.field("trim_u", 3)  # the direction of e*
+S_D_TRIM = SCRATCH.field("trim_delta", 3)  # the trim deflections less the feedforward
+S_XI_WD_TRIAL = SCRATCH.field("trim_xi_wd", 3)  # a trial filter state of the bisection
 SCRATCH_SIZE = SCRATCH.size
 
 # -- W: the work array ------------------------------------------------------------------------------
@@ -294,10 +306,13 @@ P_DV_MAX = P.field("Dv_max")  # speed_integral_max_mps2
 P_SPEED_FF = P.field("speed_ff")  # 1.0: speed_feedforward (the known acceleration cancelled outside (30))
 P_T_LO = P.field("T_lo")  # the thrust actuator's range, N (the speed integral is held beyond it)
 P_T_HI = P.field("T_hi")
+P_START = P.field("start")  # START_* below: the filter's initial state (55)
+P_TRIM_ELEVATOR = P.field("trim_elevator")  # the elevator of the UAV's initial trim, rad (start: trim)
 N_P = P.size
 NM_AERO, NM_NONE, NM_CANCEL_TRIM = 0, 1, 2  # nominal_moment: aero, none, cancel_trim
 WT_NONE, WT_EQUALISE, WT_SCHEDULED = 0, 1, 2  # input_weighting: none, equalise, equalise_scheduled
 SH_AXIS, SH_VECTOR, SH_EULER = 0, 1, 2  # rate_command_shaping: axis, vector, euler
+START_VIRTUAL, START_TRIM = 0, 1  # start: filter_at_virtual_control, trim
 
 # -- AF: the packed airframe (geometry, then every Aero field) ------------------------------------
 AF_GEOMETRY = ("S_m2", "b_m", "c_m", "aspect_ratio", "two")

@@ -37,11 +37,13 @@ fixed-time filter (55), whose magnitude is integrated with RK4 sub-steps so it c
 its non-Lipschitz origin. If a state reaches a bound, the scaling is undefined: the controller
 raises ConstraintViolation and the run stops with that reason (nothing is clipped).
 
-Two implementations of the same law (gain ``implementation``): this module's Python, and a numba
-kernel (controllers/_ftc_kernel.py) that repeats its operations in the same order and gives the same
-numbers bit for bit (tests/test_fast_path.py). The first tick (which may search the initial filter
-state) always runs in Python; the kernel takes over from the second. Either way the persistent state
-lives in one float64 array, ``X``, read and written through the attributes below.
+The law is written once, as the scalar loops of controllers/_ftc_law.py (``_ftc_step``, one call per
+tick, the first tick's choice of the filter state included), and built two ways (gain
+``implementation``): run by the interpreter (``python``, numpy only) or compiled by numba from the
+same code (``numba``, controllers/_ftc_kernel.py); the two give the same numbers bit for bit
+(tests/test_one_source.py). This module holds the gains, packs the law's arrays once, fills a tick's
+inputs, raises the law's errors and turns its telemetry and term split into Python values. The
+persistent state lives in one float64 array, ``X``, read and written through the attributes below.
 """
 
 from __future__ import annotations
@@ -57,21 +59,13 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from flightsim.aero import control_effectiveness, forces_moments
+from flightsim.aero import control_effectiveness
 from flightsim.atmosphere import G0
-from flightsim.control import BOUND_FIELDS, Controller, ControllerContext, Gains, Message, attitude_error, message
+from flightsim.control import BOUND_FIELDS, Controller, ControllerContext, Gains, Message, message
+from flightsim.controllers import _ftc_law, register
 from flightsim.controllers import _ftc_layout as L
-from flightsim.controllers import register
-from flightsim.controllers._backstepping import (
-    euler_matrices,
-    gyro_accel,
-    lambda_i,
-    network_error,
-    nominal_B,
-    shape_rate_command,
-    speed_drift,
-)
-from flightsim.controllers._scaling import inv3, matmul, matTvec, matvec, norm, powvec, scale, sig
+from flightsim.controllers._backstepping import lambda_i, nominal_B
+from flightsim.controllers._scaling import inv3, norm, powvec, scale
 from flightsim.plants.base import Command, State
 from flightsim.reference import Reference
 
@@ -399,44 +393,15 @@ def default_centres(V_trim: float) -> list[list[float]]:
     return [[V_trim + dv, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0] for dv in (-30, -20, -10, 0, 10, 20, 30)]
 
 
-def rbf_sq_norm(theta: list[float], centres: list[list[float]], width: float) -> float:
-    """s's of the Gaussian basis (20): sum_n exp(-2 |Theta - Y_n|^2 / kappa^2)."""
-    k2 = width * width
-    tot = 0.0
-    for c in centres:
-        d2 = 0.0
-        for a, b in zip(theta, c):
-            d = a - b
-            d2 += d * d
-        s = math.exp(-d2 / k2)
-        tot += s * s
-    return tot
-
-
 def filter_step(y: list[float], kappa: float, r1: float, r2: float, dt: float, substeps: int = 4) -> list[float]:
     """Advance y of the fixed-time filter (55) over dt with xi_wc held: y' = -kappa (y|y|^(r1-1) + y|y|^(r2-1)).
 
-    The direction of y is invariant, so only |y| is integrated (RK4 sub-steps, stopped at 0, which
-    is reached in finite time: r1 < 1)."""
-    s = norm(y)
-    if s == 0.0:
-        return [0.0, 0.0, 0.0]
-    s0 = s
-    h = dt / substeps
-
-    def f(x: float) -> float:
-        return -kappa * (x**r1 + x**r2) if x > 0.0 else 0.0
-
-    for _ in range(substeps):
-        k1 = f(s)
-        k2 = f(max(s + 0.5 * h * k1, 0.0))
-        k3 = f(max(s + 0.5 * h * k2, 0.0))
-        k4 = f(max(s + h * k3, 0.0))
-        s = s + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-        if s <= 0.0:
-            return [0.0, 0.0, 0.0]
-    f_ = s / s0
-    return [x * f_ for x in y]
+    The law's own step (controllers/_ftc_law.py, ``_filter_step``) on a list: the direction of y is
+    invariant, so only |y| is integrated (RK4 sub-steps, stopped at 0, which is reached in finite
+    time: r1 < 1)."""
+    out = np.empty(3)
+    _ftc_law._filter_step(np.array(y, dtype=np.float64), kappa, r1, r2, dt, substeps, out)
+    return out.tolist()
 
 
 def settling_bound(gains: FixedTimeGains) -> dict[str, float]:
@@ -493,8 +458,18 @@ class _Vec3(_Scalar):
         obj.X[self.i : self.i + 3] = value
 
 
+class _Flag(_Scalar):
+    """A bool attribute stored in ``X[i]`` as 1.0 or 0.0."""
+
+    def __get__(self, obj, cls=None):
+        return self if obj is None else bool(obj.X[self.i] != 0.0)
+
+    def __set__(self, obj, value: bool) -> None:
+        obj.X[self.i] = 1.0 if value else 0.0
+
+
 class _FilterState(_Vec3):
-    """xi_wd of (55): None until the first tick has set it."""
+    """xi_wd of (55): None until the first tick has set it (``started``)."""
 
     def __get__(self, obj, cls=None):
         return self if obj is None else (obj.X[self.i : self.i + 3].tolist() if obj.started else None)
@@ -515,10 +490,17 @@ def _numba_importable() -> bool:
 
 
 def _load_kernel():
-    """controllers._ftc_kernel (imports numba), or ImportError."""
+    """controllers._ftc_kernel, the numba build of the law (imports numba), or ImportError."""
     from flightsim.controllers import _ftc_kernel
 
     return _ftc_kernel
+
+
+def _interpreted_step(W, C, *args: float) -> tuple[int, float, float, float, float]:
+    """The law's ``_ftc_step`` run by the interpreter (implementation python), its results as Python
+    numbers (the interpreted build computes in numpy float64 scalars: the same IEEE doubles)."""
+    code, T0, da, de, dr = _ftc_law._ftc_step(W, C, *args)
+    return int(code), float(T0), float(da), float(de), float(dr)
 
 
 @functools.cache
@@ -545,6 +527,7 @@ class FixedTimeFTC(Controller):
 
     Phi_v, g_v, beta_v = _Scalar(L.X_PHI_V), _Scalar(L.X_G_V), _Scalar(L.X_BETA_V)
     Phi_w, beta_w = _Scalar(L.X_PHI_W), _Scalar(L.X_BETA_W)
+    started = _Flag(L.X_STARTED)
     xi_wd = _FilterState(L.X_XI_WD)
     delta_f, last_delta, W, D_hat = _Vec3(L.X_DELTA_F), _Vec3(L.X_LAST_DELTA), _Vec3(L.X_W), _Vec3(L.X_D)
     D_hat_v = _Scalar(L.X_DV)
@@ -552,7 +535,6 @@ class FixedTimeFTC(Controller):
     def __init__(self, ctx: ControllerContext, gains: FixedTimeGains) -> None:
         super().__init__(ctx, gains)
         self.X = np.zeros(L.X_SIZE)  # the persistent state (see _Scalar)
-        self.started = False
         af = ctx.airframe
         self.af = af
         self.m = af.mass_kg
@@ -579,7 +561,7 @@ class FixedTimeFTC(Controller):
         self._GV = gains.speed_integral_gain * ((ctx.trim.V - b0.V_min) * (b0.V_max - ctx.trim.V)) ** 2
         act_t = af.actuators["thrust"]
         self._T_range = (float(act_t.lo), float(act_t.hi))  # N, where the speed integral is held (anti-windup)
-        #: a list to append the per-term split of each command to (:meth:`_terms`; Python law only), or None
+        #: a list to append the per-term split of each command to (:meth:`_terms`), or None
         self.term_log: list[dict[str, list[float]]] | None = None
         self._tel: dict[str, float] = {}
         self._tel_pending = False
@@ -587,8 +569,7 @@ class FixedTimeFTC(Controller):
         self.implementation = self._resolve_implementation(gains.implementation)
         self._msg_of: tuple[object, object] | None = None  # (state, reference) the kernel's MSG is of
         self._index = ctx.index
-        if self.implementation == "numba":
-            self._pack()
+        self._pack()
 
     def _derive_fractions(self, F) -> list[float]:
         """derived_rate_fractions for the rate bounds F (rad/s); remembers their ratios (_cap_key)."""
@@ -655,11 +636,11 @@ class FixedTimeFTC(Controller):
         return "numba"
 
     def _pack(self) -> None:
-        """The kernel's constant inputs, packed once from the gains, the airframe and the graph."""
-        K = _load_kernel()
+        """The law's constant inputs, packed once from the gains, the airframe and the graph, and the
+        build that runs it (the compiled kernel's entry point, or the interpreted law)."""
         g, ctx = self.gains, self.ctx
-        self._kernel = _kernel_entry(K)
-        self._err_names, self._err_singular = K.ERR_NAMES, K.ERR_SINGULAR
+        self._kernel = _kernel_entry(_load_kernel()) if self.implementation == "numba" else _interpreted_step
+        self._err_names, self._err_singular = _ftc_law.ERR_NAMES, _ftc_law.ERR_SINGULAR
         consts = {
             "m": self.m, "rho": ctx.rho_nominal, "dt": ctx.dt, "lam": self.lam, "l1": g.lambda1,
             "l2": g.lambda2, "G0": G0, "c_v1": g.c_v1, "c_v2": g.c_v2, "sig_p_v": 2 * g.p_v - 1,
@@ -684,6 +665,8 @@ class FixedTimeFTC(Controller):
             "D_ratio_max": g.moment_estimate_gain_ratio_max, "F0sq": self._F0sq,
             "Gamma_D": self._GD, "Gamma_v": self._GV, "Dv_max": g.speed_integral_max_mps2,
             "speed_ff": 1.0 if g.speed_feedforward else 0.0, "T_lo": self._T_range[0], "T_hi": self._T_range[1],
+            "start": {"filter_at_virtual_control": L.START_VIRTUAL, "trim": L.START_TRIM}[g.start],
+            "trim_elevator": ctx.trim.elevator,
         }  # fmt: skip
         if consts.keys() != L.P.fields.keys():
             raise AssertionError(f"fixed-time-ftc: the packed constants {sorted(consts)} are not L.P's fields")
@@ -732,13 +715,10 @@ class FixedTimeFTC(Controller):
 
     # -- the control law ---------------------------------------------------------------------
     def update(self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]) -> Command:
-        """The law at time t (s). After the first tick (which sets the filter state in Python), by
-        the compiled kernel when the implementation is numba: this UAV's state, the reference, its
-        bounds and its neighbours' messages in, the command and the telemetry out; X updated in
-        place. (The kernel's path is inline here rather than in a method of its own, which saves a
-        Python call per UAV-step.)"""
-        if not self.started or self.implementation != "numba":
-            return self._update_python(t, state, reference, neighbours)
+        """The law at time t (s), one call of the law's ``_ftc_step`` (controllers/_ftc_law.py) in the
+        build the implementation names: this UAV's state, the reference, its bounds and its
+        neighbours' messages in, the command and the telemetry out; X updated in place. (The call is
+        inline here rather than in a method of its own, which saves a Python call per UAV-step.)"""
         self._msg_of = None
         if self._varying_bounds:
             bv = self._bounds_values(t)
@@ -770,6 +750,8 @@ class FixedTimeFTC(Controller):
             raise AssertionError(f"kernel reported a bound on {self._err_names[code]} that scale() accepts")
         self._tel_pending = True  # telemetry() builds the dict from OUT when asked
         self._msg_of = (s, ref)
+        if self.term_log is not None:  # what does the work (flightsim.studies.claims): off in normal runs
+            self.term_log.append(self._terms())
         return Command(T0, da, de, dr)
 
     def broadcast(self, t: float, state: State, reference: Reference) -> Message:
@@ -782,244 +764,9 @@ class FixedTimeFTC(Controller):
             return message(self._index, t, (e0, e1, e2), (r0, r1, r2))
         return super().broadcast(t, state, reference)
 
-    def _update_python(
-        self, t: float, state: State, reference: Reference, neighbours: Mapping[int, Message]
-    ) -> Command:
-        g, dt = self.gains, self.ctx.dt
-        b, bd = self.ctx.bounds_at(t)  # the state bounds and their time derivatives
-        w_max, w_max_d = (b.p_max, b.q_max, b.r_max), (bd.p_max, bd.q_max, bd.r_max)
-        att_max, att_max_d = (b.phi_max, b.theta_max, b.psi_max), (bd.phi_max, bd.theta_max, bd.psi_max)
-        s, ref = state, reference
-        rho = self.ctx.rho_nominal
-        u, v, w, V = s.u, s.v, s.w, s.V
-        om = [s.p, s.q, s.r]
-        # the persistent state, as Python floats (written back to X where the law integrates it)
-        X = self.X
-        Phi_v, g_v, beta_v, Phi_w, beta_w = self.Phi_v, self.g_v, self.beta_v, self.Phi_w, self.beta_w
-        D_v = self.D_hat_v
-        delta_f, delta_prev, W = self.delta_f, self.last_delta, self.W
-        Fx, Fy, Fz, _, _, _ = forces_moments(self.af, u, v, w, s.p, s.q, s.r, *delta_prev, rho)  # F0 of (30)
-        tel = self._tel
-        # ----- speed loop ------------------------------------------------------------------
-        Vt = V - ref.V
-        F1, F2 = ref.V - b.V_min, b.V_max - ref.V
-        xi, eta, mu = scale(Vt, F1, F2, ref.V_dot - bd.V_min, bd.V_max - ref.V_dot, "V - V_r")
-        zeta = u / (self.m * V)
-        known = speed_drift(s, Fx, Fy, Fz, self.m)  # v'(R1'g + F0/m)/V
-        theta_v = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *delta_f]
-        ss_v = rbf_sq_norm(theta_v, self.cv, g.rbf_width_v)
-        vXi = xi * eta * (u * u + v * v + w * w) * ss_v  # v' Xi_v with a shared basis for l = 1..3
-        V2 = V * V
-        # with the speed feedforward, the known acceleration and the reference's are cancelled outside (30)
-        kn, vrd = (0.0, 0.0) if g.speed_feedforward else (known, ref.V_dot)
-        alpha = (
-            g.c_v1 / eta * sig(xi, 2 * g.p_v - 1)
-            + g.c_v2 / eta * sig(xi, 2 * g.q_v - 1)
-            + Phi_v * vXi / (2 * g.h_v1**2 * V2)
-            + kn
-            + xi * eta * (u * u + v * v + w * w) / (2 * g.h_v2**2 * V2)
-            - vrd
-            + mu / eta
-        )
-        xe = xi * eta
-        T0 = -(alpha * beta_v / zeta) * math.tanh(xe * alpha * beta_v / g.eps_v) - g_v * math.tanh(
-            xe * g_v * zeta / g.eps_v
-        )
-        T_ff = T_int = 0.0
-        if g.speed_feedforward:  # cancelled outside (30): zeta_v T = V_r' - known
-            T_ff = (known - ref.V_dot) / zeta
-            T0 = T0 - T_ff
-        if g.speed_integral_gain > 0.0:  # the speed integral, cancelled outside (30): zeta_v T = -D^_v
-            T_int = D_v / zeta
-            T0 = T0 - T_int
-        gv1, gv2, gv3 = g.gamma_v
-        sv1, sv2, sv3 = g.sigma_v
-        dPhi_v = gv1 * xe * vXi / (2 * g.h_v1**2 * V2) - gv1 * sv1 * Phi_v
-        dg_v = gv2 * abs(xe) * zeta - gv2 * sv2 * g_v
-        dbeta_v = gv3 * xe * alpha - gv3 * sv3 * beta_v
-        tel.update(xi_v=xi, eta_v=eta, mu_v=mu, e_v=Vt, alpha_v=alpha, Phi_v=Phi_v, g_v=g_v,
-                   beta_v=beta_v, T0=T0)  # fmt: skip
-        self.Phi_v, self.g_v, self.beta_v = Phi_v + dt * dPhi_v, g_v + dt * dg_v, beta_v + dt * dbeta_v
-        Tlo, Thi = self._T_range
-        if g.speed_integral_gain > 0.0 and not ((T0 >= Thi and xe < 0.0) or (T0 <= Tlo and xe > 0.0)):
-            # D^_v' = Gamma_v xi_v eta_v, projected onto |D^_v| <= max; held while the thrust command is
-            # beyond the actuator's range in the direction the update would push it (anti-windup)
-            Dvm = g.speed_integral_max_mps2
-            X[L.X_DV] = min(max(D_v + dt * (self._GV * xe), -Dvm), Dvm)
-        # ----- attitude loop: distributed synchronisation error (25) ------------------------
-        err, rate = attitude_error(s, ref)
-        l1, l2 = g.lambda1, g.lambda2
-        e_phi, nb_rate = network_error(err, rate, self.nbr, neighbours, l1, l2)  # nb_rate = sum_j a_ij phi~_j'
-        lam = self.lam
-        rr = (ref.phi, ref.theta, ref.psi)
-        rd = (ref.phi_dot, ref.theta_dot, ref.psi_dot)
-        xi_p, eta_p, mu_p = [0.0] * 3, [0.0] * 3, [0.0] * 3
-        names = ("e_phi", "e_theta", "e_psi")
-        for k in range(3):
-            # E13: bounds on e_phi equal lambda_i times the state bounds about the reference
-            Fa, Fb = lam * (att_max[k] + rr[k]), lam * (att_max[k] - rr[k])
-            Fad, Fbd = lam * (att_max_d[k] + rd[k]), lam * (att_max_d[k] - rd[k])
-            xi_p[k], eta_p[k], mu_p[k] = scale(e_phi[k], Fa, Fb, Fad, Fbd, names[k])
-        # body rates (28), (29)
-        xi_w, eta_w, mu_w, K1 = [0.0] * 3, [0.0] * 3, [0.0] * 3, [0.0] * 3
-        for k, nm in enumerate(("p", "q", "r")):
-            F, Fd = w_max[k], w_max_d[k]
-            xi_w[k], eta_w[k], mu_w[k] = scale(om[k], F, F, Fd, Fd, nm)
-            K1[k] = (F + om[k]) * (F - om[k])  # E9
-        # virtual control (54)
-        K2, K3 = self._gain("K2", t), self._gain("K3", t)
-        n_xp = norm(xi_p)
-        t2 = powvec(xi_p, n_xp, 2 * g.p_phi - 2)
-        t3 = powvec(xi_p, n_xp, 2 * g.q_phi - 2)
-        inner = [
-            (K2[k] * t2[k] + K3[k] * t3[k]) / eta_p[k] + mu_p[k] / eta_p[k] - lam * rd[k] - l2 * nb_rate[k]
-            for k in range(3)
-        ]
-        R2, R2inv = euler_matrices(s.phi, s.theta)
-        R2i = matvec(R2, inner)
-        w_c = [-R2i[k] / lam for k in range(3)]  # the body rate (54) asks for, K1 xi_wc
-        fr = self._fractions_at(w_max)  # s_k of the cap (rate_command_cap), None: unshaped
-        if g.rate_command_shaping == "euler" and fr is not None:
-            es = []  # the Euler-rate demand -inner / lam, limited per axis to c F_k before R2
-            for k in range(3):
-                lim = g.euler_rate_cap * w_max[k]
-                es.append(min(max(-inner[k] / lam, -lim), lim))
-            w_c = shape_rate_command(matvec(R2, es), w_max, fr)
-        elif g.rate_command_shaping == "vector" and fr is not None:
-            n = max(abs(w_c[k]) / (fr[k] * w_max[k]) for k in range(3))
-            f = math.tanh(n) / n if n > 0.0 else 1.0
-            w_c = [x * f for x in w_c]
-        else:
-            w_c = shape_rate_command(w_c, w_max, fr)
-        xi_wc = [w_c[k] / K1[k] for k in range(3)]
-        # terms of zeta_w (34) that do not depend on the filter state
-        K4, K5 = self._gain("K4", t), self._gain("K5", t)
-        cross = matTvec(R2inv, [eta_p[k] * xi_p[k] for k in range(3)])  # (R2^-1)' eta_phi' xi_phi
-        gyro = gyro_accel(self.J0, self.J0inv, om)  # E4
-        if g.nominal_moment == "aero":  # J0^-1 N0: the nominal moment without control
-            N0 = forces_moments(self.af, u, v, w, s.p, s.q, s.r, 0.0, 0.0, 0.0, rho)[3:]
-            aero = matvec(self.J0inv, list(N0))
-        else:
-            aero = [0.0, 0.0, 0.0]
-        qbar = 0.5 * rho * V2
-        C0 = control_effectiveness(self.af, qbar)
-        if g.nominal_moment == "cancel_trim":  # C0 d_ff = -N0(alpha, V; beta = 0, omega = 0, delta = 0)
-            al = math.atan2(w, u)
-            ut, wt = V * math.cos(al), V * math.sin(al)
-            N0s = forces_moments(self.af, ut, 0.0, wt, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho)[3:]
-            kb = g.sideslip_cancel_fraction
-            if kb > 0.0:
-                N0b = forces_moments(self.af, u, v, w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rho)[3:]
-                N0s = tuple(N0s[k] + kb * (N0b[k] - N0s[k]) for k in range(3))
-            d_ff = [-x for x in matvec(inv3([list(r) for r in C0]), list(N0s))]
-        else:
-            d_ff = [0.0, 0.0, 0.0]
-        theta_w = [u, v, w, s.phi, s.theta, s.psi, s.p, s.q, s.r, *delta_f]
-        ss_w = rbf_sq_norm(theta_w, self.cw, g.rbf_width_w)
-        fixed = [lam * K1[k] * cross[k] + eta_w[k] * gyro[k] + eta_w[k] * aero[k] + mu_w[k] for k in range(3)]
-        B = matmul(self.J0inv, C0)  # J0^-1 C0, as nominal_B
-        if g.input_weighting == "equalise_scheduled":
-            W = [1.0 / sum(B[l][k] ** 2 for l in range(3)) for k in range(3)]
-            self.W = W
-        D_hat = self.D_hat
-        if g.moment_estimate_gain > 0.0:  # cancel the estimated moment: B d_D = -D^
-            d_D = [-x for x in matvec(inv3(B), D_hat)]
-            d_ff = [d_ff[k] + d_D[k] for k in range(3)]
-        r1, r2 = 2 * g.q_phi - 1, 2 * g.p_phi - 1
-        bw2 = beta_w * beta_w
-
-        def control(xi_wd: list[float]):
-            """(55) at y = xi_wd - xi_wc, e_w, Xi_w, zeta_w and delta_0 of (34) for a filter state."""
-            y = [xi_wd[k] - xi_wc[k] for k in range(3)]
-            ny = norm(y)
-            ya, yb = powvec(y, ny, r1 - 1), powvec(y, ny, r2 - 1)
-            xi_wd_dot = [-g.kappa_filter * (ya[k] + yb[k]) for k in range(3)]
-            e_w = [xi_w[k] - xi_wd[k] for k in range(3)]
-            n_e = norm(e_w)
-            t4, t5 = powvec(e_w, n_e, 2 * g.p_phi - 2), powvec(e_w, n_e, 2 * g.q_phi - 2)
-            Xi_w = [e_w[k] * eta_w[k] * ss_w for k in range(3)]
-            zeta_w = [
-                K4[k] * t4[k]
-                + K5[k] * t5[k]
-                + fixed[k]
-                + Phi_w * eta_w[k] * Xi_w[k] / (2 * g.h_w1**2)
-                + eta_w[k] * eta_w[k] * e_w[k] / (2 * g.h_w2**2)
-                - xi_wd_dot[k]
-                for k in range(3)
-            ]
-            Bt_e = matTvec(B, [e_w[k] / eta_w[k] for k in range(3)])
-            zz = sum(x * x for x in zeta_w)
-            gain = bw2 * zz / math.sqrt(bw2 * n_e * n_e * zz + g.eps_w)  # (34), E11
-            delta0 = [-W[k] * Bt_e[k] * gain + d_ff[k] for k in range(3)]
-            return y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0
-
-        if self.started:
-            xi_wd = self.xi_wd
-        else:
-            xi_wd = self.xi_wd = self._initial_filter_state(xi_w, xi_wc, B, eta_w, control, d_ff)
-        y, xi_wd_dot, e_w, Xi_w, zeta_w, delta0 = control(xi_wd)
-        if self.term_log is not None:  # what does the work (flightsim.studies.claims): off in normal runs
-            parts_v = {"fixed_time": g.c_v1 / eta * sig(xi, 2 * g.p_v - 1) + g.c_v2 / eta * sig(xi, 2 * g.q_v - 1),
-                       "rbf": Phi_v * vXi / (2 * g.h_v1**2 * V2), "nominal": kn,
-                       "young": xi * eta * (u * u + v * v + w * w) / (2 * g.h_v2**2 * V2),
-                       "reference": -vrd, "mu": mu / eta}  # fmt: skip
-            d_D = [0.0] * 3 if g.moment_estimate_gain <= 0.0 else [-x for x in matvec(inv3(B), D_hat)]
-            zparts = (K4, K5, K1, cross, gyro, aero, mu_w, eta_w, Phi_w, Xi_w, e_w, xi_wd_dot, zeta_w)
-            self.term_log.append(
-                self._terms(g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, -T_ff, -T_int)
-            )
-        # adaptive laws (35), (36)
-        gw1, gw2 = g.gamma_w
-        sw1, sw2 = g.sigma_w
-        dPhi_w = gw1 * sum(e_w[k] * eta_w[k] * Xi_w[k] for k in range(3)) / (2 * g.h_w1**2) - sw1 * gw1 * Phi_w
-        dbeta_w = gw2 * sum(e_w[k] * zeta_w[k] for k in range(3)) - sw2 * gw2 * beta_w
-        for k, nm in enumerate(("phi", "theta", "psi")):
-            tel[f"net_{nm}"] = e_phi[k] - l1 * err[k]  # network input lambda2 sum_j a_ij (phi~_i - phi~_j)
-            tel[f"net_rate_{nm}"] = nb_rate[k]  # sum_j a_ij phi~_j' from the messages
-            tel[f"e_{nm}"] = e_phi[k]
-            tel[f"xi_{nm}"] = xi_p[k]
-            tel[f"eta_{nm}"] = eta_p[k]
-            tel[f"mu_{nm}"] = mu_p[k]
-        for k, nm in enumerate(("p", "q", "r")):
-            tel[f"xi_w_{nm}"] = xi_w[k]
-            tel[f"eta_w_{nm}"] = eta_w[k]
-            tel[f"mu_w_{nm}"] = mu_w[k]
-            tel[f"xi_wc_{nm}"] = xi_wc[k]
-            tel[f"xi_wd_{nm}"] = xi_wd[k]
-            tel[f"e_w_{nm}"] = e_w[k]
-            tel[f"zeta_w_{nm}"] = zeta_w[k]
-        for k, nm in enumerate(("aileron", "elevator", "rudder")):
-            tel[f"delta0_{nm}"] = delta0[k]
-            tel[f"delta_f_{nm}"] = delta_f[k]
-            tel[f"delta_ff_{nm}"] = d_ff[k]
-        tel.update(Phi_w=Phi_w, beta_w=beta_w, D_hat_p=D_hat[0], D_hat_q=D_hat[1], D_hat_r=D_hat[2], D_hat_v=D_v,
-                   lambda_i=lam, **self.tmax)  # fmt: skip
-        # integrate the filters and estimates to t + dt
-        self.xi_wd = [xi_wc[k] + yk for k, yk in enumerate(filter_step(y, g.kappa_filter, r1, r2, dt))]
-        self.Phi_w, self.beta_w = Phi_w + dt * dPhi_w, beta_w + dt * dbeta_w
-        gD = g.moment_estimate_gain
-        if gD > 0.0:
-            Dm = g.moment_estimate_max_radps2
-            for k in range(3):
-                if g.moment_estimate_weighting == "lyapunov":  # Gamma eta_w e_w: the proof's weighting
-                    Gk = self._GD[k]
-                    dD = Gk * eta_w[k] * e_w[k] - Gk * g.moment_estimate_leakage * D_hat[k]
-                elif g.moment_estimate_weighting == "lyapunov_capped":  # with Gamma_k(w), its gain capped
-                    ef = eta_w[k] * self._F0sq[k]
-                    Gk = self._GD[k] * min(1.0, g.moment_estimate_gain_ratio_max / (ef * ef))
-                    dD = Gk * eta_w[k] * e_w[k] - Gk * g.moment_estimate_leakage * D_hat[k]
-                else:  # gamma_D K1 e_w: the rate error
-                    dD = gD * (om[k] - K1[k] * xi_wd[k]) - gD * g.moment_estimate_leakage * D_hat[k]
-                X[L.X_D + k] = min(max(D_hat[k] + dt * dD, -Dm), Dm)
-        a = dt / (g.delta_filter_tau_s + dt)  # Remark 2: low-pass on delta_0 for the RBF input
-        self.delta_f = [delta_f[k] + a * (delta0[k] - delta_f[k]) for k in range(3)]
-        self.last_delta = delta0
-        return Command(T0, delta0[0], delta0[1], delta0[2])
-
-    def _terms(
-        self, g, T0, alpha, parts_v, xe, zeta, g_v, beta_w, zparts, delta0, d_ff, d_D, T_ff=0.0, T_int=0.0
-    ) -> dict[str, list[float]]:
-        """The command split by the term of (30) and (34) that produced it (``term_log``).
+    def _terms(self) -> dict[str, list[float]]:
+        """The last command split by the term of (30) and (34) that produced it (``term_log``), from
+        the terms the law left in its scratch and telemetry.
 
         (34): delta_0 = -W B' eta^-1 e g(|zeta|^2) + d_ff, and |zeta|^2 = sum_j zeta . zeta_j over the terms
         zeta_j of zeta_w, so the feedback deflection splits exactly into delta_fb (zeta . zeta_j) / |zeta|^2;
@@ -1027,7 +774,24 @@ class FixedTimeFTC(Controller):
         first term is linear in its factor alpha_v up to the tanh, split by alpha_j / alpha; the second is
         the bias estimate g^_v's. ``beta_*_effect`` (not part of the sums) is the command less the command
         with the efficiency estimate at its initial value. Deflections in rad, thrust in N."""
-        K4, K5, K1, cross, gyro, aero, mu_w, eta_w, Phi_w, Xi_w, e_w, xi_wd_dot, zeta_w = zparts
+        g, W = self.gains, self._W
+
+        def vec(field: int, n: int = 3) -> list[float]:
+            return W[L.W_SCRATCH + field : L.W_SCRATCH + field + n].tolist()
+
+        def tel(key: str) -> float:
+            return float(W[L.W_OUT + L.OUT.offset(key)])
+
+        IN = self._IN
+        K4, K5 = IN[L.IN.slice("K4")].tolist(), IN[L.IN.slice("K5")].tolist()
+        K1, cross, gyro, aero = vec(L.S_K1), vec(L.S_CROSS), vec(L.S_GYRO), vec(L.S_AERO)
+        mu_w, eta_w, Xi_w, e_w = vec(L.S_MU_W), vec(L.S_ETA_W), vec(L.S_XI_W_RBF), vec(L.S_E_W)
+        xi_wd_dot, zeta_w, delta0, d_ff = vec(L.S_XI_WD_DOT), vec(L.S_ZETA_W), vec(L.S_DELTA0), vec(L.S_D_FF)
+        d_D = [0.0] * 3 if g.moment_estimate_gain <= 0.0 else [-x for x in vec(L.S_DD)]
+        Phi_w, beta_w = tel("Phi_w"), tel("beta_w")
+        T0, alpha, g_v, xe = tel("T0"), tel("alpha_v"), tel("g_v"), tel("xi_v") * tel("eta_v")
+        zeta, T_ff, T_int = vec(L.S_SPEED)
+        parts_v = dict(zip(("fixed_time", "rbf", "nominal", "young", "reference", "mu"), vec(L.S_ALPHA_PARTS, 6)))
         r1, r2 = 2 * g.p_phi - 2, 2 * g.q_phi - 2
         n_e = norm(e_w)
         t4, t5 = powvec(e_w, n_e, r1), powvec(e_w, n_e, r2)
@@ -1064,8 +828,8 @@ class FixedTimeFTC(Controller):
         return out
 
     def telemetry_row(self, t: float) -> tuple[tuple[str, ...], list[float]] | None:
-        """``{"t": t, **telemetry()}`` as (fields, values) after a kernel update (flightsim.control:
-        the kernel's OUT, in the keys' order of the Python law); None after a Python update."""
+        """``{"t": t, **telemetry()}`` as (fields, values) after an update (flightsim.control: the
+        law's OUT, in TEL_KEYS order); None before the first update."""
         if not self._tel_pending:
             return None
         vals = self._OUT.tolist()
@@ -1073,52 +837,10 @@ class FixedTimeFTC(Controller):
         return self._tel_row_fields, vals
 
     def telemetry(self) -> dict[str, float]:
-        if self._tel_pending:  # the kernel's OUT, in the keys' order of the Python law
+        if self._tel_pending:  # the law's OUT, in TEL_KEYS order
             self._tel.update(zip(self._tel_keys, self._OUT.tolist()))
             self._tel_pending = False
         return self._tel
-
-    def _initial_filter_state(self, xi_w, xi_wc, B, eta_w, control, d_ff) -> list[float]:
-        """Initial state of the filter (55), which the paper leaves open.
-
-        ``start: filter_at_virtual_control`` starts at xi_wd = xi_wc (y = 0). ``start: trim`` (bumpless)
-        picks xi_wd = xi_w - e* with e* such that (34) commands the trim deflections of the UAV's initial
-        condition: delta_0 points along -W B' eta^-1 e, so e* = s u with u = -(W B' eta^-1)^-1 delta_trim
-        (normalised) and the scalar s found by bisection. The filter then hands the offset over to the
-        attitude loop within about 1/kappa."""
-        if self.gains.start == "filter_at_virtual_control":
-            return list(xi_wc)
-        # what (34) itself has to command: the trim deflections less the feedforward
-        d_trim = [0.0 - d_ff[0], self.ctx.trim.elevator - d_ff[1], 0.0 - d_ff[2]]
-        if norm(d_trim) < 1e-9:
-            return list(xi_w)  # e_w = 0
-        M = [[self.W[i] * B[k][i] / eta_w[k] for k in range(3)] for i in range(3)]  # delta0 = -M e gain
-        try:
-            u = matvec(inv3(M), d_trim)
-        except ZeroDivisionError:
-            return list(xi_wc)
-        nu = norm(u)
-        if nu == 0.0:
-            return list(xi_wc)
-        u = [-x / nu for x in u]
-
-        def mismatch(s_: float) -> float:
-            xi_wd = [xi_w[k] - s_ * u[k] for k in range(3)]
-            d = [control(xi_wd)[5][k] - d_ff[k] for k in range(3)]
-            return sum(d[k] * d_trim[k] for k in range(3)) / sum(x * x for x in d_trim) - 1.0
-
-        lo, hi = 0.0, 1.0
-        while mismatch(hi) < 0.0 and hi < 1e6:
-            hi *= 2.0
-        if mismatch(hi) < 0.0:
-            return list(xi_wc)
-        for _ in range(60):
-            mid = 0.5 * (lo + hi)
-            if mismatch(mid) < 0.0:
-                lo = mid
-            else:
-                hi = mid
-        return [xi_w[k] - hi * u[k] for k in range(3)]
 
 
 def _lambda_min_sym(M) -> float:
