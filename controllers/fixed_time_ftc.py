@@ -498,8 +498,14 @@ def _load_kernel():
 
 def _interpreted_step(W, C, *args: float) -> tuple[int, float, float, float, float]:
     """The law's ``_ftc_step`` run by the interpreter (implementation python), its results as Python
-    numbers (the interpreted build computes in numpy float64 scalars: the same IEEE doubles)."""
-    code, T0, da, de, dr = _ftc_law._ftc_step(W, C, *args)
+    numbers. The interpreted build computes in numpy float64 scalars, the same IEEE doubles as the
+    compiled build's; a division by zero raises ZeroDivisionError here, as in numba's compiled code
+    (its error model ``python``), and an overflow of ``**`` gives inf in both, silently."""
+    with np.errstate(divide="raise", over="ignore"):
+        try:
+            code, T0, da, de, dr = _ftc_law._ftc_step(W, C, *args)
+        except FloatingPointError as e:
+            raise ZeroDivisionError(f"fixed-time-ftc: {e}") from e
     return int(code), float(T0), float(da), float(de), float(dr)
 
 

@@ -118,7 +118,7 @@ def _check(quoted: dict, fresh: dict, key: str) -> None:
 @pytest.mark.parametrize("key", sorted(json.loads(C.CLAIMS_JSON.read_text())["runs"]))
 def test_quoted_numbers_hold(key):
     quoted = json.loads(C.CLAIMS_JSON.read_text())["runs"][key]
-    if key in C.EXTRA:  # the term split (Python law, slow) is the study's only, unless the run is short
+    if key in C.EXTRA:  # the term split is the study's only, unless the run is short
         x = C.EXTRA[key]
         terms = C.terms_held(key)
         fresh = C.measure(x["law"], x["task"], x["plant"], terms=terms, faults=x.get("faults"), gains=x.get("gains"),
@@ -128,7 +128,7 @@ def test_quoted_numbers_hold(key):
         _check(quoted, C.rounded({"runs": {key: fresh}})["runs"][key], key)
         return
     law, task, plant = key.split(".")
-    # the term split needs the Python law (slow): checked where the study measured it on the runs that
+    # the term split: checked where the study measured it on the runs that
     # end early (the printed law's), the rest of each run's claims with the compiled law
     terms = "terms_rms" in quoted and C.terms_held(key)
     if not terms:

@@ -128,3 +128,52 @@ def test_builds_agree_on_a_drawn_benchmark_scenario_with_faults():
     data["duration_s"] = 0.6
     sc = parse_scenario(data, "<faults-within-proof seed 3>")
     _assert_builds_agree(LoadedScenario(sc, None, d.yaml()), 300)
+
+
+@pytest.mark.parametrize("implementation", ["python", "numba"])
+def test_the_pieces_the_baselines_share_are_the_same_numbers(implementation):
+    """The backstepping baselines compute the distributed error (25), the speed drift of (30), the
+    gyroscopic term (E4), R2 and R2^-1 (E1) and B = J0^-1 C0 (10) with controllers._backstepping's
+    Python helpers; the fixed-time law computes them inline. At a tick of a UAV with two neighbours
+    (one heard) they are the same floats."""
+    from flightsim.aero import forces_moments
+    from flightsim.airframe import load_airframe
+    from flightsim.atmosphere import isa_density
+    from flightsim.control import Bounds, ControllerContext, Message, attitude_error
+    from flightsim.controllers import _ftc_layout as L
+    from flightsim.controllers._backstepping import euler_matrices, gyro_accel, network_error, nominal_B, speed_drift
+    from flightsim.controllers.fixed_time_ftc import FixedTimeFTC, FixedTimeGains
+    from flightsim.plants.base import State
+    from flightsim.reference import Reference
+    from flightsim.trim import trim
+
+    af, rho = load_airframe("aerosonde"), isa_density(150.0)
+    tp = trim(af, 40.0, rho)
+    R = math.radians
+    bounds = Bounds(20.0, 70.0, R(50), R(40), R(180), R(60), R(45), R(30))
+    nbr = {2: 0.7, 3: 0.4}
+    c = FixedTimeFTC(ControllerContext(1, 0.002, af, bounds, nbr, 0.0, tp, rho, {}),
+                     FixedTimeGains(implementation=implementation))  # fmt: skip
+    s = State(t=0.0, north=0, east=0, down=-150, h=150, u=41.5, v=1.2, w=3.1, V=math.sqrt(41.5**2 + 1.2**2 + 3.1**2),
+              alpha=0.0, beta=0.0, phi=0.12, theta=0.08, psi=-0.4, p=0.15, q=-0.1, r=0.07)  # fmt: skip
+    ref = Reference(45.0, 0.05, 0.06, -0.35, 0.8, 0.03, -0.02, 0.05, 0, 0, 0, 0, 45.0, 0.05, 0.06, -0.35)
+    inbox = {2: Message(2, 0.0, (0.02, -0.01, 0.03), (0.01, 0.02, -0.015))}  # UAV 3 not heard
+    last = c.last_delta
+    c.update(0.0, s, ref, inbox)
+    tel, W = c.telemetry(), c._W
+
+    def scratch(field: int, n: int = 3) -> list[float]:
+        return W[L.W_SCRATCH + field : L.W_SCRATCH + field + n].tolist()
+
+    err, rate = attitude_error(s, ref)
+    e_phi, nb_rate = network_error(err, rate, nbr, inbox, 1.0, 0.5)
+    assert [tel[f"e_{a}"] for a in L.AXES] == list(e_phi)
+    assert [tel[f"net_rate_{a}"] for a in L.AXES] == list(nb_rate)
+    Fx, Fy, Fz = forces_moments(af, s.u, s.v, s.w, s.p, s.q, s.r, *last, rho)[:3]
+    assert scratch(L.S_ALPHA_PARTS, 6)[2] == speed_drift(s, Fx, Fy, Fz, af.mass_kg)
+    assert scratch(L.S_GYRO) == list(gyro_accel(c.J0, c.J0inv, [s.p, s.q, s.r]))
+    R2, R2inv = euler_matrices(s.phi, s.theta)
+    assert scratch(L.S_R2, 9) == [x for row in R2 for x in row]
+    assert scratch(L.S_R2INV, 9) == [x for row in R2inv for x in row]
+    B = nominal_B(af, c.J0inv, 0.5 * rho * s.V**2)
+    assert scratch(L.S_BM, 9) == [x for row in B for x in row]

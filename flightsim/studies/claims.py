@@ -21,7 +21,7 @@ Measured per run (law, task, plant):
   and the largest |r| / F_r;
 - what does the work: per channel, the rms of each term's share of the command (flightsim's
   FixedTimeFTC._terms: the terms of zeta_w in (34), the feedforward, the moment estimate; the terms
-  of alpha_v in (30) and the bias estimate), flown with the Python law (the same numbers as numba).
+  of alpha_v in (30) and the bias estimate), read from the law's arrays after every command (either build).
 """
 
 from __future__ import annotations
@@ -59,7 +59,7 @@ RUNS = {
 #:   which divides by rho, does not cover (docs/paper-errata.md, E18): UAV 2's aileron held from 6 s;
 #: - the RBF network of (34)-(35) made to act (gamma_w1 1 instead of 1e-6, h_w1 30 instead of 1000).
 #: ``scenario`` replaces the task's file, ``uncertainty`` adds a plant uncertainty block; ``hold_terms``:
-#: tests/test_claims.py holds the term split too (a short run; the Python law is slow).
+#: tests/test_claims.py holds the term split too (a short run).
 EXTRA: dict[str, dict[str, Any]] = {
     "extended.task2_stuck_aileron.analytic": {"law": "extended", "task": "task2", "plant": "analytic", "faults": [
         {"uav": 2, "channel": "aileron", "kind": "lock_in_place", "start_s": 6.0, "end_s": 18.0}]},
@@ -178,16 +178,14 @@ def positivity_caps(
 
 
 def fly_with_terms(loaded: Any, plant: str) -> tuple[Any, Any, dict[int, list]]:
-    """Fly ``loaded`` with the Python law recording every command's split (FixedTimeFTC.term_log)."""
+    """Fly ``loaded`` recording every command's split (FixedTimeFTC.term_log)."""
     from flightsim.log.reader import RunLogSink
     from flightsim.scenario import LoadedScenario
     from flightsim.sim import Simulation
 
     sc = loaded.model
-    gains = dict(sc.controller.gains["fixed-time-ftc"], implementation="python")
-    ctl = sc.controller.model_copy(update={"gains": {**sc.controller.gains, "fixed-time-ftc": gains}})
     spec = sc.log.model_copy(update={"decimation": {**sc.log.decimation, **DECIMATION}})
-    sc = sc.model_copy(update={"controller": ctl, "log": spec})
+    sc = sc.model_copy(update={"log": spec})
     mem = RunLogSink(path=f"<{loaded.name}-{plant}>")
     sim = Simulation(LoadedScenario(sc, loaded.path, loaded.text), mem, plant=plant, controller="fixed-time-ftc")
     terms = {}
@@ -302,7 +300,7 @@ def study(plants: tuple[str, ...] = ("jsbsim", "analytic"), aircraft: str | None
     runs = {}
     for law, task in RUNS:
         for plant in plants:
-            # the term split needs the Python law: once per (law, task), on the first plant
+            # the term split: once per (law, task), on the first plant
             runs[f"{law}.{task}.{plant}"] = measure(law, task, plant, aircraft, terms=plant == plants[0])
     for key, x in EXTRA.items():
         if x["plant"] in plants:
@@ -379,7 +377,7 @@ def rounded(claims: dict[str, Any]) -> dict[str, Any]:
 
 
 def terms_held(key: str) -> bool:
-    """Whether tests/test_claims.py flies run ``key`` with the Python law and holds its term split: the
+    """Whether tests/test_claims.py flies run ``key`` and holds its term split: the
     printed law's runs (they end early) and the EXTRA runs with ``hold_terms`` (short ones)."""
     return EXTRA[key].get("hold_terms", False) if key in EXTRA else key.startswith("printed.")
 
@@ -462,7 +460,7 @@ def render(claims: dict[str, Any]) -> str:
           f"A run that breaches is measured up to {CUT_BEFORE_END_S:g} s before the breach, or up to half its length",
           "when that is shorter (eta_w grows without bound there and its last ticks would decide every rms).",
           "tests/test_claims.py holds the rows of the printed law's runs and of the extra runs marked `held`;",
-          "the others (the extended law's full runs, flown with the slow Python law) are the study's output.",
+          "the others (the extended law's full runs) are the study's output.",
           ""]  # fmt: skip
     for key, r in runs.items():
         if "terms_rms" not in r:
