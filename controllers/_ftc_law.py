@@ -424,7 +424,10 @@ def _initial_filter_state(S, X, IN, P_, xi_w, xi_wc, eta_w, fixed, Bm, d_ff, ss_
 
 @kernel
 def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta, rpsi, rphid, rthetad, rpsid):
-    """One tick of fixed-time-ftc after the first (see the module docstring and fixed_time_ftc.py).
+    """One tick of fixed-time-ftc, the first one included (see the module docstring and fixed_time_ftc.py):
+    the speed loop (23), (24), (30)-(33), the distributed error (25), the attitude loop (26)-(29),
+    (54), the filter (55) (its initial state at the first tick, :func:`_initial_filter_state`), (34)
+    (:func:`_control`), (35), (36) and Remark 2's low-pass, with the additions the constants turn on.
 
     ``W`` is the controller's work array (layout ``W_*``), ``C`` its constants (layout ``C_*``, built
     by :func:`pack_constants`); the state (u, v, w m/s, V m/s, phi, theta, psi rad, p, q, r rad/s) and

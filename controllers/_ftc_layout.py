@@ -1,9 +1,10 @@
 """The memory layout of ``fixed-time-ftc``: every float64 array the law and its kernel share, by field.
 
-One definition, read by three users: the readable law (controllers/fixed_time_ftc.py, which keeps its
-persistent state in ``X`` and, on the compiled path, fills ``IN`` and the neighbours' rows), the
-packer (``FixedTimeFTC._pack``, :func:`pack_constants`, :func:`pack_airframe`) and the numba kernel
-(controllers/_ftc_kernel.py). Each array is a :class:`Layout`: fields added in order, each given the
+One definition, read by three users: the law (controllers/_ftc_law.py, run interpreted or compiled
+by controllers/_ftc_kernel.py), the controller (controllers/fixed_time_ftc.py, which keeps the
+persistent state in ``X``, fills ``IN`` and the neighbours' rows and reads ``OUT`` and, for the term
+split, the scratch) and the packer (``FixedTimeFTC._pack``, :func:`pack_constants`,
+:func:`pack_airframe`). Each array is a :class:`Layout`: fields added in order, each given the
 next free offset, so the fields of an array are contiguous, never overlap, and the array's size is
 the sum of their lengths. The offsets are plain module-level ints (``X_XI_WD``, ``IN_BOUNDS``, ...):
 numba reads a global int as a compile-time constant, so ``IN[L.IN_BOUNDS + L.B_RATE + k]`` compiles
@@ -27,10 +28,10 @@ Arrays (all float64; lengths in floats):
   by name), ``AF`` (the packed airframe), J0 and J0^-1 (kg m^2, row-major), then the RBF centres
   (``RBF_DIM`` per centre, v then w) and the neighbours' weights a_ij, whose lengths the counts give.
 
-numba caches the compiled kernel keyed on the kernel's own file only and freezes the globals it read
-(numba docs, "Cache Notes"), so an edit here would leave a stale kernel in ``__pycache__``: the kernel
-checks :data:`LAYOUT_DIGEST` against the digest written in its own file at import, and that edit of
-the kernel's file is what invalidates the cache.
+numba caches the compiled kernel keyed on the law's own file only and freezes the globals it read
+(numba docs, "Cache Notes"), so an edit here would leave a stale kernel in ``__pycache__``: the law
+checks :data:`LAYOUT_DIGEST` against the digest written in its own file (``COMPILED_FOR_LAYOUT``) at
+import, and that edit of the law's file is what invalidates the cache.
 """
 
 from __future__ import annotations

@@ -194,7 +194,7 @@ class FixedTimeGains(Gains):
     moment_estimate_weighting: Literal["rate_error", "lyapunov", "lyapunov_capped"] = "rate_error"
     moment_estimate_gain_ratio_max: float = Field(10.0, gt=0)
     # Initial filter state of (55): "filter_at_virtual_control" (y = 0) or "trim" (bumpless: (34)
-    # starts at the trim deflections of the UAV's initial condition; see _initial_filter_state).
+    # starts at the trim deflections of the UAV's initial condition; _ftc_law._initial_filter_state).
     start: Literal["filter_at_virtual_control", "trim"] = "filter_at_virtual_control"
     # RBF networks (19), (20): centres over Theta = [u v w, phi theta psi, p q r, da de dr]
     rbf_centres_v: list[list[float]] = Field(default_factory=list)
@@ -204,9 +204,9 @@ class FixedTimeGains(Gains):
     # Lemma 1's 0 < phi < 1 in T_max
     tmax_phi: float = Field(0.5, gt=0, lt=1)
     schedule: list[GainWindow] = Field(default_factory=list)
-    # Which implementation runs the law (the same numbers either way, docs/performance.md): "python"
-    # (this module), "numba" (controllers/_ftc_kernel.py; an error if numba is not installed) or
-    # "auto" (numba when it can be imported, else python)
+    # Which build runs the law of controllers/_ftc_law.py (the same numbers either way,
+    # docs/performance.md): "python" (the interpreter), "numba" (compiled, controllers/_ftc_kernel.py;
+    # an error if numba is not installed) or "auto" (numba when it can be imported, else python)
     implementation: Literal["auto", "python", "numba"] = "auto"
     # Which law flies (docs/controller.md, "The two laws"): "printed" is the paper's (30), (34),
     # (54), (55) with its own choices only, every addition below off (an error if one is set);
