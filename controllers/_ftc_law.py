@@ -1,9 +1,12 @@
 """The fixed-time law of ``fixed-time-ftc``, written once: one call of :func:`_ftc_step` per UAV per tick.
 
 One source, two builds. The functions marked :func:`kernel` are plain Python, written as scalar loops
-over float64 arrays; the interpreter runs them as they are (gain ``implementation: python``, which
-needs nothing but numpy), and controllers/_ftc_kernel.py compiles the very same code objects with
-numba (``implementation: numba``). The two builds give the same numbers bit for bit
+over float64 arrays. The interpreter runs their code objects (gain ``implementation: python``, which
+needs nothing but numpy) on memoryviews of the arrays, which read and write Python floats
+(controllers/fixed_time_ftc.py gives :func:`_sm` and :func:`_rows`, the two functions that shape a
+view, their memoryview forms), and controllers/_ftc_kernel.py compiles the very same code objects
+with numba (``implementation: numba``); run on the numpy arrays themselves, as tests do, the plain
+functions give the same numbers too. The two builds give the same numbers bit for bit
 (tests/test_one_source.py); controllers/fixed_time_ftc.py packs the arrays, calls one build or the
 other, and turns the telemetry and the term split (``term_log``) into Python values. Every equation
 cited is Zhang et al., IEEE Systems Journal 16(3), 2022; E-numbers are docs/paper-errata.md's readings.
@@ -286,8 +289,14 @@ def _sv(S, o, n):
 
 @kernel
 def _sm(S, o):
-    """Scratch 3x3 matrix: S[o:o+9] viewed as 3x3 (C order)."""
+    """A 3x3 matrix: S[o:o+9] viewed as 3x3 (C order)."""
     return S[o : o + 9].reshape((3, 3))
+
+
+@kernel
+def _rows(A, o, n, width):
+    """A[o:o + n width] viewed as n rows of ``width`` (C order)."""
+    return A[o : o + n * width].reshape((n, width))
 
 
 @kernel
@@ -440,15 +449,15 @@ def _ftc_step(W, C, u, v, w, V, phi, theta, psi, p, q, r, rV, rVd, rphi, rtheta,
     MSG = W[L.W_MSG : L.W_MSG + L.MSG_SIZE]
     S = W[L.W_SCRATCH : L.W_SCRATCH + L.SCRATCH_SIZE]
     nv, nw, nb = int(C[L.C_NV]), int(C[L.C_NW]), int(C[L.C_NB])
-    NB = W[L.W_NB : L.W_NB + L.NB_ROW * nb].reshape((nb, L.NB_ROW))
+    NB = _rows(W, L.W_NB, nb, L.NB_ROW)
     P_ = C[L.C_P : L.C_P + L.N_P]
     AF = C[L.C_AF : L.C_AF + L.N_AF]
-    J0 = C[L.C_J0 : L.C_J0 + 9].reshape((3, 3))
-    J0inv = C[L.C_J0INV : L.C_J0INV + 9].reshape((3, 3))
+    J0 = _sm(C, L.C_J0)
+    J0inv = _sm(C, L.C_J0INV)
     o = L.C_CENTRES
-    CV = C[o : o + L.RBF_DIM * nv].reshape((nv, L.RBF_DIM))
+    CV = _rows(C, o, nv, L.RBF_DIM)
     o += L.RBF_DIM * nv
-    CW = C[o : o + L.RBF_DIM * nw].reshape((nw, L.RBF_DIM))
+    CW = _rows(C, o, nw, L.RBF_DIM)
     o += L.RBF_DIM * nw
     NB_W = C[o : o + nb]
     IN[L.IN_U], IN[L.IN_V], IN[L.IN_W], IN[L.IN_AIRSPEED] = u, v, w, V

@@ -39,7 +39,8 @@ raises ConstraintViolation and the run stops with that reason (nothing is clippe
 
 The law is written once, as the scalar loops of controllers/_ftc_law.py (``_ftc_step``, one call per
 tick, the first tick's choice of the filter state included), and built two ways (gain
-``implementation``): run by the interpreter (``python``, numpy only) or compiled by numba from the
+``implementation``): run by the interpreter (``python``, numpy only, on memoryviews of the arrays) or
+compiled by numba from the
 same code (``numba``, controllers/_ftc_kernel.py); the two give the same numbers bit for bit
 (tests/test_one_source.py). This module holds the gains, packs the law's arrays once, fills a tick's
 inputs, raises the law's errors and turns its telemetry and term split into Python values. The
@@ -52,6 +53,7 @@ import functools
 import importlib.util
 import math
 import struct
+import types
 from collections.abc import Mapping
 from operator import attrgetter
 from typing import Annotated, Literal
@@ -496,17 +498,37 @@ def _load_kernel():
     return _ftc_kernel
 
 
+def _sm_interpreted(S: memoryview, o: int) -> memoryview:
+    """``_ftc_law._sm`` on a memoryview: S[o:o+9] viewed as 3x3."""
+    return S[o : o + 9].cast("B").cast("d", (3, 3))
+
+
+def _rows_interpreted(A: memoryview, o: int, n: int, width: int):
+    """``_ftc_law._rows`` on a memoryview (an empty array for n = 0, which memoryview cannot shape)."""
+    return A[o : o + n * width].cast("B").cast("d", (n, width)) if n else np.empty((0, width))
+
+
+#: the interpreted build: the law's functions (the same code objects) with globals in which the two
+#: functions that shape a view (``_sm``, ``_rows``) take memoryviews of the law's arrays. A memoryview
+#: of a float64 array reads and writes Python floats (the same IEEE doubles), which the interpreter
+#: handles about twice as fast as numpy's float64 scalars; its slices are views, as numpy's are.
+_INTERPRETED: dict = dict(vars(_ftc_law), _sm=_sm_interpreted, _rows=_rows_interpreted)
+for _name in _ftc_law.KERNEL_FUNCTIONS:
+    if _name not in ("_sm", "_rows"):
+        _f = getattr(_ftc_law, _name)
+        _INTERPRETED[_name] = types.FunctionType(_f.__code__, _INTERPRETED, _name, _f.__defaults__, _f.__closure__)
+del _name, _f
+
+
 def _interpreted_step(W, C, *args: float) -> tuple[int, float, float, float, float]:
-    """The law's ``_ftc_step`` run by the interpreter (implementation python), its results as Python
-    numbers. The interpreted build computes in numpy float64 scalars, the same IEEE doubles as the
-    compiled build's; a division by zero raises ZeroDivisionError here, as in numba's compiled code
-    (its error model ``python``), and an overflow of ``**`` gives inf in both, silently."""
-    with np.errstate(divide="raise", over="ignore"):
-        try:
-            code, T0, da, de, dr = _ftc_law._ftc_step(W, C, *args)
-        except FloatingPointError as e:
-            raise ZeroDivisionError(f"fixed-time-ftc: {e}") from e
+    """The law's ``_ftc_step`` run by the interpreter (implementation python) on memoryviews of the
+    work and constant arrays, so in Python floats: a division by zero raises ZeroDivisionError, as in
+    numba's compiled code (its error model ``python``)."""
+    code, T0, da, de, dr = _interpreted_ftc_step(memoryview(W), memoryview(C), *args)
     return int(code), float(T0), float(da), float(de), float(dr)
+
+
+_interpreted_ftc_step = _INTERPRETED["_ftc_step"]
 
 
 @functools.cache

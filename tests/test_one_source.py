@@ -28,14 +28,19 @@ K = pytest.importorskip("flightsim.controllers._ftc_kernel", reason="numba is no
 
 def test_the_compiled_build_is_the_laws_code():
     """Every function of the kernel is compiled from the law's own code object (no second copy), and
-    the law's module holds the plain functions the interpreter runs."""
+    the interpreted build runs the same code objects (on memoryviews of the arrays)."""
+    from flightsim.controllers.fixed_time_ftc import _INTERPRETED
+
     assert len(law.KERNEL_FUNCTIONS) >= 15 and "_ftc_step" in law.KERNEL_FUNCTIONS
     for name in law.KERNEL_FUNCTIONS:
-        plain, compiled = getattr(law, name), getattr(K, name)
+        plain, compiled, interpreted = getattr(law, name), getattr(K, name), _INTERPRETED[name]
         assert type(plain).__name__ == "function", name
         assert compiled.py_func.__code__ is plain.__code__, name
-        # the compiled function calls the compiled callees, the plain one the plain callees
+        # the interpreted build: the same code, but for the two functions that shape a memoryview
+        assert (interpreted.__code__ is plain.__code__) == (name not in ("_sm", "_rows")), name
+        # each build's functions call that build's callees
         assert compiled.py_func.__globals__[name] is compiled and plain.__globals__[name] is plain
+        assert name in ("_sm", "_rows") or interpreted.__globals__[name] is interpreted
 
 
 def test_the_interpreted_build_runs_without_numba():
