@@ -40,9 +40,8 @@ raises ConstraintViolation and the run stops with that reason (nothing is clippe
 The law is written once, as the scalar loops of controllers/_ftc_law.py (``_ftc_step``, one call per
 tick, the first tick's choice of the filter state included), and built two ways (gain
 ``implementation``): run by the interpreter (``python``, numpy only, on memoryviews of the arrays) or
-compiled by numba from the
-same code (``numba``, controllers/_ftc_kernel.py); the two give the same numbers bit for bit
-(tests/test_one_source.py). This module holds the gains, packs the law's arrays once, fills a tick's
+compiled by numba from the same code (``numba``, controllers/_ftc_kernel.py); the two give the same
+numbers bit for bit (tests/test_one_source.py). This module holds the gains, packs the law's arrays once, fills a tick's
 inputs, raises the law's errors and turns its telemetry and term split into Python values. The
 persistent state lives in one float64 array, ``X``, read and written through the attributes below.
 """
