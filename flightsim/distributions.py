@@ -1,14 +1,17 @@
 """Scenario distributions: families of scenarios nobody picked, drawn by seed (docs/benchmark.md).
 
-A distribution file (YAML, ``yaml.safe_load``) holds one aircraft's fixed constraint bounds and a
-mapping of named families; each family gives the ranges from which ordinary scenarios are drawn
-(team size, topology and leaders, initial offsets and body rates, 2-3 reference steps in speed,
-heading and pitch, actuator faults by kind, steady wind and Dryden turbulence, plant uncertainty,
-link delay and loss). It is validated like a scenario (pydantic with ``extra="forbid"`` and strict
-types, then cross-field checks; every error ``file: field.path: what was expected``): a range with
-min > max, an empty list of choices, a probability outside [0, 1], fault-kind probabilities that do
-not sum to 1, an initial range that reaches past a bound and an unknown key are refused. Families may
-share sections through YAML anchors and merge keys (``<<: *benign``), which the safe loader expands.
+A distribution file (YAML, ``yaml.safe_load``) holds one aircraft (the plant), optionally the
+controllers' nominal aircraft (``nominal_aircraft``, written into every draw's
+``controller.nominal_aircraft``: a plant that is not the controllers' model, as aerosonde-hifi), its
+fixed constraint bounds and a mapping of named families; each family gives the ranges from which
+ordinary scenarios are drawn (team size, topology and leaders, initial offsets and body rates, 2-3
+reference steps in speed, heading and pitch, actuator faults by kind, steady wind and Dryden
+turbulence, plant uncertainty, link delay and loss). It is validated like a scenario (pydantic with
+``extra="forbid"`` and strict types, then cross-field checks; every error ``file: field.path: what
+was expected``): a range with min > max, an empty list of choices, a probability outside [0, 1],
+fault-kind probabilities that do not sum to 1, an initial range that reaches past a bound and an
+unknown key are refused. Families may share sections through YAML anchors and merge keys (``<<:
+*benign``), which the safe loader expands.
 
 :func:`draw_scenario` turns (file, family, seed) into an ordinary scenario (a dict; ``Draw.yaml()``
 writes it as a scenario file that reproduces the run bit for bit: every random element of the run
@@ -18,7 +21,9 @@ which other draws were made, in which order, or on how often another section was
 
 A drawn uncertain plant is checked by a function of (airframe, speeds, altitude) returning why it is
 not flyable, or None (:data:`PlantCheck`; the default :func:`trim_check` asks for a level trim inside
-the actuator limits at the UAV's initial speed and at every reference speed); a plant that fails
+the actuator limits at the UAV's initial speed and at every reference speed, and on a propeller
+aircraft a trim thrust the propeller gives at full throttle); the factors scale the plant's airframe
+(``aircraft``), never the nominal's; a plant that fails
 (or whose mass or inertia is not physical) is redrawn from the same stream, and ``Draw.redraws``
 counts the redraws.
 
@@ -217,12 +222,15 @@ class Family(_Strict):
 
 
 class DistributionFile(_Strict):
-    """A distribution file: the aircraft, its constraint bounds (fixed, not drawn: the aircraft's
-    own, as data), and the families."""
+    """A distribution file: the aircraft (the plant every draw flies), the controllers' nominal
+    aircraft (``nominal_aircraft``: the airframe the controllers are given as their model, written
+    into every draw's ``controller.nominal_aircraft``; none: the plant's own), its constraint bounds
+    (fixed, not drawn: the aircraft's own, as data), and the families."""
 
     name: str
     description: str = ""
     aircraft: str
+    nominal_aircraft: str | None = None
     constraints: Constraints
     families: dict[str, Family] = Field(min_length=1)
 
@@ -246,10 +254,13 @@ def _check(df: DistributionFile, src: str) -> list[str]:
     def bad(path: str, msg: str) -> None:
         errs.append(f"{src}: {path}: {msg}")
 
-    try:
-        aircraft_dir(df.aircraft)
-    except AircraftError as e:
-        bad("aircraft", str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
+    for key, name in (("aircraft", df.aircraft), ("nominal_aircraft", df.nominal_aircraft)):
+        if name is None:
+            continue
+        try:
+            aircraft_dir(name)
+        except AircraftError as e:
+            bad(key, str(e).split("; ", 1)[-1].replace("known:", "expected one of"))
     c = df.constraints
     for key in ("speed_mps.min", "speed_mps.max", "attitude_deg.phi", "attitude_deg.theta", "attitude_deg.psi",
                 "rates_degps.p", "rates_degps.q", "rates_degps.r"):  # fmt: skip
@@ -394,15 +405,23 @@ PlantCheck = Callable[[Airframe, Sequence[float], float], "str | None"]
 
 def trim_check(af: Airframe, speeds_mps: Sequence[float], altitude_m: float) -> str | None:
     """The minimal physical check: a level trim (flightsim.trim) inside the actuator limits at every
-    speed (the UAV's initial speed and the reference's speeds)."""
+    speed (the UAV's initial speed and the reference's speeds); on an airframe with a motor and
+    propeller (``af.propulsion``) also a trim thrust no more than the propeller's steady full-throttle
+    thrust at that speed and density (the thrust channel's limits are the controllers' view, not what
+    the propeller gives: docs/airframe.md, "aerosonde-hifi")."""
     from flightsim.trim import TrimError, trim  # (deferred: scipy, off the drawing and the CLI's parser)
 
     rho = isa_density(altitude_m)
     for V in speeds_mps:
         try:
-            trim(af, V, rho)
+            tp = trim(af, V, rho)
         except TrimError as e:
             return str(e)
+        if af.propulsion is not None:
+            full = af.propulsion.motor.thrust_torque(1.0, V, rho)[0]
+            if tp.thrust > full:
+                return (f"{af.name}: level trim at V = {V} m/s needs {tp.thrust:.1f} N, more than the propeller's "
+                        f"{full:.1f} N at full throttle (rho {rho:.4f} kg/m^3)")  # fmt: skip
     return None
 
 
@@ -599,6 +618,8 @@ def draw_scenario(
     }
     if plant is not None:
         data["plant"] = plant
+    if df.nominal_aircraft is not None:  # the controllers' model (the plant stays df.aircraft)
+        data["controller"] = {"nominal_aircraft": df.nominal_aircraft}
 
     env = fam.environment
     rng = _rng(family, seed, "environment")
@@ -646,7 +667,7 @@ def draw_scenario(
                 uav["uncertainty"] = block
                 redraws += r
     if controller is not None:
-        data = with_controller(data, controller)
+        data = with_controller(data, controller, where)
     try:
         parse_scenario(data, f"{where} (drawn scenario)")
     except ScenarioError as e:
@@ -654,14 +675,26 @@ def draw_scenario(
     return Draw(family, seed, data, redraws)
 
 
-def with_controller(data: dict[str, Any], controller: dict[str, Any]) -> dict[str, Any]:
+def with_controller(data: dict[str, Any], controller: dict[str, Any], where: str = "drawn scenario") -> dict[str, Any]:
     """A drawn scenario's data with its ``controller`` block set (after ``plant``, else after
-    ``constraints``: where :func:`draw_scenario` puts it, so the text is the same either way)."""
+    ``constraints``: where :func:`draw_scenario` puts it, so the text is the same either way). The
+    draw's ``controller.nominal_aircraft`` (the distribution file's) is kept, after ``name``; a block
+    naming another nominal aircraft is a :class:`DistributionError` (``where`` names the draw)."""
+    nominal = (data.get("controller") or {}).get("nominal_aircraft")
+    block = copy.deepcopy(controller)
+    if nominal is not None:
+        own = block.get("nominal_aircraft", nominal)
+        if own != nominal:
+            raise DistributionError(f"{where}: controller.nominal_aircraft: the distribution file's controllers fly "
+                                    f"the nominal {nominal!r}, got {own!r}")  # fmt: skip
+        head = {"name": block.pop("name")} if "name" in block else {}
+        block.pop("nominal_aircraft", None)
+        block = {**head, "nominal_aircraft": nominal, **block}
     after = "plant" if "plant" in data else "constraints"
     out: dict[str, Any] = {}
     for k, v in data.items():
         if k != "controller":
             out[k] = v
         if k == after:
-            out["controller"] = copy.deepcopy(controller)
+            out["controller"] = block
     return out

@@ -99,17 +99,21 @@ def shipped_gains(aircraft: str) -> dict[str, dict[str, Any]]:
     return data[aircraft]
 
 
-def default_laws(aircraft: str) -> list[Law]:
-    """The default laws (flightsim/data/benchmark_laws.yaml) with their gains for ``aircraft``."""
+def default_laws(aircraft: str, nominal: str | None = None) -> list[Law]:
+    """The default laws (flightsim/data/benchmark_laws.yaml) flown on ``aircraft`` by controllers
+    whose model is ``nominal`` (None: the aircraft itself). A shipped set is the nominal's (the law
+    flown on a plant is the gain set of its nominal aircraft); ``tuned`` is looked up for the plant
+    ``aircraft`` (a set tuned on the nominal's train seeds is untuned on another plant)."""
     path = data_file("benchmark_laws.yaml")
+    nominal = nominal or aircraft
     out = []
     for k, e in enumerate(yaml.safe_load(path.read_text())["laws"]):
         g = e.get("gains", "default")
         if g == "shipped":
-            sets = shipped_gains(aircraft)
+            sets = shipped_gains(nominal)
             if e["controller"] not in sets:
                 raise BenchmarkError(
-                    f"{path}: laws[{k}].gains: shipped, but {aircraft} ships no {e['controller']} gains"
+                    f"{path}: laws[{k}].gains: shipped, but {nominal} ships no {e['controller']} gains"
                 )
             g = sets[e["controller"]]
         elif g == "default":
@@ -139,13 +143,13 @@ def _check_gains(law: Law, source: Any) -> None:
         raise BenchmarkError(format_validation_error(e, str(source), gm, ("laws", law.id, "gains"))) from None
 
 
-def laws_for(names: list[str] | None, aircraft: str) -> list[Law]:
+def laws_for(names: list[str] | None, aircraft: str, nominal: str | None = None) -> list[Law]:
     """``names`` (ids of the default list or registered controller names; None: the default list).
-    A registered controller that is not in the list is scored at its shipped gains for the aircraft
-    when there are some, else at its defaults, untuned."""
+    A registered controller that is not in the list is scored at its shipped gains for the nominal
+    aircraft (``nominal``, default ``aircraft``) when there are some, else at its defaults, untuned."""
     from flightsim import controllers
 
-    laws = default_laws(aircraft)
+    laws = default_laws(aircraft, nominal)
     if names is None:
         return laws
     out = []
@@ -155,7 +159,7 @@ def laws_for(names: list[str] | None, aircraft: str) -> list[Law]:
         if by_label or by_name:
             out.append((by_label or by_name)[0])
         elif n in controllers.available():
-            out.append(Law(n, n, n, copy.deepcopy(shipped_gains(aircraft).get(n, {})), False))
+            out.append(Law(n, n, n, copy.deepcopy(shipped_gains(nominal or aircraft).get(n, {})), False))
         else:
             raise BenchmarkError(f"--controllers: {n!r} is neither a law of {data_file('benchmark_laws.yaml')} "
                                  f"({', '.join(law.id for law in laws)}) nor a registered controller "
@@ -186,7 +190,17 @@ def seed_sets(path: Path | None = None) -> dict[str, dict[str, list[int]]]:
 
 def distribution(aircraft: str = "aerosonde") -> LoadedDistribution:
     """The aircraft's shipped distribution file."""
-    return load_distribution(data_file(f"distributions/{aircraft}.yaml"))
+    path = data_file(f"distributions/{aircraft}.yaml")
+    if not path.is_file():
+        known = sorted(p.stem for p in path.parent.glob("*.yaml"))
+        raise BenchmarkError(f"--aircraft: no shipped distribution file for {aircraft!r} ({path}); expected one of "
+                             f"{', '.join(known)}, or --distribution FILE")  # fmt: skip
+    return load_distribution(path)
+
+
+def nominal_of(ld: LoadedDistribution) -> str:
+    """The aircraft whose model (and shipped gains) the controllers of a distribution's draws get."""
+    return ld.model.nominal_aircraft or ld.model.aircraft
 
 
 # -- runs ------------------------------------------------------------------------------------------
@@ -233,12 +247,12 @@ def specs(
                 ctrl["gains"] = {law.controller: law.gains}
             for seed in chosen:
                 d0 = draws[seed]
-                d = Draw(d0.family, d0.seed, with_controller(d0.data, ctrl), d0.redraws)
+                where = f"{ld.source}: family {fam}, seed {seed}"
+                d = Draw(d0.family, d0.seed, with_controller(d0.data, ctrl, where), d0.redraws)
                 text = d.yaml()
                 key = hashlib.sha256(f"{plant}\n{law.id}\n{text}".encode()).hexdigest()
                 params = {"law": law.label, "law_id": law.id, "tuned": law.tuned, "family": fam, "split": split,
                           "draw_seed": seed, "redraws": d.redraws}  # fmt: skip
-                where = f"{ld.source}: family {fam}, seed {seed}"
                 spec = RunSpec(index, d.data["seed"], text, key, plant, law.controller, params, where)
                 per_family.setdefault(fam, []).append(spec)
                 index += 1
@@ -281,7 +295,7 @@ def run_benchmark(
     if engine not in ("local", "ray"):
         raise BenchmarkError(f"--engine: expected local or ray, got {engine!r}")
     ld = dist if dist is not None else distribution(aircraft)
-    laws = laws if laws is not None else default_laws(aircraft)
+    laws = laws if laws is not None else default_laws(ld.model.aircraft, nominal_of(ld))
     families = families or list(ld.model.families)
     todo_specs, skipped = specs(ld, laws, families, plant, split, count)
     out = Path(out)
@@ -309,9 +323,11 @@ def run_benchmark(
             bar.close()
     wall = time.perf_counter() - t0
     rows = [done[s.key] for s in todo_specs if s.key in done]
-    manifest = {"aircraft": aircraft, "distribution": ld.source, "distribution_sha256": ld.sha256, "plant": plant,
-                "split": split, "engine": engine, "workers": workers, "families": families,
-                "laws": [law.label for law in laws], "runs": len(todo_specs), "flown_last_invocation": len(todo),
+    nominal = {"nominal_aircraft": nominal_of(ld)} if ld.model.nominal_aircraft else {}
+    manifest = {"aircraft": ld.model.aircraft, **nominal, "distribution": ld.source,
+                "distribution_sha256": ld.sha256, "plant": plant, "split": split, "engine": engine,
+                "workers": workers, "families": families, "laws": [law.label for law in laws],
+                "runs": len(todo_specs), "flown_last_invocation": len(todo),
                 "wall_s_last_invocation": wall}  # fmt: skip
     (out / "benchmark-manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     return BenchmarkRun(rows, skipped, len(todo), wall, out)
@@ -412,7 +428,8 @@ def _f(x: Any, nd: int = 2) -> str:
 
 def render(summary: list[dict[str, Any]], skipped: list[Skipped], manifest: dict[str, Any]) -> str:
     """The Markdown table (every row says its split and seeds)."""
-    L = [BEGIN, "", f"Aircraft {manifest.get('aircraft')}, plant {manifest.get('plant')}, split "
+    nominal = f" (the controllers' model: {manifest['nominal_aircraft']})" if manifest.get("nominal_aircraft") else ""
+    L = [BEGIN, "", f"Aircraft {manifest.get('aircraft')}{nominal}, plant {manifest.get('plant')}, split "
          f"**{manifest.get('split')}** (seeds per family in the table), distribution "
          f"`{Path(str(manifest.get('distribution'))).name}` (sha256 {str(manifest.get('distribution_sha256'))[:12]}). "
          "Success: finished with every constrained state inside its bound for the whole run; interval: Wilson 95 %. "
@@ -537,7 +554,7 @@ def ci_plant(ld: LoadedDistribution, family: str) -> str:
 def fly_ci(out: Path, workers: int = 2, progress: bool = False, aircraft: str = "aerosonde") -> list[dict[str, Any]]:
     """Fly (or resume, in ``out/<plant>/``) the ci seeds of every family with :data:`CI_LAW`; the rows."""
     ld = distribution(aircraft)
-    laws = laws_for([CI_LAW], aircraft)
+    laws = laws_for([CI_LAW], aircraft, nominal_of(ld))
     rows: list[dict[str, Any]] = []
     for plant in ("analytic", "jsbsim"):
         fams = [f for f in ld.model.families if ci_plant(ld, f) == plant]
@@ -618,13 +635,13 @@ def run_from_args(a: argparse.Namespace) -> int:
     fams = [x.strip() for x in a.family.split(",")] if a.family else None
     out = Path(a.out or f"logs/benchmark/{a.split}-{a.plant}")
     try:
-        ld = load_distribution(a.distribution) if a.distribution else None
-        aircraft = ld.model.aircraft if ld is not None else a.aircraft
+        ld = load_distribution(a.distribution) if a.distribution else distribution(a.aircraft)
+        aircraft = ld.model.aircraft
+        laws = laws_for(names, aircraft, nominal_of(ld))
         if a.write_scenarios:
-            return write_scenarios(out / "scenarios", laws_for(names, aircraft), fams, a.plant, a.split, a.count,
-                                   ld or distribution(aircraft))  # fmt: skip
-        res = run_benchmark(out, laws_for(names, aircraft), fams, a.plant, a.split, a.engine, a.workers, a.address,
-                            a.count, aircraft, progress=not a.quiet, dist=ld)  # fmt: skip
+            return write_scenarios(out / "scenarios", laws, fams, a.plant, a.split, a.count, ld)
+        res = run_benchmark(out, laws, fams, a.plant, a.split, a.engine, a.workers, a.address, a.count, aircraft,
+                            progress=not a.quiet, dist=ld)  # fmt: skip
     except DistributionError as e:
         raise BenchmarkError(str(e)) from None
     manifest = json.loads((out / "benchmark-manifest.json").read_text())
