@@ -314,3 +314,177 @@ def test_a_start_in_equilibrium_has_no_note() -> None:
     sim = Simulation(LoadedScenario(parse_scenario(data, "<level>"), None, ""), MemorySink())
     assert sim.parts.start_notes == [] and "start_note" not in sim.parts.run_metadata()
     assert math.isclose(sim.parts.ics[1].actuator.thrust, sim.parts.ics[0].actuator.thrust, rel_tol=0.2)
+
+
+# -- aerosonde-hifi: a plant that is not the controllers' model --------------------------------------
+
+HIFI = data_file("distributions/aerosonde-hifi.yaml")
+#: Where the hifi's families depart from the Aerosonde's (the file's header and docs/benchmark.md say why).
+HIFI_DEPARTURES = {"initial.speed_mps", "reference.speed_mps", "reference.prefilter.speed_max_rate_mps2"}
+
+
+@pytest.fixture(scope="module")
+def hifi() -> LoadedDistribution:
+    return load_distribution(HIFI)
+
+
+def _flat(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict) and v and not set(v) <= {"min", "max"}:
+            out.update(_flat(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def test_hifi_families_are_the_aerosondes_but_for_the_documented_speeds(shipped, hifi) -> None:
+    """Same family names and sections as the Aerosonde's; every range the same except the speeds,
+    the speed ramp and the speed bounds (their values: the file's header, docs/benchmark.md)."""
+    h, a = hifi.model, shipped.model
+    assert (h.aircraft, h.nominal_aircraft, a.nominal_aircraft) == ("aerosonde-hifi", "aerosonde", None)
+    assert list(h.families) == list(a.families)
+    for name in a.families:
+        fh, fa = _flat(h.families[name].model_dump()), _flat(a.families[name].model_dump())
+        assert fh.keys() == fa.keys(), name
+        assert {k for k in fa if fh[k] != fa[k]} - {"description"} == HIFI_DEPARTURES, name
+        f = h.families[name]
+        lo, hi = (18.0, 31.0) if name == "initial-state-stress" else (20.0, 28.0)
+        assert (f.initial.speed_mps.min, f.initial.speed_mps.max) == (lo, hi), name
+        assert (f.reference.speed_mps.min, f.reference.speed_mps.max) == (20.0, 28.0), name
+        assert f.reference.prefilter.speed_max_rate_mps2 == 1.0
+    ch, ca = h.constraints.model_dump(), a.constraints.model_dump()
+    assert ch.pop("speed_mps") == {"min": 15.0, "max": 40.0} and ca.pop("speed_mps") != {"min": 15.0, "max": 40.0}
+    assert ch == ca  # the paper's p, q 10, r 5 deg/s, phi, theta 60 deg, on_breach stop
+
+
+def test_hifi_speeds_are_inside_what_its_propulsion_holds() -> None:
+    """The numbers the file's header and docs/benchmark.md quote (flightsim.studies.hifi_envelope,
+    300 m), to their 0.1 N / 0.01 m/s^2: at the highest reference speed (28 m/s) a +5 deg pitch step
+    is held with margin, also by a plant with mass and C_Dp 20 % up; at 30 m/s that plant's is not."""
+    from flightsim.studies import hifi_envelope as E
+
+    pts = {p.V_mps: p for p in E.envelope((28.0, 30.0, 31.0))}
+    p28, p30, p31 = pts[28.0], pts[30.0], pts[31.0]
+    assert [round(x, 1) for x in (p28.full_throttle_n, p28.level_n, p28.climb_n, p28.uncertain_climb_n)] == [
+        28.0, 12.8, 18.9, 20.2]  # fmt: skip
+    assert [round(x, 1) for x in (p30.full_throttle_n, p30.climb_n, p30.uncertain_climb_n)] == [22.5, 21.9, 24.1]
+    assert round(p28.level_excess_mps2, 2) == 1.12 and round(p28.full_throttle_n - p28.level_n, 1) == 15.1
+    assert [round(x, 1) for x in (p31.level_n, p31.full_throttle_n)] == [15.1, 19.7]
+    assert p28.uncertain_climb_n < p28.full_throttle_n and p30.uncertain_climb_n > p30.full_throttle_n
+    assert E.lowest_level_speed() == 12.5  # the 15 m/s bound is 1.2 times it
+
+
+def test_unknown_nominal_aircraft_is_refused_naming_file_and_field() -> None:
+    data = _small()
+    data["nominal_aircraft"] = "no-such-plane"
+    with pytest.raises(DistributionError) as e:
+        parse_distribution(data, "d.yaml")
+    assert "d.yaml: nominal_aircraft: expected one of [" in str(e.value) and "'aerosonde'" in str(e.value)
+    data["nominal_aircraft"] = 3
+    with pytest.raises(DistributionError, match="d.yaml: nominal_aircraft: Input should be a valid string"):
+        parse_distribution(data, "d.yaml")
+
+
+def test_hifi_draws_carry_the_nominal_and_pair_with_the_aerosondes(shipped, hifi) -> None:
+    """Every draw names the nominal aircraft for its controllers (kept, after ``name``, when a
+    controller block is set; another nominal is refused); a draw depends on (family, seed) only, so
+    the hifi's seed s has the Aerosonde's team, graph, offsets and faults."""
+    from flightsim.distributions import with_controller
+
+    none = lambda af, s, a: None  # noqa: E731
+    for fam in hifi.model.families:
+        for s in range(3):
+            d = draw_scenario(hifi, fam, s, check=none).data
+            assert d["aircraft"] == "aerosonde-hifi" and d["controller"] == {"nominal_aircraft": "aerosonde"}
+            assert parse_scenario(copy.deepcopy(d), "<hifi>").controller.nominal_aircraft == "aerosonde"
+            a = draw_scenario(shipped, fam, s, check=none).data
+            assert d["graph"] == a["graph"] and d.get("faults") == a.get("faults") and d["seed"] == a["seed"]
+            att = [u["initial"]["attitude_deg"] for u in d["uavs"]]
+            assert att == [u["initial"]["attitude_deg"] for u in a["uavs"]]
+            assert all(20.0 <= seg["speed_mps"] <= 28.0 for seg in d["reference"]["segments"])
+    ctrl = {"name": "pid", "gains": {"pid": {}}}
+    d = draw_scenario(hifi, "benign", 0, controller=ctrl)
+    assert list(d.data["controller"].items()) == [("name", "pid"), ("nominal_aircraft", "aerosonde"),
+                                                  ("gains", {"pid": {}})]  # fmt: skip
+    assert list(d.data).index("controller") == list(d.data).index("constraints") + 1
+    assert with_controller(d.data, {"name": "pid", "nominal_aircraft": "aerosonde"})["controller"]["name"] == "pid"
+    with pytest.raises(DistributionError, match="benign, seed 0: controller.nominal_aircraft: .* got 'c172p'"):
+        draw_scenario(hifi, "benign", 0, controller={"name": "pid", "nominal_aircraft": "c172p"})
+
+
+def test_hifi_uncertain_plants_scale_the_hifi_and_are_checked_against_its_propeller(hifi) -> None:
+    """The factors scale the plant's airframe (aerosonde-hifi, 13.5 kg), not the nominal's (11 kg);
+    trim_check refuses a speed the propeller cannot hold level (top level speed about 32.3 m/s,
+    docs/airframe.md); every drawn plant passes it at its speeds, and plants are redrawn (counted)."""
+    from flightsim.airframe import load_airframe
+    from flightsim.uncertainty import apply
+
+    af = load_airframe("aerosonde-hifi")
+    assert trim_check(af, [20.0, 28.0, 32.0], 300.0) is None
+    why = trim_check(af, [28.0, 33.0], 300.0)
+    assert why is not None and "at V = 33.0 m/s needs 16.8 N, more than the propeller's 13.9 N at full throttle" in why
+    assert trim_check(load_airframe("aerosonde"), [33.0, 45.0], 300.0) is None  # no propeller: the 120 N thrust limit
+    seen: list[float] = []
+
+    def record(plant, speeds, alt):
+        seen.append(plant.mass_kg)
+        return trim_check(plant, speeds, alt)
+
+    redraws = plants = 0
+    for s in range(10):
+        d = draw_scenario(hifi, "uncertainty", s, check=record)
+        redraws += d.redraws
+        plants += len(d.data["uavs"])
+        height = d.data["uavs"][0]["initial"]["position_m"]["height"]
+        speeds = [seg["speed_mps"] for seg in d.data["reference"]["segments"]]
+        for u in d.data["uavs"]:
+            b = u["uncertainty"]
+            factors = {"mass": b["mass"], **{f"inertia.{k}": v for k, v in b["inertia"].items()},
+                       **{f"coefficients.{k}": v for k, v in b["coefficients"].items()}}  # fmt: skip
+            plant = apply(af, factors)
+            assert plant.mass_kg == pytest.approx(13.5 * b["mass"])
+            assert trim_check(plant, [u["initial"]["speed_mps"], *speeds], height) is None
+    assert redraws > 0 and plants <= len(seen) <= plants + redraws  # each kept plant checked (and rigid ones refused)
+    assert min(seen) > 13.5 * 0.59 and max(seen) > 11.0 * 1.4  # the hifi's mass scaled, not the nominal's
+
+
+def test_a_written_hifi_draw_flies_bit_for_bit_like_the_draw_on_jsbsim(tmp_path: Path) -> None:
+    """As the Aerosonde's test above, on the plant the benchmark flies (JSBSim, the hifi's motor and
+    propeller), 0.6 s, with the hifi file's speeds and bounds: the file carries the nominal, and the
+    controllers get it. pid with ``on_breach: log`` flies the whole 0.6 s whatever the law does (the
+    barrier law stops where its scaling is undefined, and the shipped law breaches early on many
+    hifi draws: docs/benchmark.md), so the comparison always covers the same 300 ticks."""
+    raw = _small(0.6)
+    raw.update(name="small-hifi", aircraft="aerosonde-hifi", nominal_aircraft="aerosonde")
+    hifi_raw = yaml.safe_load(HIFI.read_text())
+    raw["constraints"] = {**hifi_raw["constraints"], "on_breach": "log"}
+    fam = raw["families"]["all"]
+    fam["initial"]["speed_mps"] = hifi_raw["families"]["benign"]["initial"]["speed_mps"]
+    fam["reference"]["speed_mps"] = hifi_raw["families"]["benign"]["reference"]["speed_mps"]
+    fam["reference"]["first_step_s"] = {"min": 0.3, "max": 0.3}
+    fam["faults"]["onset_s"] = {"min": 0.1, "max": 0.4}
+    ld = _loaded(raw)
+    d = draw_scenario(ld, "all", 11, plant="jsbsim", controller={"name": "pid"})
+    assert d.data.get("faults") and d.data.get("network") and all("uncertainty" in u for u in d.data["uavs"])
+    sc = parse_scenario(copy.deepcopy(d.data), "<draw>")
+    direct = MemorySink()
+    sim = Simulation(LoadedScenario(sc, None, d.yaml()), direct)
+    meta = sim.parts.run_metadata()
+    assert (meta["aircraft"], meta["nominal_aircraft"]) == ("aerosonde-hifi", "aerosonde")
+    first = sim.run()
+    path = d.write(tmp_path / "draw.yaml")
+    loaded = load_scenario(path)
+    assert loaded.model == sc and "nominal_aircraft: aerosonde" in path.read_text()
+    via_file = MemorySink()
+    res = Simulation(loaded, via_file).run()
+    assert (res.reason, res.t_end) == (first.reason, first.t_end)
+    assert direct.records.keys() == via_file.records.keys()
+    for topic, recs in direct.records.items():
+        other = via_file.records[topic]
+        if topic == "/events":
+            recs = [(t, {**r, "file": ""}) for t, r in recs]
+            other = [(t, {**r, "file": ""}) for t, r in other]
+        assert recs == other, topic
+    assert res.t_end == pytest.approx(0.6) and len(direct.records["/uav1/state"]) > 100, res.message
+    assert {"propeller_speed_radps", "motor_torque_nm"} <= set(direct.records["/uav1/actuator"][-1][1])

@@ -12,7 +12,7 @@
 # - the speed bounds 15-40 m/s (the Aerosonde's 0-100): 1.2 times the lowest level trim (12.5 m/s,
 #   alpha 23 deg) and above the propeller's zero-thrust speed; scenarios/hifi_cruise.yaml's bounds;
 # - the speed prefilter's rate 1 m/s^2 (the Aerosonde's 3): the level excess of full throttle at
-#   28 m/s is 1.12 m/s^2 (15.2 N on 13.5 kg); 3 m/s^2 would need 40.5 N more than the drag;
+#   28 m/s is 1.12 m/s^2 (15.1 N on 13.5 kg); 3 m/s^2 would need 40.5 N more than the drag;
 # - initial-state stress speeds 18-31 m/s (the Aerosonde's 28-48: its benign starts widened by
 #   2 m/s below and 3 above, the same here; 31 m/s is held level, 15.1 of 19.7 N).
 # Everything else is the Aerosonde's: bounds p, q 10, r 5 deg/s, phi, theta 60 deg (the paper's),
