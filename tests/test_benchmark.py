@@ -165,3 +165,40 @@ def test_the_figure_takes_families_with_no_and_with_every_success(tmp_path: Path
     summary = bm.summarise(rows)
     assert [s["successes"] for s in summary] == [0, 10]
     assert bm.figure(summary, tmp_path / "f.png").stat().st_size > 0
+
+
+def test_a_plant_that_is_not_the_nominal_flies_the_nominals_shipped_gains() -> None:
+    """aerosonde-hifi ships no gains: the law flown on it is the nominal aerosonde's set (its
+    distribution file names the nominal); tuned is the plant's (listed for ultrastick25e only)."""
+    hifi = bm.distribution("aerosonde-hifi")
+    assert bm.nominal_of(hifi) == "aerosonde" and bm.nominal_of(bm.distribution()) == "aerosonde"
+    assert bm.nominal_of(bm.distribution("ultrastick25e")) == "ultrastick25e"
+    with pytest.raises(bm.BenchmarkError, match="no gain set for aircraft 'aerosonde-hifi'"):
+        bm.default_laws("aerosonde-hifi")
+    laws = {law.id: law for law in bm.default_laws("aerosonde-hifi", "aerosonde")}
+    assert laws["ftc-extended"].gains == bm.shipped_gains("aerosonde")["fixed-time-ftc"]
+    assert not laws["ftc-extended"].tuned and bm.laws_for(["ftc-extended"], "ultrastick25e")[0].tuned
+    assert bm.laws_for(["fixed-time-ftc"], "aerosonde-hifi", "aerosonde")[0].gains == laws["ftc-extended"].gains
+    with pytest.raises(bm.BenchmarkError, match="--aircraft: no shipped distribution file for 'c172p'"):
+        bm.distribution("c172p")
+    text = bm.render([], [], {"aircraft": "aerosonde-hifi", "nominal_aircraft": "aerosonde", "split": "train"})
+    assert "Aircraft aerosonde-hifi (the controllers' model: aerosonde), plant" in text
+
+
+def test_cli_writes_hifi_scenarios_with_the_nominal_and_its_gains(tmp_path: Path) -> None:
+    from flightsim.cli import main
+    from flightsim.scenario import load_scenario
+
+    args = ["benchmark", "--aircraft", "aerosonde-hifi", "--write-scenarios", "--split", "train", "--count", "1",
+            "--controllers", "ftc-extended,pid", "-o", str(tmp_path)]  # fmt: skip
+    assert main(args) == 0
+    files = sorted((tmp_path / "scenarios").iterdir())
+    assert len(files) == 2 * 7
+    for p in files:
+        sc = load_scenario(p).model
+        assert (sc.aircraft, sc.plant, sc.controller.nominal_aircraft) == ("aerosonde-hifi", "jsbsim", "aerosonde")
+        assert all(20.0 <= s.speed_mps <= 28.0 for s in sc.reference.segments), p.name
+        assert (sc.constraints.speed_mps.min, sc.constraints.speed_mps.max) == (15.0, 40.0)
+    sc = load_scenario(tmp_path / "scenarios" / "uncertainty-0-ftc-extended.yaml").model
+    assert sc.controller.gains["fixed-time-ftc"] == bm.shipped_gains("aerosonde")["fixed-time-ftc"]
+    assert all(u.uncertainty is not None for u in sc.uavs)
