@@ -1,9 +1,10 @@
 # The benchmark's default laws (flightsim benchmark without --controllers; docs/benchmark.md).
 # id: the name --controllers takes (a registered controller's name picks the first law using it);
-# label: the name in every table; controller: a registered controller; gains: "shipped" (the
-# aircraft's set in flightsim/data/shipped_gains.yaml), a mapping (these gains for every aircraft) or
+# label: the name in every table; controller: a registered controller; gains: "shipped" (the set in
+# flightsim/data/shipped_gains.yaml of the controllers' nominal aircraft: the distribution file's
+# nominal_aircraft, else its aircraft), a mapping (these gains for every aircraft) or
 # "default" (the controller's own GainsModel defaults); tuned: whether the gains were chosen by the
-# benchmark's protocol (train seeds only), or the list of aircraft for which they were - a law with
+# benchmark's protocol (train seeds only), or the list of aircraft (plants) for which they were - a law with
 # tuned: false (or an aircraft not listed) is labelled untuned in every table.
 laws:
   - id: ftc-extended

@@ -1,7 +1,8 @@
 """The benchmark: every law scored on scenarios nobody picked (docs/benchmark.md).
 
 Scenarios are drawn by seed from the families of a distribution file (flightsim.distributions; by
-default the aircraft's shipped ``flightsim/data/distributions/<aircraft>.yaml``), with the seeds of
+default the aircraft's shipped ``flightsim/data/distributions/<aircraft>.yaml``; a file's
+``nominal_aircraft`` is the controllers' model, and the laws fly its shipped gains), with the seeds of
 one split (``train``, ``test`` or ``ci``, ``flightsim/data/benchmark_seeds.yaml``). Each (law, family,
 seed) is one run of flightsim.campaigns' :func:`~flightsim.campaigns.runner.run_one` on the local
 process pool or Ray; rows are appended to ``DIR/results.jsonl`` as runs finish, and a rerun with the
