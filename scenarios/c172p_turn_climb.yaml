@@ -88,6 +88,9 @@ controller:
       rate_command_shaping: euler
       moment_estimate_gain: 150
       moment_estimate_max_radps2: 100
+      speed_feedforward: true
+      speed_integral_gain: 0.1
+      speed_proportional_gain: 0.6
       start: trim
 
 faults:

@@ -87,6 +87,9 @@ controller:
       moment_estimate_gain: 150
       moment_estimate_weighting: lyapunov
       moment_estimate_max_radps2: 100
+      speed_feedforward: true
+      speed_integral_gain: 0.1
+      speed_proportional_gain: 0.6
       start: trim
 
 disturbances:

@@ -63,6 +63,6 @@ def test_law_choice_block_is_its_json_rendered() -> None:
     text = LC.CONTROLLER_MD.read_text()
     assert Q.block(text, LC.BLOCK, "docs/controller.md") == LC.render(d)
     assert d["split"] == "train" and d["plant"] == "jsbsim"
-    shipped = {r["family"]: r for r in d["rows"] if r["law"] == LC.CANDIDATES["c60"][0]}
+    shipped = {r["family"]: r for r in d["rows"] if r["law"] == LC.CANDIDATES["c60s"][0]}
     assert set(shipped) == set(LC.FAMILIES)
-    assert LC.laws()[1].gains == shipped_gains("aerosonde")["fixed-time-ftc"]  # the shipped candidate is shipped
+    assert LC.laws()[2].gains == shipped_gains("aerosonde")["fixed-time-ftc"]  # the shipped candidate is shipped

@@ -34,6 +34,9 @@ aerosonde:
     moment_estimate_weighting: lyapunov
     moment_estimate_max_radps2: 100
     start: trim
+    speed_feedforward: true
+    speed_integral_gain: 0.1
+    speed_proportional_gain: 0.6
 # ultrastick25e / fixed-time-ftc: the extended law with the Ultra Stick 25e gain set (docs/controller.md,
 # "Ultra Stick 25e gains"), tuned by the protocol: chosen on train seeds 0-39 of family benign of
 # flightsim/data/distributions/ultrastick25e.yaml (JSBSim), never on the shipped files;

@@ -29,10 +29,16 @@ BLOCK = "law_choice"
 COMMAND = "python -m flightsim.studies.law_choice --write"
 FAMILIES = ("benign", "initial-state-stress", "faults-within-proof", "turbulence", "uncertainty", "scale")
 #: id -> (label, the change to the shipped gains: a key set to None is removed)
+_NO_SPEED = {"speed_feedforward": None, "speed_integral_gain": None, "speed_proportional_gain": None}
 CANDIDATES: dict[str, tuple[str, dict[str, Any]]] = {
-    "ftc-extended": ("no ceiling (shipped until issue 26)", {"rate_command_cap_max": None}),
-    "c60": ("ceiling 0.6 (shipped)", {}),
+    "ftc-extended": ("before issue 26", {"rate_command_cap_max": None, **_NO_SPEED}),
+    "c60": ("ceiling 0.6", dict(_NO_SPEED)),
+    "c60s": ("ceiling 0.6 + speed FF, P, I (shipped)", {}),
 }
+
+
+#: train seeds per family for a candidate (default: --count)
+COUNTS = {"c60s": 10}
 
 
 def laws() -> list[Law]:
@@ -48,8 +54,16 @@ def laws() -> list[Law]:
 
 def measure(out: Path, count: int, workers: int | None = None) -> dict[str, Any]:
     """Fly (or resume) every candidate on the first ``count`` train seeds of :data:`FAMILIES`."""
-    res = run_benchmark(out, laws=laws(), families=list(FAMILIES), plant="jsbsim", split="train", count=count,
-                        workers=workers, progress=False)  # fmt: skip
+    from flightsim.studies.benchmark import BenchmarkRun
+
+    res = BenchmarkRun([], [], 0, 0.0, out)
+    for law in laws():
+        n = min(count, COUNTS.get(law.id, count))
+        one = run_benchmark(out, laws=[law], families=list(FAMILIES), plant="jsbsim", split="train", count=n,
+                            workers=workers, progress=False)  # fmt: skip
+        res.rows.extend(one.rows)
+    # rows flown before under another label keep their key (plant, law id, scenario text): label them by id
+    res.rows[:] = [{**r, "param.law": CANDIDATES[r["param.law_id"]][0]} for r in res.rows]
     rows = []
     ok = [r for r in res.rows if r["ok"]]
     for s in summarise(res.rows):
@@ -69,24 +83,25 @@ def render(d: dict[str, Any]) -> str:
     """The table of docs/controller.md: per family, each candidate's successes and its worst case."""
     labels = [c[0] for c in CANDIDATES.values()]
     L = [Q.begin_marker(BLOCK, COMMAND, "flightsim/data/law_choice.json"),
-         f"JSBSim, the Aerosonde, train seeds (the first {d['count']} of each family's train set; no test seed):",
-         "", "| family, seeds | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]  # fmt: skip
+         "JSBSim, the Aerosonde, train seeds only (the first N of each family's train set, the seeds in each row; "
+         "no test seed), successes with the Wilson 95 % interval, the smallest margin of a finished run, each failure:",
+         "", "| family | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]  # fmt: skip
     by = {(r["family"], r["law"]): r for r in d["rows"]}
     for fam in FAMILIES:
-        cells, seeds = [], ""
+        cells = []
         for lab in labels:
             r = by.get((fam, lab))
             if r is None:
                 cells.append("not flown")
                 continue
-            seeds = r["seeds"]
-            c = f"{r['successes']}/{r['runs']} ({100 * r['wilson_lo']:.0f}-{100 * r['wilson_hi']:.0f} %)"
+            lo, hi = 100 * r["wilson_lo"], 100 * r["wilson_hi"]
+            c = f"seeds {r['seeds']}: {r['successes']}/{r['runs']} ({lo:.0f}-{hi:.0f} %)"
             if r["min_margin_ok"] is not None:
                 c += f", margin >= {r['min_margin_ok']:.2f}"
             if r["failures"]:
                 c += "; " + "; ".join(r["failures"])
             cells.append(c)
-        L.append(f"| {fam}, {seeds} | " + " | ".join(cells) + " |")
+        L.append(f"| {fam} | " + " | ".join(cells) + " |")
     return "\n".join(L + [Q.end_marker(BLOCK)])
 
 

@@ -45,6 +45,8 @@ SOURCES = {
     "fig5": "fig5.json",
     "fixed_time": "fixed_time.json",
     "robustness": "robustness.json",
+    "law_choice": "law_choice.json",
+    "speed_loop": "speed_loop.json",
 }
 #: Studies ``--rerun`` runs (their ``--write`` writes the JSON and the blocks).
 RERUN = {
