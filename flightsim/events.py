@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import yaml
 
+from flightsim.faults import fault_kind
 from flightsim.log.clock import log_time_ns, stamp
 from flightsim.scenario import Fault, Scenario
 
@@ -88,19 +89,9 @@ def _window(start: float, end: float | None) -> str:
 
 
 def _fault_text(f: Fault) -> str:
-    kind = f.kind
-    surf = f.channel != "thrust"
-    unit = "deg" if surf else "N"
-    if kind == "loss_of_effectiveness":
-        what = f"loss_of_effectiveness rho {f.rho:g}"
-    elif kind == "bias":
-        what = f"bias {getattr(f, f'bias_{unit}'):g} {unit}"
-    elif kind == "stuck":
-        what = f"stuck at {getattr(f, f'value_{unit}'):g} {unit}"
-    elif kind == "hard_over":
-        what = f"hard_over to the {'upper' if f.sign > 0 else 'lower'} limit"
-    else:
-        what = kind
+    """What a fault does, in its ``/events`` entry: its kind's text (flightsim.faults.FaultKind.describe),
+    where it acts and its ramp."""
+    what = fault_kind(f.kind).describe(f, "deg" if f.channel != "thrust" else "N")
     ramp = f", ramp {f.ramp_s:g} s" if f.ramp_s > 0 else ""
     return f"{what} at the {f.at}{ramp}"
 

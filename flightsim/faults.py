@@ -17,6 +17,10 @@ float                  (0, floating angle)             case 4 at the angle a fre
                                                        in the flow (below); surfaces only
 =====================  ==============================  ==========================================
 
+Each kind is a :class:`FaultKind` subclass registered in :data:`FAULT_KINDS`, the one table every other
+module asks (the scenario's schema and checks, the ``/events`` text, a sweep row's severity); a new
+kind is one class (docs/adding-a-fault-kind.md).
+
 Float. A surface disconnected from its actuator turns to zero hinge moment. The airframe data have
 no hinge-moment coefficients, so the model is the zero-hinge-moment limit of a surface with no
 aerodynamic balance: it aligns with the local flow, i.e. it trails at zero local angle of attack.
@@ -47,15 +51,17 @@ rejected at validation (flightsim.scenario).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, ClassVar, Protocol
 
 from flightsim.airframe import CHANNELS
 from flightsim.plants.base import IDENTITY_EFFECTS, ChannelEffects, Command, State
+from flightsim.registry import Registry
 
-#: Kinds that hold the channel at a value (rho = 0): at most one per channel at a time.
-HOLDING_KINDS = frozenset({"stuck", "lock_in_place", "hard_over", "float"})
-KINDS = ("loss_of_effectiveness", "bias", *sorted(HOLDING_KINDS))
 PLACEMENTS = ("command", "surface")
+#: The scenario parameters a fault kind may read (:attr:`FaultKind.params`): ``rho`` (0..1), ``bias``
+#: and ``value`` (``bias_deg``/``value_deg`` on a surface, ``bias_N``/``value_N`` on thrust), ``sign``
+#: (+1, -1). Each is a field of the scenario's ``faults[k]`` (flightsim.scenario.Fault).
+PARAMS = ("rho", "bias", "value", "sign")
 
 
 @dataclass(frozen=True, slots=True)
@@ -114,6 +120,189 @@ class NoFault:
         return NO_FAULT_EFFECTS
 
 
+class FaultKind:
+    """One fault kind: its scenario parameters, its map (rho, bias) of the channel (:meth:`target`), its
+    ``/events`` text (:meth:`describe`) and its severity in a sweep's rows (:meth:`severity`).
+
+    A kind is registered in :data:`FAULT_KINDS` (``@FAULT_KINDS.register("name")``, or a user's package
+    under the entry-point group ``flightsim.fault_kinds``); the scenario's ``faults[k].kind`` accepts the
+    registered names, the scenario's checks read ``params``/``required``/``holds``/``surfaces_only``, the
+    loop calls :meth:`target` through :class:`ActuatorFaults`, and ``/uav{i}/fault`` records the
+    composed map (docs/adding-a-fault-kind.md). An instance is made per fault of a run, so a kind that
+    remembers something (lock-in-place's position at onset) keeps it on ``self``.
+
+    Class attributes: ``doc`` (one line: the map and its meaning); ``params`` (of :data:`PARAMS`, the
+    scenario fields it reads; any other set is refused); ``required`` (of ``params``, those that must
+    be set -> the hint after "required for kind ..."); ``holds`` (its rho is 0: at most one holding
+    kind per channel at a time); ``surfaces_only`` (refused on thrust); ``needs_limits`` (it reads the
+    channel's position limits, ``self.limits``); ``stateful`` (:meth:`leave` is called on every tick the
+    fault is not in force)."""
+
+    name: ClassVar[str] = ""
+    doc: ClassVar[str] = ""
+    params: ClassVar[tuple[str, ...]] = ()
+    required: ClassVar[dict[str, str]] = {}
+    holds: ClassVar[bool] = False
+    surfaces_only: ClassVar[bool] = False
+    needs_limits: ClassVar[bool] = False
+    stateful: ClassVar[bool] = False
+
+    def __init__(self, fault: ChannelFault, limits: dict[str, tuple[float, float]]) -> None:
+        self.fault = fault
+        self.limits = limits
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        """The fault's own map (rho, bias) at this tick, before any ramp (bias in N or rad)."""
+        raise NotImplementedError
+
+    def leave(self) -> None:
+        """Called on a tick the fault is not in force (only when ``stateful``): forget what the last
+        window held."""
+
+    @classmethod
+    def describe(cls, spec: Any, unit: str) -> str:
+        """The ``/events`` text of a scenario fault ``spec`` (flightsim.scenario.Fault, degrees or N as
+        ``unit``, ``"deg"`` or ``"N"``), before its placement and ramp. Default: the kind's name."""
+        return cls.name
+
+    @classmethod
+    def severity(cls, spec: Any) -> float:
+        """A sweep row's ``fault.severity`` of a scenario fault: 1 - rho of its map (default: 1 for a
+        holding kind, 0 for one that does not scale the channel)."""
+        return 1.0 if cls.holds else 0.0
+
+
+def _kind_problem(obj: object) -> str | None:
+    if not (isinstance(obj, type) and issubclass(obj, FaultKind)):
+        return f"{getattr(obj, '__qualname__', obj)!r} is not a flightsim.faults.FaultKind subclass"
+    bad = set(obj.params) - set(PARAMS) or set(obj.required) - set(obj.params)
+    if bad:
+        return f"params and required: expected names of {PARAMS} (required among params), got {sorted(bad)}"
+    return None
+
+
+#: The fault kinds: name -> :class:`FaultKind` subclass, in registration order (the shipped ones below).
+FAULT_KINDS: Registry[type[FaultKind]] = Registry("fault kind", "flightsim.fault_kinds", _kind_problem)
+
+
+def register_fault_kind(name: str):
+    """Class decorator: register a :class:`FaultKind` subclass as ``name`` (sets its ``name``)."""
+
+    def deco(cls: type[FaultKind]) -> type[FaultKind]:
+        cls.name = name
+        return FAULT_KINDS.register(name, cls)
+
+    return deco
+
+
+def fault_kind(name: str) -> type[FaultKind]:
+    """The kind registered as ``name`` (KeyError names the known ones)."""
+    return FAULT_KINDS.get(name)
+
+
+def holding_kinds() -> tuple[str, ...]:
+    """The kinds that hold a channel at a value (rho = 0), in registration order."""
+    return tuple(n for n, k in FAULT_KINDS.items() if k.holds)
+
+
+@register_fault_kind("loss_of_effectiveness")
+class LossOfEffectiveness(FaultKind):
+    doc = "(rho, 0): case 2, partial loss, 0 <= rho <= 1"
+    params = ("rho",)
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        return self.fault.rho, 0.0
+
+    @classmethod
+    def describe(cls, spec: Any, unit: str) -> str:
+        return f"loss_of_effectiveness rho {spec.rho:g}"
+
+    @classmethod
+    def severity(cls, spec: Any) -> float:
+        return 1.0 - spec.rho
+
+
+@register_fault_kind("bias")
+class Bias(FaultKind):
+    doc = "(1, b): case 3, an offset"
+    params = ("bias",)
+    required = {"bias": ""}
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        return 1.0, self.fault.bias
+
+    @classmethod
+    def describe(cls, spec: Any, unit: str) -> str:
+        return f"bias {getattr(spec, f'bias_{unit}'):g} {unit}"
+
+
+@register_fault_kind("stuck")
+class Stuck(FaultKind):
+    doc = "(0, value): case 4, held at a given value"
+    params = ("value",)
+    required = {"value": ""}
+    holds = True
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        return 0.0, self.fault.value
+
+    @classmethod
+    def describe(cls, spec: Any, unit: str) -> str:
+        return f"stuck at {getattr(spec, f'value_{unit}'):g} {unit}"
+
+
+@register_fault_kind("lock_in_place")
+class LockInPlace(FaultKind):
+    doc = "(0, position at onset): case 4 with the value the channel had when the fault began"
+    holds = True
+    stateful = True
+
+    def __init__(self, fault: ChannelFault, limits: dict[str, tuple[float, float]]) -> None:
+        super().__init__(fault, limits)
+        self.held: float | None = None
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        if self.held is None:
+            self.held = getattr(position, self.fault.channel)
+        return 0.0, self.held
+
+    def leave(self) -> None:
+        self.held = None
+
+
+@register_fault_kind("hard_over")
+class HardOver(FaultKind):
+    doc = "(0, limit): case 4 at the channel's position limit (sign +1: upper, -1: lower)"
+    params = ("sign",)
+    required = {"sign": ": 1 (to the upper limit) or -1 (to the lower limit)"}
+    holds = True
+    needs_limits = True
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        lo, hi = self.limits[self.fault.channel]
+        return 0.0, hi if self.fault.sign > 0 else lo
+
+    @classmethod
+    def describe(cls, spec: Any, unit: str) -> str:
+        return f"hard_over to the {'upper' if spec.sign > 0 else 'lower'} limit"
+
+
+@register_fault_kind("float")
+class Float(FaultKind):
+    doc = "(0, floating angle): case 4 at the angle a free surface takes in the flow; surfaces only"
+    holds = True
+    surfaces_only = True
+
+    def target(self, position: Command, state: State) -> tuple[float, float]:
+        # the zero-hinge-moment angle in the free stream (module docstring)
+        ch = self.fault.channel
+        if ch == "elevator":
+            return 0.0, -state.alpha
+        if ch == "rudder":
+            return 0.0, state.beta
+        return 0.0, 0.0
+
+
 @dataclass(frozen=True, slots=True)
 class ChannelFault:
     """One fault on one channel (module docstring). Values in SI: N for thrust, rad for surfaces.
@@ -136,12 +325,12 @@ class ChannelFault:
     def __post_init__(self) -> None:
         if self.channel not in CHANNELS:
             raise ValueError(f"unknown channel {self.channel!r}; expected one of {CHANNELS}")
-        if self.kind not in KINDS:
-            raise ValueError(f"unknown fault kind {self.kind!r}; expected one of {KINDS}")
+        if self.kind not in FAULT_KINDS:
+            raise ValueError(f"unknown fault kind {self.kind!r}; expected one of {FAULT_KINDS.names()}")
         if self.at not in PLACEMENTS:
             raise ValueError(f"unknown placement {self.at!r}; expected one of {PLACEMENTS}")
-        if self.kind == "float" and self.channel == "thrust":
-            raise ValueError("float applies to control surfaces, not thrust")
+        if self.channel == "thrust" and fault_kind(self.kind).surfaces_only:
+            raise ValueError(f"{self.kind} applies to control surfaces, not thrust")
 
     def is_active(self, t: float) -> bool:
         return self.start_s < t <= self.end_s
@@ -155,52 +344,32 @@ class ChannelFault:
 
 class ActuatorFaults:
     """The faults of one UAV (module docstring). ``limits`` maps each channel to its position
-    limits (lo, hi) in N or rad (hard-over goes there). Holds one value per lock-in-place fault,
-    taken at its onset."""
+    limits (lo, hi) in N or rad (hard-over goes there). Each fault's map comes from an instance of its
+    kind (:data:`FAULT_KINDS`), which holds what the kind remembers (lock-in-place's position at onset)."""
 
     identity = False
 
     def __init__(self, faults: list[ChannelFault], limits: dict[str, tuple[float, float]] | None = None) -> None:
         self.faults = list(faults)
         self.limits = dict(limits or {})
-        if any(f.kind == "hard_over" for f in self.faults) and not all(ch in self.limits for ch in CHANNELS):
-            raise ValueError("hard_over faults need the channel limits")
+        kinds = [fault_kind(f.kind) for f in self.faults]
+        for f, kind in zip(self.faults, kinds):
+            if kind.needs_limits and not all(ch in self.limits for ch in CHANNELS):
+                raise ValueError(f"{f.kind} faults need the channel limits")
         self._idx = [CHANNELS.index(f.channel) for f in self.faults]
-        self._held: dict[int, float] = {}
-
-    def _target(self, k: int, f: ChannelFault, position: Command, state: State) -> tuple[float, float]:
-        """The fault's own map (rho, bias) before any ramp."""
-        kind = f.kind
-        if kind == "loss_of_effectiveness":
-            return f.rho, 0.0
-        if kind == "bias":
-            return 1.0, f.bias
-        if kind == "stuck":
-            return 0.0, f.value
-        if kind == "lock_in_place":
-            held = self._held.get(k)
-            if held is None:
-                held = self._held[k] = getattr(position, f.channel)
-            return 0.0, held
-        if kind == "hard_over":
-            lo, hi = self.limits[f.channel]
-            return 0.0, hi if f.sign > 0 else lo
-        # float: the zero-hinge-moment angle in the free stream (module docstring)
-        if f.channel == "elevator":
-            return 0.0, -state.alpha
-        if f.channel == "rudder":
-            return 0.0, state.beta
-        return 0.0, 0.0
+        self._kinds = [kind(f, self.limits) for f, kind in zip(self.faults, kinds)]
+        self._stateful = [kind.stateful for kind in kinds]
 
     def effects(self, t: float, position: Command, state: State) -> FaultEffects:
         stages: dict[str, list[tuple[float, float]]] | None = None
         for k, f in enumerate(self.faults):
             if not f.is_active(t):
-                self._held.pop(k, None)
+                if self._stateful[k]:
+                    self._kinds[k].leave()
                 continue
             if stages is None:
                 stages = {"command": list(IDENTITY_EFFECTS), "surface": list(IDENTITY_EFFECTS)}
-            r, b = self._target(k, f, position, state)
+            r, b = self._kinds[k].target(position, state)
             w = f.weight(t)
             if w < 1.0:
                 r, b = 1.0 + w * (r - 1.0), w * b

@@ -24,10 +24,12 @@ import re
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic_core import PydanticCustomError
 
 from flightsim.errors import ScenarioError
 from flightsim.expressions import ExpressionError, first_failure, parse_expression, parse_expression_with_derivative
+from flightsim.faults import FAULT_KINDS, fault_kind, holding_kinds
 from flightsim.log.clock import NS_PER_S, epoch_ns
 from flightsim.log.contract import DEFAULT_RATES_HZ, UAV_TOPICS
 from flightsim.reference import PiecewiseReference
@@ -48,6 +50,24 @@ NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 ExprItem = Annotated[float | str, Field(union_mode="left_to_right")]
 Channel = Literal["thrust", "aileron", "elevator", "rudder"]
+
+
+def _one_of(names: tuple[str, ...]) -> str:
+    """``'a', 'b' or 'c'``: pydantic's wording of a Literal's choices."""
+    quoted = [repr(n) for n in names]
+    return quoted[0] if len(quoted) == 1 else f"{', '.join(quoted[:-1])} or {quoted[-1]}"
+
+
+def _registered_fault_kind(v: Any) -> str:
+    """A name of the fault-kind table (flightsim.faults.FAULT_KINDS), refused as a Literal of its
+    names would be (the table grows with a user's kinds, so the schema asks it at validation)."""
+    if isinstance(v, str) and v in FAULT_KINDS:
+        return v
+    raise PydanticCustomError("literal_error", "Input should be {expected}", {"expected": _one_of(FAULT_KINDS.names())})
+
+
+#: A registered fault kind's name (:func:`_registered_fault_kind`).
+FaultKindName = Annotated[str, BeforeValidator(_registered_fault_kind)]
 
 #: Ceilings of one run (flightsim run --no-limits lifts them): ticks (duration_s / dt_s; 10^6 ticks of
 #: Task 1 take about 2.5 min and a 3.4 GB log here) and UAVs (the largest team measured, N = 100).
@@ -276,7 +296,8 @@ class ControllerSpec(Strict):
 
 class Fault(Strict):
     """An actuator fault per (12)/(16) on one UAV channel, active on (start_s, end_s] (end_s
-    omitted: to the end of the run); the kinds and their maps in flightsim.faults.
+    omitted: to the end of the run); the kinds and their maps in flightsim.faults (its table
+    ``FAULT_KINDS``: the shipped kinds below and any a user registers).
 
     ``loss_of_effectiveness``: rho * input; ``bias``: input + bias; ``stuck``: value;
     ``lock_in_place``: the position at onset; ``hard_over``: the position limit on the ``sign`` side;
@@ -287,7 +308,7 @@ class Fault(Strict):
 
     uav: Annotated[int, Field(ge=1)]
     channel: Channel
-    kind: Literal["loss_of_effectiveness", "bias", "stuck", "lock_in_place", "hard_over", "float"]
+    kind: FaultKindName
     start_s: NonNeg = 0.0
     end_s: Positive | None = None
     rho: Annotated[float, Field(ge=0, le=1)] = 1.0
@@ -753,14 +774,17 @@ def _overlap(a0: float, a1: float | None, b0: float, b1: float | None) -> bool:
 
 
 def _check_faults(sc: Scenario, bad: Any) -> None:
-    """Per fault: UAV id, window, ramp, the fields its kind uses; across faults: two that hold one
-    channel at a value at the same time contradict each other."""
-    from flightsim.faults import HOLDING_KINDS
-
+    """Per fault: UAV id, window, ramp, the fields its kind uses (its ``params`` and ``required`` in the
+    fault-kind table); across faults: two that hold one channel at a value at the same time contradict
+    each other."""
     n = len(sc.uavs)
-    used = {"loss_of_effectiveness": {"rho"}, "bias": {"bias"}, "stuck": {"value"}, "hard_over": {"sign"}}
+    owners = {
+        name: [k for k, kind in FAULT_KINDS.items() if name in kind.params] for name in ("rho", "bias", "value", "sign")
+    }
+    holding = holding_kinds()
     for k, f in enumerate(sc.faults):
         p = f"faults[{k}]"
+        kind = fault_kind(f.kind)
         if f.uav > n:
             bad(f"{p}.uav", f"expected a UAV id in 1..{n}, got {f.uav}")
         if f.end_s is not None and not f.end_s > f.start_s:
@@ -773,33 +797,30 @@ def _check_faults(sc: Scenario, bad: Any) -> None:
             if getattr(f, fld) is not None:
                 want = f"{fld.split('_')[0]}_{unit}"
                 bad(f"{p}.{fld}", f"not used on channel {f.channel}; use {want}")
-        wants = used.get(f.kind, set())
-        if f.kind == "bias" and getattr(f, f"bias_{unit}") is None:
-            bad(f"{p}.bias_{unit}", "required for kind bias")
-        if f.kind == "stuck" and getattr(f, f"value_{unit}") is None:
-            bad(f"{p}.value_{unit}", "required for kind stuck")
-        if f.kind == "hard_over" and f.sign is None:
-            bad(f"{p}.sign", "required for kind hard_over: 1 (to the upper limit) or -1 (to the lower limit)")
-        if f.kind != "loss_of_effectiveness" and f.rho != 1.0:
-            bad(f"{p}.rho", f"only used with kind loss_of_effectiveness (kind is {f.kind})")
-        for name, fld in (("bias", f"bias_{unit}"), ("value", f"value_{unit}"), ("sign", "sign")):
-            if name not in wants and getattr(f, fld) is not None:
-                owner = {"bias": "bias", "value": "stuck", "sign": "hard_over"}[name]
-                bad(f"{p}.{fld}", f"only used with kind {owner} (kind is {f.kind})")
-        if f.kind == "float" and not surface:
-            bad(f"{p}.kind", "float applies to a control surface (aileron, elevator, rudder), not thrust")
+        fields = {"rho": "rho", "bias": f"bias_{unit}", "value": f"value_{unit}", "sign": "sign"}
+        for name, hint in kind.required.items():
+            if getattr(f, fields[name]) is None:
+                bad(f"{p}.{fields[name]}", f"required for kind {f.kind}{hint}")
+        for name, fld in fields.items():
+            unset = f.rho == 1.0 if name == "rho" else getattr(f, fld) is None
+            if name not in kind.params and not unset:
+                who = owners[name]
+                owner = f"kind {who[0]}" if len(who) == 1 else f"kinds {', '.join(who)}" if who else "no kind"
+                bad(f"{p}.{fld}", f"only used with {owner} (kind is {f.kind})")
+        if kind.surfaces_only and not surface:
+            bad(f"{p}.kind", f"{f.kind} applies to a control surface (aileron, elevator, rudder), not thrust")
     for k, f in enumerate(sc.faults):
-        if f.kind not in HOLDING_KINDS:
+        if f.kind not in holding:
             continue
         for j in range(k):
             g = sc.faults[j]
-            if (g.kind in HOLDING_KINDS and (g.uav, g.channel) == (f.uav, f.channel)
+            if (g.kind in holding and (g.uav, g.channel) == (f.uav, f.channel)
                     and _overlap(f.start_s, f.end_s, g.start_s, g.end_s)):  # fmt: skip
                 bad(
                     f"faults[{k}]",
                     f"contradicts faults[{j}]: {f.kind} and {g.kind} both hold uav {f.uav} {f.channel} at a value "
-                    f"at the same time (windows overlap); expected at most one of stuck, lock_in_place, "
-                    "hard_over, float per channel at a time",
+                    f"at the same time (windows overlap); expected at most one of {', '.join(holding)} "
+                    "per channel at a time",
                 )
                 break
 

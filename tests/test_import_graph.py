@@ -227,6 +227,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
         (
             "flightsim._version",
             "flightsim.errors",
+            "flightsim.registry",
             "flightsim.resources",
             "flightsim.expressions",
             "flightsim.yaml_input",
@@ -393,7 +394,6 @@ NOT_DEFERRING: dict[str, set[str]] = {
     "flightsim.scenario": {
         "flightsim.airframe",
         "flightsim.errors",
-        "flightsim.faults",
         "flightsim.uncertainty",
     },
     "flightsim.studies.claims": {"flightsim.analysis.compare", "flightsim.log.reader", "flightsim.scenario"},

@@ -35,6 +35,7 @@ from typing import Any
 
 from flightsim.campaigns.spec import LoadedSweep, RunSpec, check_runs, valid_runs
 from flightsim.errors import FlightsimError
+from flightsim.faults import fault_kind
 
 #: Per-UAV topics the metrics need (the same as ``flightsim report`` reads).
 METRIC_TOPICS = ("state", "reference", "command", "margins", "controller")
@@ -59,11 +60,12 @@ def _clean(x: Any) -> Any:
 
 
 def fault_summary(faults: list[Any]) -> dict[str, Any]:
-    """The most severe fault of a scenario: severity = 1 - rho of its map (loss of effectiveness
-    1 - rho; stuck, lock-in-place, hard-over and float 1; bias 0), its channel, UAV and onset (s)."""
+    """The most severe fault of a scenario: severity = 1 - rho of its map, as its kind gives it
+    (flightsim.faults.FaultKind.severity: loss of effectiveness 1 - rho; stuck, lock-in-place, hard-over
+    and float 1; bias 0), its channel, UAV and onset (s)."""
     best: dict[str, Any] = {"fault.severity": 0.0, "fault.channel": None, "fault.uav": None, "fault.start_s": None}
     for f in faults:
-        sev = 1.0 - f.rho if f.kind == "loss_of_effectiveness" else (0.0 if f.kind == "bias" else 1.0)
+        sev = fault_kind(f.kind).severity(f)
         if best["fault.channel"] is None or sev > best["fault.severity"]:
             best = {"fault.severity": sev, "fault.channel": f.channel, "fault.uav": f.uav, "fault.start_s": f.start_s}
     return best

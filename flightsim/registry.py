@@ -1,0 +1,106 @@
+"""A table of named extensions, owned by the module of its concept (docs/architecture.md, "Extension
+points"): the fault kinds (flightsim.faults), the plant kinds (flightsim.plants), ... Every other module
+asks the table (``names()``, ``get(name)``) instead of switching on a name.
+
+An entry is registered in-process (``register(name, obj)`` or the decorator ``register(name)``) or by a
+user's installed package under the table's entry-point group (``[project.entry-points."<group>"]`` in its
+``pyproject.toml``: ``my-name = "mypkg.mod:Obj"`` registers ``Obj`` as ``my-name``, or ``= "mypkg.mod"``,
+a module whose import registers its entries). Entry points are loaded on the first lookup, so a table
+costs nothing until it is asked.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from importlib.metadata import EntryPoint, entry_points
+from typing import Generic, TypeVar
+
+from flightsim.errors import FlightsimError
+
+T = TypeVar("T")
+
+
+class Registry(Generic[T]):
+    """Name -> entry, in registration order (the shipped entries first). ``what`` names an entry in
+    messages (``"fault kind"``); ``group`` is the entry-point group a user's package registers under;
+    ``check(obj)`` returns what is wrong with an entry (None: fine)."""
+
+    def __init__(self, what: str, group: str, check: Callable[[object], str | None] | None = None) -> None:
+        self.what = what
+        self.group = group
+        self._check = check
+        self._entries: dict[str, T] = {}
+        self._loaded = False
+
+    def register(self, name: str, obj: T | None = None):
+        """Register ``obj`` as ``name``; without ``obj``, a decorator doing so. Registering another
+        object under a taken name is a ValueError (the same one again is a no-op)."""
+
+        def add(o: T) -> T:
+            problem = self._check(o) if self._check else None
+            if problem:
+                raise ValueError(f"{self.what} {name!r}: {problem}")
+            if name in self._entries and self._entries[name] is not o:
+                raise ValueError(f"{self.what} {name!r} registered twice")
+            self._entries[name] = o
+            return o
+
+        return add if obj is None else add(obj)
+
+    def unregister(self, name: str) -> None:
+        """Take ``name`` off the table (a test's in-process entry, after the test)."""
+        self._entries.pop(name, None)
+
+    def _load(self) -> None:
+        if self._loaded:
+            return
+        self._loaded = True
+        try:
+            for ep in entry_points(group=self.group):
+                self._load_entry_point(ep)
+        except BaseException:
+            self._loaded = False  # the next lookup tries again and fails the same way
+            raise
+
+    def _load_entry_point(self, ep: EntryPoint) -> None:
+        dist = getattr(ep, "dist", None)
+        where = (
+            f"entry point {ep.name} = {ep.value!r} (group {self.group}, from "
+            f"{dist.name if dist is not None else 'an unknown distribution'})"
+        )
+        try:
+            obj = ep.load()
+        except Exception as e:
+            raise FlightsimError(f"{where}: cannot be loaded: {type(e).__name__}: {e}") from e
+        if ep.attr is None:  # a module: its import registered its entries
+            return
+        if obj in self._entries.values():
+            return
+        problem = self._check(obj) if self._check else None
+        if problem:
+            raise FlightsimError(f"{where}: {problem}")
+        self.register(ep.name, obj)
+
+    def names(self) -> tuple[str, ...]:
+        """The registered names, in registration order."""
+        self._load()
+        return tuple(self._entries)
+
+    def get(self, name: str) -> T:
+        """The entry registered as ``name``; KeyError names the known ones."""
+        self._load()
+        try:
+            return self._entries[name]
+        except KeyError:
+            raise KeyError(f"unknown {self.what} {name!r}; known: {', '.join(self._entries)}") from None
+
+    def __contains__(self, name: object) -> bool:
+        self._load()
+        return name in self._entries
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names())
+
+    def items(self) -> list[tuple[str, T]]:
+        self._load()
+        return list(self._entries.items())

@@ -1,0 +1,134 @@
+"""The extension guides' worked examples run (docs/adding-a-*.md): each test takes the guide's code
+block, installs it the way the guide says (a module of a user's package in a temporary folder on
+``sys.path``, with a ``.dist-info`` declaring its entry point, as ``pip install`` leaves it), flies a
+short scenario with it and checks its effect and its log records. The tables are restored after each
+test, so nothing registered here reaches another test."""
+
+from __future__ import annotations
+
+import copy
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import BASE, ROOT, write_scenario
+from flightsim.errors import ScenarioError
+from flightsim.faults import FAULT_KINDS, ActuatorFaults, ChannelFault
+from flightsim.plants.base import Command, State
+
+
+def blocks(doc: str, lang: str) -> list[str]:
+    """The ``lang`` code blocks of docs/<doc>, in order."""
+    return re.findall(rf"```{lang}\n(.*?)```", (ROOT / "docs" / doc).read_text(), re.S)
+
+
+def install_user_package(site: Path, pkg: str, module: str, source: str, group: str, entry: str) -> None:
+    """Package ``pkg`` with ``module`` holding ``source``, and ``pkg-0.1.dist-info`` declaring the entry
+    point ``entry`` (``name = value``) in ``group``, in folder ``site``."""
+    (site / pkg).mkdir(parents=True)
+    (site / pkg / "__init__.py").write_text("")
+    (site / pkg / f"{module}.py").write_text(source)
+    info = site / f"{pkg}-0.1.dist-info"
+    info.mkdir()
+    info.joinpath("METADATA").write_text(f"Metadata-Version: 2.1\nName: {pkg}\nVersion: 0.1\n")
+    info.joinpath("entry_points.txt").write_text(f"[{group}]\n{entry}\n")
+
+
+@pytest.fixture
+def site(tmp_path, monkeypatch):
+    """A folder on ``sys.path`` for a user's packages; the fault-kind table restored after the test
+    (and the user's modules forgotten)."""
+    FAULT_KINDS.names()  # the shipped kinds (and any installed entry point) loaded
+    monkeypatch.setattr(FAULT_KINDS, "_entries", dict(FAULT_KINDS._entries))
+    monkeypatch.setattr(FAULT_KINDS, "_loaded", False)
+    path = tmp_path / "site"
+    path.mkdir()
+    monkeypatch.syspath_prepend(str(path))
+    before = set(sys.modules)
+    yield path
+    for name in set(sys.modules) - before:
+        if name.startswith("userext"):
+            del sys.modules[name]
+
+
+def _fault_scenario(fault_yaml: str) -> dict:
+    """The tests' two-UAV scenario with UAV 1 starting at 5 deg of roll (so that its law commands the
+    aileron back to level) and the guide's ``faults``."""
+    data = copy.deepcopy(BASE)
+    data["uavs"][0]["initial"]["attitude_deg"] = {"phi": 5.0}
+    data.update(yaml.safe_load(fault_yaml))
+    return data
+
+
+def test_the_fault_kind_guide_example_is_a_new_kind_in_one_file(site, tmp_path):
+    import flightsim
+
+    (code,) = blocks("adding-a-fault-kind.md", "python")
+    toml, scenario_yaml = blocks("adding-a-fault-kind.md", "toml")[0], blocks("adding-a-fault-kind.md", "yaml")[0]
+    entry = toml.strip().splitlines()[-1].replace('"', "").replace("mypkg.faults", "userext_faults.faults")
+    assert "reversal" not in FAULT_KINDS._entries
+    install_user_package(site, "userext_faults", "faults", code, "flightsim.fault_kinds", entry)
+    assert FAULT_KINDS.names()[-1] == "reversal"  # loaded through the entry point, after the shipped ones
+
+    # its map: out = -in, at the command, from its onset
+    fx = ActuatorFaults([ChannelFault("aileron", "reversal", 0.2, np.inf)])
+    healthy = State(*[0.0] * 17)
+    cmd = Command(10.0, 0.05, -0.02, 0.01)
+    assert fx.effects(0.1, cmd, healthy).apply_command(cmd) == cmd
+    assert fx.effects(0.3, cmd, healthy).apply_command(cmd) == Command(10.0, -0.05, -0.02, 0.01)
+
+    # a short run: the applied aileron is minus the command from t = 0.2 s, and the log says so
+    path = write_scenario(tmp_path, _fault_scenario(scenario_yaml))
+    res = flightsim.run(path, plant="analytic", duration_s=0.5)
+    assert res.ok
+    cmd_log, app_log = res.log.uav(1).command, res.log.uav(1).applied
+    after, before = app_log.t > 0.2 + 1e-9, app_log.t <= 0.2
+    assert np.abs(cmd_log.aileron[after]).max() > 1e-6  # the law commands some aileron, so the test sees it
+    np.testing.assert_array_equal(app_log.aileron[after], -cmd_log.aileron[after])
+    np.testing.assert_array_equal(app_log.aileron[before], cmd_log.aileron[before])
+    np.testing.assert_array_equal(app_log.elevator, cmd_log.elevator)  # the other channels untouched
+    fault = res.log.uav(1).fault
+    assert set(fault.aileron_rho[fault.t > 0.2 + 1e-9]) == {-1.0} and set(fault.aileron_rho[fault.t <= 0.2]) == {1.0}
+    messages = list(res.log["/events"].message)
+    assert "uav1 aileron fault begins: reversal (out = -in) at the command, on (0.2, end] s" in messages
+    # a UAV without the fault flies untouched
+    np.testing.assert_array_equal(res.log.uav(2).applied.aileron, res.log.uav(2).command.aileron)
+    # and the reversed aileron rolls UAV 1 away from level where the healthy one brings it back
+    healthy_run = flightsim.run({**_fault_scenario(scenario_yaml), "faults": []}, plant="analytic", duration_s=0.5)
+    phi_faulty, phi_healthy = abs(res.log.uav(1).state.phi[-1]), abs(healthy_run.log.uav(1).state.phi[-1])
+    assert phi_healthy < np.radians(5.0) < phi_faulty
+
+    # the table drives the scenario checks and a sweep row's severity
+    bad = _fault_scenario(scenario_yaml)
+    bad["faults"][0]["rho"] = 0.5
+    with pytest.raises(
+        ScenarioError, match=r"faults\[0\].rho: only used with kind loss_of_effectiveness \(kind is reversal\)"
+    ):
+        flightsim.load_scenario(bad)
+    bad["faults"][0].update(rho=1.0, kind="reversl")
+    with pytest.raises(
+        ScenarioError, match=r"faults\[0\].kind: Input should be .*'float' or 'reversal' \(got 'reversl'\)"
+    ):
+        flightsim.load_scenario(bad)
+    from flightsim.campaigns.runner import fault_summary
+
+    assert fault_summary(flightsim.load_scenario(path).model.faults)["fault.severity"] == 2.0
+
+
+def test_without_a_user_package_the_kinds_are_the_shipped_ones(site):
+    assert FAULT_KINDS.names() == ("loss_of_effectiveness", "bias", "stuck", "lock_in_place", "hard_over", "float")
+
+
+def test_a_fault_kind_entry_point_that_is_not_a_kind_is_one_error(site):
+    from flightsim.errors import FlightsimError
+
+    install_user_package(site, "userext_bad", "faults", "class NotAKind:\n    pass\n", "flightsim.fault_kinds",
+                         "oops = userext_bad.faults:NotAKind")  # fmt: skip
+    want = (r"entry point oops = 'userext_bad.faults:NotAKind' \(group flightsim.fault_kinds, from userext_bad\): "
+            r"'NotAKind' is not a flightsim.faults.FaultKind")  # fmt: skip
+    with pytest.raises(FlightsimError, match=want):
+        FAULT_KINDS.names()
