@@ -132,3 +132,51 @@ def test_a_fault_kind_entry_point_that_is_not_a_kind_is_one_error(site):
             r"'NotAKind' is not a flightsim.faults.FaultKind")  # fmt: skip
     with pytest.raises(FlightsimError, match=want):
         FAULT_KINDS.names()
+
+
+@pytest.fixture
+def controller_table(monkeypatch):
+    """The controller table restored after the test (flightsim/controllers/__init__.py)."""
+    from flightsim import controllers
+
+    controllers.available()
+    monkeypatch.setattr(controllers, "_REGISTRY", dict(controllers._REGISTRY))
+    monkeypatch.setattr(controllers, "_loaded", False)
+    return controllers
+
+
+def test_the_controller_template_is_not_registered_by_default(controller_table):
+    from flightsim.controllers import _template
+
+    assert _template.TemplateController not in controller_table._REGISTRY.values()
+    assert "my-pd" not in controller_table.available()
+
+
+def test_the_controller_guide_example_flies_the_template_from_a_user_package(site, controller_table, tmp_path):
+    import flightsim
+    from flightsim.controllers import _template
+
+    toml = blocks("adding-a-controller.md", "toml")[0]
+    entry = toml.strip().splitlines()[-1].replace('"', "").replace("mypkg.law", "userext_law.law")
+    install_user_package(site, "userext_law", "law", Path(_template.__file__).read_text(), "flightsim.controllers",
+                         entry)  # fmt: skip
+    assert "my-pd" in controller_table.available()
+    law = sys.modules["userext_law.law"].TemplateController
+    assert controller_table.get("my-pd") is law and law is not _template.TemplateController
+
+    data = _fault_scenario("faults: []")
+    data.update(yaml.safe_load(blocks("adding-a-controller.md", "yaml")[0]))
+    res = flightsim.run(write_scenario(tmp_path, data), plant="analytic", duration_s=2.0)
+    assert res.ok and res.log.run["controller"] == "my-pd"
+    # the law's telemetry is its speed error, the reference speed minus the logged airspeed
+    ctl, state, ref = res.log.uav(1).controller, res.log.uav(1).state, res.log.uav(1).reference
+    k = state.t.searchsorted(ctl.t)  # (the state has one more record: the one after the last tick)
+    np.testing.assert_array_equal(state.t[k], ctl.t)
+    np.testing.assert_allclose(ctl.e_V, ref.V[ref.t.searchsorted(ctl.t)] - state.V[k], atol=1e-12)
+    # the 5 deg initial roll is brought back towards level (1.7 deg at 2 s), without overshoot
+    assert 0.0 < state.phi[-1] < 0.5 * np.radians(5.0) and np.all(np.diff(state.phi[state.t > 0.1]) < 0)
+
+    # its gains are checked like a shipped law's
+    data["controller"]["gains"]["my-pd"]["k_v"] = 1.0
+    with pytest.raises(ScenarioError, match=r"controller.gains.my-pd.k_v: unknown key; expected one of: k_V, k_att"):
+        flightsim.load_scenario(data)
