@@ -38,6 +38,7 @@ from flightsim.log.foxglove import open_log
 from flightsim.log.reader import RunLogSink
 from flightsim.log.reader import read_log as _read
 from flightsim.log.sink import TeeSink
+from flightsim.plants import PLANT_KINDS
 from flightsim.resources import shipped_dir
 
 if TYPE_CHECKING:
@@ -126,8 +127,9 @@ def run(
 ) -> Result:
     """Fly ``scenario`` (anything :func:`load_scenario` takes) and return its :class:`Result`.
 
-    ``plant`` (``"jsbsim"`` or ``"analytic"``), ``controller`` (a registered name) and ``aircraft`` (the
-    plant's aircraft; the controllers keep ``controller.nominal_aircraft``) override the scenario's, as
+    ``plant`` (a plant kind of flightsim.plants.PLANT_KINDS: ``"jsbsim"``, ``"analytic"``), ``controller`` (a
+    registered name) and ``aircraft`` (the plant's aircraft; the controllers keep
+    ``controller.nominal_aircraft``) override the scenario's, as
     ``flightsim run --plant/--controller/--aircraft`` do; ``duration_s`` flies that long instead of the
     scenario's ``duration_s``. ``log``: an MCAP file to write too (the log ``flightsim run -o`` writes,
     with the Foxglove topics), refused when it exists unless ``force``; without it the log is kept in
@@ -139,8 +141,8 @@ def run(
     loaded = with_duration(load_scenario(scenario, limits=limits), duration_s)
     sc = loaded.model
     plant = plant or sc.plant
-    if plant not in ("jsbsim", "analytic"):
-        raise FlightsimError(f"run: plant: expected 'jsbsim' or 'analytic', got {plant!r}")
+    if plant not in PLANT_KINDS:
+        raise FlightsimError(f"run: plant: expected {' or '.join(map(repr, PLANT_KINDS.names()))}, got {plant!r}")
     ctrl = controller or sc.controller.name
     if ctrl not in controllers.available():
         known = ", ".join(controllers.available())

@@ -25,7 +25,7 @@ from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.clock import epoch_ns
 from flightsim.log.contract import UAV_TOPICS, uav_topic
 from flightsim.network import LinkNetwork, LinkSpec, Network
-from flightsim.plants import make_plant
+from flightsim.plants import PlantKind, make_plant, plant_kind
 from flightsim.plants.base import Command, InitialCondition, Plant
 from flightsim.reference import ReferenceSignal
 from flightsim.scenario import LoadedScenario, Scenario, build_reference
@@ -200,7 +200,7 @@ def _refuse_uncertainty_on_interfaced(loaded: LoadedScenario, uav: int, aircraft
     )
 
 
-def _split_failures(sc: Scenario, uav: int, plant_kind: str, af: Airframe) -> dict:
+def _split_failures(sc: Scenario, uav: int, plant: str, kind: PlantKind, af: Airframe) -> dict:
     """``{"split_failures": ...}`` for the plant of ``uav`` when the scenario sticks one of its split
     surfaces (scenario ``split_surface_faults``), else {} (every other plant is built as before).
     Refused, naming the field, on the analytic plant and on an aircraft without split surfaces."""
@@ -208,10 +208,10 @@ def _split_failures(sc: Scenario, uav: int, plant_kind: str, af: Airframe) -> di
     if not ks:
         return {}
     where = f"split_surface_faults[{ks[0]}]"
-    if plant_kind != "jsbsim":
+    if not kind.split_surfaces:
         raise ScenarioError(
             f"{where}: uav {uav}: a stuck split surface needs the JSBSim plant of an aircraft with split surfaces "
-            f"(the {plant_kind} plant flies the nominal's single aileron)"
+            f"(the {plant} plant flies the nominal's single aileron)"
         )
     from flightsim.aircraft_interface import interface_of
     from flightsim.plants.jsbsim_external import SplitFailure
@@ -256,6 +256,7 @@ class Assembly:
         self.loaded = loaded
         self.sc = sc
         self.plant_kind = plant or sc.plant
+        kind = plant_kind(self.plant_kind)  # what the plant can fly (flightsim.plants.PLANT_KINDS)
         self.controller_name = controller or sc.controller.name
         self.n = len(sc.uavs)
         self.dt = sc.dt_s
@@ -269,9 +270,9 @@ class Assembly:
         #: The failed physical checks of an aircraft flown with --allow-unphysical (flightsim.physical_checks);
         #: recorded in the run metadata only when set, so other logs do not change.
         self.unphysical = ""
-        if self.plant_kind == "analytic" and not (aircraft_root() / self.plant_aircraft / "airframe.yaml").is_file():
+        if kind.needs_airframe_yaml and not (aircraft_root() / self.plant_aircraft / "airframe.yaml").is_file():
             self.plant_note = (
-                f"the analytic plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
+                f"the {self.plant_kind} plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
                 f"so it flies the nominal aircraft {self.nominal_aircraft!r}"
             )
             self.plant_aircraft = self.nominal_aircraft
@@ -301,7 +302,7 @@ class Assembly:
                 # deflections and thrust the trimmed plant's actuators hold at t = 0 (what an autopilot reads
                 # from its servos when it engages): a bumpless start is bumpless on any plant
                 factors = draw_uncertainty(sc, i)
-                if factors and self.plant_kind == "jsbsim":
+                if factors and kind.interfaced_models:
                     _refuse_uncertainty_on_interfaced(loaded, i, self.plant_aircraft, self.plant_airframe)
                 self.uncertainty[i] = factors
                 plant_af = apply_uncertainty(self.plant_airframe, factors)
@@ -317,7 +318,7 @@ class Assembly:
                         f"(axial acceleration {ic_tp.axial_accel_mps2:+.3g} m/s^2 at t = 0)"
                     )
                 self.ics.append(ic)
-                split = _split_failures(sc, i, self.plant_kind, plant_af)
+                split = _split_failures(sc, i, self.plant_kind, kind, plant_af)
                 plant = make_plant(
                     self.plant_kind,
                     **split,

@@ -43,6 +43,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from flightsim.plants import PLANT_KINDS
 from flightsim.resources import shipped_dir
 
 #: Default scenario of ``flightsim bench`` (in a source checkout).
@@ -750,7 +751,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         "directory with an installed flightsim",
     )  # fmt: skip
     b.add_argument("--scenario", help=f"scenario of the closed-loop run (default {DEFAULT_SCENARIO.name})")
-    b.add_argument("--plant", choices=("jsbsim", "analytic"), default="jsbsim", help="plant of the closed loop")
+    b.add_argument("--plant", choices=PLANT_KINDS.view(), default="jsbsim", help="plant of the closed loop")
     b.add_argument("--controller", default="fixed-time-ftc", help="controller (default fixed-time-ftc)")
     b.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's)")
     b.add_argument("--beside", metavar="AIRCRAFT", help="also measure this aircraft, reported beside the first")

@@ -21,12 +21,15 @@ from flightsim.airframe import aircraft_dir, load_airframe
 from flightsim.errors import AircraftError, FlightsimError
 from flightsim.log import files
 from flightsim.physical_checks import check_airframe, failure_message
+from flightsim.plants import PLANT_KINDS, plant_kind
 
 DESCRIPTION = (
     "Fly teams of fixed-wing UAVs under distributed fault-tolerant control (JSBSim or the analytic 6-DOF "
     "plant), write each run as an MCAP log, and analyse the logs. Start with: flightsim run "
     "scenarios/paper_task1_penetration.yaml, then flightsim report LOG and flightsim plot LOG."
 )
+#: ``--plant``'s choices: the plant-kind table's names, read when the option is parsed or the help printed.
+PLANT_NAMES = PLANT_KINDS.view()
 #: Seconds of set-up after which ``flightsim run`` says what it is waiting for.
 SETUP_NOTICE_S = 3.0
 
@@ -118,7 +121,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     from flightsim.log.foxglove import open_log
     from flightsim.log.mcap_sink import WriterError
-    from flightsim.scenario import load_scenario
+    from flightsim.scenario import load_scenario, turbulent_plants
     from flightsim.sim import EndReason, Simulation
 
     _check_aircraft_option(args)
@@ -128,10 +131,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     ctrl = args.controller or sc.controller.name
     from flightsim import controllers
 
-    if plant == "analytic" and sc.environment.turbulence.model != "none":
+    if not plant_kind(plant).turbulence and sc.environment.turbulence.model != "none":
+        turbulent = turbulent_plants()
         raise FlightsimError(
-            f"{args.scenario}: environment.turbulence.model: {sc.environment.turbulence.model} needs plant jsbsim "
-            "(the analytic plant has no turbulence model); use --plant jsbsim or turbulence.model: none"
+            f"{args.scenario}: environment.turbulence.model: {sc.environment.turbulence.model} needs plant {turbulent} "
+            f"(the {plant} plant has no turbulence model); use --plant {turbulent} or turbulence.model: none"
         )
     if ctrl not in controllers.available():
         raise FlightsimError(f"--controller: unknown controller {ctrl!r}; known: {', '.join(controllers.available())}")
@@ -537,7 +541,7 @@ def build_parser() -> argparse.ArgumentParser:
         "LOG (figures).",
     )
     r.add_argument("scenario", help="scenario YAML file")
-    r.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
+    r.add_argument("--plant", choices=PLANT_NAMES, help="override the scenario's plant")
     r.add_argument("--controller", help=_ControllerNames("override the scenario's controller; registered"))
     r.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's; controllers keep the nominal)")
     r.add_argument("--allow-unphysical", action="store_true", help=ALLOW_UNPHYSICAL_HELP)
@@ -597,7 +601,7 @@ def build_parser() -> argparse.ArgumentParser:
     cp = sub.add_parser("compare", help="one scenario under several controllers: metrics table and Fig. 5 overlays")
     cp.add_argument("scenario", help="scenario YAML file")
     cp.add_argument("--controllers", help="comma-separated registered names (default: every registered controller)")
-    cp.add_argument("--plant", choices=("jsbsim", "analytic"), help="override the scenario's plant")
+    cp.add_argument("--plant", choices=PLANT_NAMES, help="override the scenario's plant")
     cp.add_argument("--aircraft", help="the plant's aircraft (default: the scenario's; controllers keep the nominal)")
     cp.add_argument("--duration", type=float, metavar="S", help="fly S seconds instead of the scenario's duration")
     cp.add_argument("-o", "--output", help="output folder (default logs/compare-<scenario>-<plant>)")

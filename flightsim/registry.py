@@ -11,7 +11,7 @@ costs nothing until it is asked.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from importlib.metadata import EntryPoint, entry_points
 from typing import Generic, TypeVar
 
@@ -104,3 +104,30 @@ class Registry(Generic[T]):
     def items(self) -> list[tuple[str, T]]:
         self._load()
         return list(self._entries.items())
+
+    def view(self) -> NamesView:
+        """The names as a sequence read on use (argparse ``choices``: the table is asked when an option
+        is parsed or the help printed, not when the parser is built)."""
+        return NamesView(self)
+
+
+class NamesView(Sequence[str]):
+    """A :class:`Registry`'s names, asked for on each use."""
+
+    def __init__(self, registry: Registry) -> None:
+        self._registry = registry
+
+    def __getitem__(self, k):  # type: ignore[override]
+        return self._registry.names()[k]
+
+    def __len__(self) -> int:
+        return len(self._registry.names())
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._registry
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._registry.names())
+
+    def __repr__(self) -> str:
+        return repr(self._registry.names())

@@ -32,6 +32,7 @@ from flightsim.expressions import ExpressionError, first_failure, parse_expressi
 from flightsim.faults import FAULT_KINDS, fault_kind, holding_kinds
 from flightsim.log.clock import NS_PER_S, epoch_ns
 from flightsim.log.contract import DEFAULT_RATES_HZ, UAV_TOPICS
+from flightsim.plants import PLANT_KINDS
 from flightsim.reference import PiecewiseReference
 from flightsim.yaml_input import (  # noqa: F401 (the limits and helpers, re-exported)
     MAX_ALIAS_NODES,
@@ -58,16 +59,23 @@ def _one_of(names: tuple[str, ...]) -> str:
     return quoted[0] if len(quoted) == 1 else f"{', '.join(quoted[:-1])} or {quoted[-1]}"
 
 
-def _registered_fault_kind(v: Any) -> str:
-    """A name of the fault-kind table (flightsim.faults.FAULT_KINDS), refused as a Literal of its
-    names would be (the table grows with a user's kinds, so the schema asks it at validation)."""
-    if isinstance(v, str) and v in FAULT_KINDS:
-        return v
-    raise PydanticCustomError("literal_error", "Input should be {expected}", {"expected": _one_of(FAULT_KINDS.names())})
+def _registered_in(table: Any) -> BeforeValidator:
+    """A name of ``table`` (a flightsim.registry.Registry: the fault kinds, the plant kinds), refused as
+    a Literal of its names would be (the table grows with a user's entries, so the schema asks it at
+    validation)."""
+
+    def check(v: Any) -> str:
+        if isinstance(v, str) and v in table:
+            return v
+        raise PydanticCustomError("literal_error", "Input should be {expected}", {"expected": _one_of(table.names())})
+
+    return BeforeValidator(check)
 
 
-#: A registered fault kind's name (:func:`_registered_fault_kind`).
-FaultKindName = Annotated[str, BeforeValidator(_registered_fault_kind)]
+#: A registered fault kind's name (flightsim.faults.FAULT_KINDS).
+FaultKindName = Annotated[str, _registered_in(FAULT_KINDS)]
+#: A registered plant kind's name (flightsim.plants.PLANT_KINDS).
+PlantName = Annotated[str, _registered_in(PLANT_KINDS)]
 
 #: Ceilings of one run (flightsim run --no-limits lifts them): ticks (duration_s / dt_s; 10^6 ticks of
 #: Task 1 take about 2.5 min and a 3.4 GB log here) and UAVs (the largest team measured, N = 100).
@@ -413,7 +421,7 @@ class Scenario(Strict):
     name: str | None = None
     description: str = ""
     aircraft: str = "aerosonde"
-    plant: Literal["jsbsim", "analytic"] = "jsbsim"
+    plant: PlantName = "jsbsim"
     duration_s: Positive
     dt_s: Positive = 0.002
     seed: Annotated[int, Field(ge=0)] = 0
@@ -690,6 +698,11 @@ def _check_controller(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None
             errs.extend(format_validation_error(e, src, gm, ("controller", "gains", cname)).splitlines())
 
 
+def turbulent_plants() -> str:
+    """The plant kinds that fly a turbulence model, as a message names them (``jsbsim``)."""
+    return " or ".join(n for n, k in PLANT_KINDS.items() if k.turbulence)
+
+
 def _check_disturbances(sc: Scenario, bad: Any) -> None:
     """``disturbances``: a UAV id in 1..n, end after start, each component a restricted expression."""
     n = len(sc.uavs)
@@ -731,8 +744,9 @@ def _check_environment(sc: Scenario, bad: Any) -> None:
     tb = sc.environment.turbulence
     if tb.model == "dryden" and tb.severity == 0:
         bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
-    if tb.model == "dryden" and sc.plant == "analytic":
-        bad("environment.turbulence.model", "dryden needs plant jsbsim (the analytic plant has no turbulence model)")
+    if tb.model == "dryden" and not PLANT_KINDS.get(sc.plant).turbulence:
+        bad("environment.turbulence.model", f"dryden needs plant {turbulent_plants()} (the {sc.plant} plant has no "
+            "turbulence model)")  # fmt: skip
 
 
 def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:

@@ -180,3 +180,32 @@ def test_the_controller_guide_example_flies_the_template_from_a_user_package(sit
     data["controller"]["gains"]["my-pd"]["k_v"] = 1.0
     with pytest.raises(ScenarioError, match=r"controller.gains.my-pd.k_v: unknown key; expected one of: k_V, k_att"):
         flightsim.load_scenario(data)
+
+
+def test_a_plant_kind_is_one_entry_of_the_plant_table(monkeypatch, tmp_path):
+    """A plant kind registered in-process (flightsim.plants.PLANT_KINDS) is a scenario's ``plant`` and an
+    API ``plant=``, flies, and is asked what it can fly: no other module names it."""
+    import flightsim
+    from flightsim.plants import PLANT_KINDS, PlantKind
+    from flightsim.plants.analytic import AnalyticPlant
+
+    PLANT_KINDS.names()
+    monkeypatch.setattr(PLANT_KINDS, "_entries", dict(PLANT_KINDS._entries))
+    built: list[AnalyticPlant] = []
+
+    def counted(**keywords):
+        built.append(AnalyticPlant(**keywords))
+        return built[-1]
+
+    PLANT_KINDS.register("counted", PlantKind(counted, "the analytic plant, counted", needs_airframe_yaml=True))
+    data = {**copy.deepcopy(BASE), "plant": "counted", "duration_s": 0.1}
+    res = flightsim.run(data)
+    assert res.ok and res.log.run["plant"] == "counted" and len(built) == len(BASE["uavs"])
+    ref = flightsim.run({**data, "plant": "analytic"})
+    np.testing.assert_array_equal(res.log.uav(1).state.phi, ref.log.uav(1).state.phi)  # the same plant
+    with pytest.raises(ScenarioError, match=r"plant: Input should be 'jsbsim', 'analytic' or 'counted' \(got 'x'\)"):
+        flightsim.load_scenario({**data, "plant": "x"})
+    turbulent = {**data, "environment": {"turbulence": {"model": "dryden", "severity": 3}}}
+    with pytest.raises(ScenarioError, match=r"dryden needs plant jsbsim \(the counted plant has no turbulence model\)"):
+        flightsim.load_scenario(turbulent)
+

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from flightsim.analysis.metrics import CHANNELS, metrics_of, wrap
+from flightsim.plants import plant_kind
 
 #: Per-channel metrics in the flat form, in table order.
 CHANNEL_METRICS = ("settling_time_s", "overshoot_pct", "steady_state_error", "rmse", "max_abs_error")
@@ -55,14 +56,16 @@ def with_duration(loaded: Any, duration_s: float | None) -> Any:
 
 
 def check_plant(loaded: Any, plant: str) -> None:
-    """One clear error when the scenario cannot be flown on ``plant`` (turbulence needs JSBSim)."""
+    """One clear error when the scenario cannot be flown on ``plant`` (turbulence needs a plant kind with a
+    turbulence model, flightsim.plants.PLANT_KINDS: JSBSim)."""
     from flightsim.errors import FlightsimError
+    from flightsim.scenario import turbulent_plants
 
     sc = loaded.model
-    if plant == "analytic" and sc.environment.turbulence.model != "none":
+    if not plant_kind(plant).turbulence and sc.environment.turbulence.model != "none":
         raise FlightsimError(
             f"{loaded.path or loaded.name}: environment.turbulence.model: {sc.environment.turbulence.model} needs "
-            "plant jsbsim (the analytic plant has no turbulence model)"
+            f"plant {turbulent_plants()} (the {plant} plant has no turbulence model)"
         )
 
 
