@@ -37,6 +37,7 @@ from flightsim.events import ERROR, INFO, log_entry
 from flightsim.events import TOPIC as EVENTS_TOPIC
 from flightsim.faults import NO_FAULT_EFFECTS, FaultEffects
 from flightsim.log.contract import UAV_TOPICS, uav_topic
+from flightsim.log.derived import with_derived_topics
 from flightsim.log.sink import LogSink, row_writer
 from flightsim.margins import MARGIN_RECORD_FIELDS, margin_check, margins, margins_row, min_margin_of
 from flightsim.outcome import EndReason, RunResult, check_state
@@ -80,6 +81,7 @@ class Simulation:
         sink = sink if sink is not None else self.sink
         if sink is None:
             raise ValueError("Simulation.run: no log sink (give one to the constructor or to run)")
+        sink = with_derived_topics(sink)  # the users' log topics (flightsim.log.contract.LOG_TOPICS), if any
         parts = self.parts
         sink.metadata("run", parts.run_metadata())
         if parts.loaded.text:

@@ -209,3 +209,63 @@ def test_a_plant_kind_is_one_entry_of_the_plant_table(monkeypatch, tmp_path):
     with pytest.raises(ScenarioError, match=r"dryden needs plant jsbsim \(the counted plant has no turbulence model\)"):
         flightsim.load_scenario(turbulent)
 
+
+@pytest.fixture
+def topic_table(monkeypatch):
+    """The log-topic table restored after the test (flightsim.log.contract.LOG_TOPICS)."""
+    from flightsim.log.contract import LOG_TOPICS
+
+    LOG_TOPICS.names()
+    monkeypatch.setattr(LOG_TOPICS, "_entries", dict(LOG_TOPICS._entries))
+    monkeypatch.setattr(LOG_TOPICS, "_loaded", False)
+    return LOG_TOPICS
+
+
+def test_the_log_topic_guide_example_is_written_beside_the_loops_topics(site, topic_table, tmp_path):
+    import json
+
+    from mcap.reader import make_reader
+
+    import flightsim
+
+    (code,) = blocks("adding-a-log-topic.md", "python")
+    entry = blocks("adding-a-log-topic.md", "toml")[0].strip().splitlines()[-1]
+    entry = entry.replace('"', "").replace("mypkg.topics", "userext_topics.topics")
+    data = {**copy.deepcopy(BASE), "duration_s": 0.2, "log": {"decimation": {"/uav{i}/state": 5}}}
+    plain = flightsim.run(data, log=tmp_path / "plain.mcap")
+    assert "/uav1/energy" not in plain.log.topics  # without the package: no such topic
+
+    install_user_package(site, "userext_topics", "topics", code, "flightsim.log_topics", entry)
+    topic_table._loaded = False  # (as in a new process: the table loads the installed entry points)
+    assert topic_table.names() == ("energy",)
+    res = flightsim.run(data, log=tmp_path / "energy.mcap")
+    g = 9.80665
+    for i in (1, 2):
+        st, en = res.log.uav(i).state, res.log.uav(i).energy
+        np.testing.assert_array_equal(en.t, st.t)  # one record per state record, at its decimation
+        assert en.n == st.n == 21  # 0.2 s at 2 ms: 101 ticks, every 5th state record
+        np.testing.assert_allclose(en.e_specific, 0.5 * st.V**2 + g * st.h, rtol=1e-15)
+        np.testing.assert_allclose(en.energy_height, st.h + st.V**2 / (2 * g), rtol=1e-12)
+    # the file: the same records, the documented schema, and the loop's topics unchanged
+    log = flightsim.read_log(tmp_path / "energy.mcap")
+    np.testing.assert_array_equal(log.uav(2).energy.e_specific, res.log.uav(2).energy.e_specific)
+    for topic in ("/uav1/state", "/uav1/command", "/uav2/fault"):
+        for fld in plain.log[topic].fields:
+            np.testing.assert_array_equal(log[topic][fld], plain.log[topic][fld])
+    with open(tmp_path / "energy.mcap", "rb") as f:
+        schemas = {c.topic: s for s, c, _ in make_reader(f).iter_messages(topics=["/uav1/energy"])}
+    schema = json.loads(schemas["/uav1/energy"].data)
+    assert schemas["/uav1/energy"].name == "flightsim.Energy" and schema["title"] == "Specific energy of one UAV (SI)"
+    assert schema["properties"]["e_specific"] == {
+        "type": "number",
+        "description": "V^2 / 2 + g h: total specific energy (J/kg)",
+    }
+
+
+def test_a_log_topic_may_not_take_a_loop_topics_name(topic_table):
+    from flightsim.log.contract import DerivedTopic, register_log_topic
+
+    with pytest.raises(ValueError, match="log topic 'state': a topic the loop or the Foxglove writer writes"):
+        register_log_topic("state")(type("S", (DerivedTopic,), {"doc": {"t": "s"}}))
+    with pytest.raises(ValueError, match="source: expected one of the loop's topics"):
+        register_log_topic("x")(type("X", (DerivedTopic,), {"source": "nope", "doc": {"t": "s"}}))

@@ -245,6 +245,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
             "flightsim.jsbsim_files",
             "flightsim.log",  # (the package: the sink interface)
             "flightsim.log.sink",
+            "flightsim.log.derived",
             "flightsim.log.contract",
             "flightsim.log.clock",
             "flightsim.log.files",

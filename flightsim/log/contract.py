@@ -44,6 +44,9 @@ import functools
 import importlib.resources
 import json
 import re
+from typing import ClassVar
+
+from flightsim.registry import Registry
 
 STATE_DOC = {
     "t": "simulation time (s)",
@@ -229,6 +232,60 @@ def foxglove_schema(name: str) -> dict:
 UAV_TOPICS = ("state", "reference", "command", "applied", "actuator", "margins", "controller", "fault", "network")
 
 
+class DerivedTopic:
+    """A per-UAV log topic of a user's, ``/uav{i}/<name>``, computed from the records of one of the loop's
+    topics (``source``, a name of :data:`UAV_TOPICS`): each time ``/uav{i}/<source>`` gets a record (at
+    its decimation), :meth:`derive` is given it and its record goes to ``/uav{i}/<name>`` at the same
+    sim time (flightsim.log.derived). Registered in :data:`LOG_TOPICS` (``@register_log_topic("name")``,
+    or a user's package under the entry-point group ``flightsim.log_topics``); docs/adding-a-log-topic.md.
+
+    ``title``: the schema's title; ``doc``: field -> its description with its unit, every field the
+    record carries (``t`` included): the JSON schema lists them, each a ``number``. An instance is made
+    per UAV of a run (``uav``, from 1), so a topic that integrates or filters keeps its state on
+    ``self``."""
+
+    name: ClassVar[str] = ""
+    source: ClassVar[str] = "state"
+    title: ClassVar[str] = ""
+    doc: ClassVar[dict[str, str]] = {}
+
+    def __init__(self, uav: int) -> None:
+        self.uav = uav
+
+    def derive(self, record: dict[str, float]) -> dict[str, float]:
+        """The topic's record (the fields of ``doc``, ``t`` included) from the source's record."""
+        raise NotImplementedError
+
+
+def _topic_problem(obj: object) -> str | None:
+    if not (isinstance(obj, type) and issubclass(obj, DerivedTopic)):
+        return f"{getattr(obj, '__qualname__', obj)!r} is not a flightsim.log.contract.DerivedTopic subclass"
+    if obj.source not in UAV_TOPICS:
+        return f"source: expected one of the loop's topics {UAV_TOPICS}, got {obj.source!r}"
+    if "t" not in obj.doc:
+        return "doc: expected the record's fields with their units, t (s) among them"
+    return None
+
+
+#: The users' per-UAV topics: name -> :class:`DerivedTopic` subclass (none ship: the loop's own topics are
+#: :data:`UAV_TOPICS`, written by its phases). Every other module asks this table: the sink that writes
+#: them (flightsim.log.derived), :func:`schema_for`, the reader (it reads any topic).
+LOG_TOPICS: Registry[type[DerivedTopic]] = Registry("log topic", "flightsim.log_topics", _topic_problem)
+
+
+def register_log_topic(name: str):
+    """Class decorator: register a :class:`DerivedTopic` subclass as ``/uav{i}/<name>`` (sets its ``name``);
+    a name of the loop's or of a Foxglove topic is refused."""
+
+    def deco(cls: type[DerivedTopic]) -> type[DerivedTopic]:
+        if name in UAV_TOPICS or name in FOXGLOVE_UAV_TOPICS:
+            raise ValueError(f"log topic {name!r}: a topic the loop or the Foxglove writer writes already")
+        cls.name = name
+        return LOG_TOPICS.register(name, cls)
+
+    return deco
+
+
 def uav_topic(i: int, name: str) -> str:
     """The topic ``/uav{i}/<name>`` of UAV ``i`` (from 1)."""
     return f"/uav{i}/{name}"
@@ -248,6 +305,14 @@ def schema_for(topic: str, record: dict) -> tuple[str, dict]:
         keys = _uav_fields(m.group(2), record)
         props = {k: {"type": "number", "description": _doc(doc, k)} for k in keys}
         required = [k for k in keys if not _nullable(k)]
+    elif m and m.group(2) in LOG_TOPICS:  # a user's derived topic: its documented fields
+        kind = LOG_TOPICS.get(m.group(2))
+        name, title = (
+            "flightsim." + "".join(w.title() for w in kind.name.split("_")),
+            kind.title or f"Signals of {topic}",
+        )
+        props = {k: {"type": "number", "description": d} for k, d in kind.doc.items()}
+        required = list(kind.doc)
     else:
         name, title = "flightsim." + topic.strip("/").replace("/", "."), f"Signals of {topic}"
         props = {k: {"type": json_type(topic, k, v)} for k, v in record.items()}
