@@ -1,8 +1,10 @@
 """Airframe parameters: one file per aircraft, read by the analytic plant, the JSBSim model
 generator and the controllers' nominal model.
 
-The file is ``aircraft/<name>/airframe.yaml`` inside the installed ``aircraft`` package.
-All values are SI; angles in rad unless the key says ``_deg``/``_degps``.
+The file is ``aircraft/<name>/airframe.yaml`` inside the installed ``aircraft`` package, or
+``<folder>/<name>/airframe.yaml`` in a folder of the aircraft table :data:`AIRCRAFT_FOLDERS` (a user's
+package of aircraft, docs/adding-an-aircraft.md). All values are SI; angles in rad unless the key says
+``_deg``/``_degps``.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from typing import TYPE_CHECKING
 import yaml
 
 from flightsim.errors import AircraftError
+from flightsim.registry import Registry
 
 if TYPE_CHECKING:
     from flightsim.plants.thrust import PropellerMotor
@@ -129,13 +132,46 @@ def aircraft_root() -> Path:
     return shipped_dir("aircraft")
 
 
+def _folder_of_module(module: object) -> Path:
+    from importlib.resources import files
+
+    return Path(str(files(module.__name__)))  # type: ignore[attr-defined]
+
+
+def _folder_problem(obj: object) -> str | None:
+    return None if isinstance(obj, Path) and obj.is_dir() else f"expected a folder of aircraft folders, got {obj!r}"
+
+
+#: The users' aircraft: name of a collection -> a folder holding aircraft folders (``<name>/airframe.yaml``,
+#: and the JSBSim model ``<name>/<name>.xml``). A user's package names its folder under the entry-point
+#: group ``flightsim.aircraft`` (``mypkg = "mypkg.aircraft"``, a package whose folder holds them). The
+#: shipped aircraft (:func:`aircraft_root`) come first: a user's aircraft cannot shadow one.
+AIRCRAFT_FOLDERS: Registry[Path] = Registry("aircraft folder", "flightsim.aircraft", _folder_problem, _folder_of_module)
+
+
+def aircraft_folder(name: str, root: Path | None = None) -> Path | None:
+    """Folder of aircraft ``name`` that holds its ``airframe.yaml``: in the shipped ``root`` (default
+    :func:`aircraft_root`), else in the first folder of :data:`AIRCRAFT_FOLDERS` that has it; None when
+    none does."""
+    for base in (root or aircraft_root(), *(f for _, f in AIRCRAFT_FOLDERS.items())):
+        if (base / name / "airframe.yaml").is_file():
+            return base / name
+    return None
+
+
+def known_aircraft() -> list[str]:
+    """The names of every aircraft with an ``airframe.yaml`` (shipped and the users'), sorted."""
+    bases = (aircraft_root(), *(f for _, f in AIRCRAFT_FOLDERS.items()))
+    return sorted({p.name for base in bases for p in base.iterdir() if (p / "airframe.yaml").is_file()})
+
+
 def aircraft_dir(name: str) -> Path:
-    """Folder of aircraft ``name``; raises :class:`AircraftError` listing the known ones."""
-    root = aircraft_root()
-    d = root / name
-    if not (d / "airframe.yaml").is_file():
-        known = sorted(p.name for p in root.iterdir() if (p / "airframe.yaml").is_file())
-        raise AircraftError(f"unknown aircraft {name!r} (no {d / 'airframe.yaml'}); known: {known}")
+    """Folder of aircraft ``name`` (:func:`aircraft_folder`); raises :class:`AircraftError` listing the
+    known ones."""
+    d = aircraft_folder(name)
+    if d is None:
+        d = aircraft_root() / name
+        raise AircraftError(f"unknown aircraft {name!r} (no {d / 'airframe.yaml'}); known: {known_aircraft()}")
     return d
 
 

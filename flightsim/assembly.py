@@ -14,7 +14,7 @@ from typing import Any
 
 from flightsim import controllers
 from flightsim._version import __version__
-from flightsim.airframe import Airframe, aircraft_root, load_airframe
+from flightsim.airframe import Airframe, aircraft_folder, aircraft_root, load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import BoundsSchedule, Controller, ControllerContext
 from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
@@ -270,7 +270,7 @@ class Assembly:
         #: The failed physical checks of an aircraft flown with --allow-unphysical (flightsim.physical_checks);
         #: recorded in the run metadata only when set, so other logs do not change.
         self.unphysical = ""
-        if kind.needs_airframe_yaml and not (aircraft_root() / self.plant_aircraft / "airframe.yaml").is_file():
+        if kind.needs_airframe_yaml and aircraft_folder(self.plant_aircraft, aircraft_root()) is None:
             self.plant_note = (
                 f"the {self.plant_kind} plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
                 f"so it flies the nominal aircraft {self.nominal_aircraft!r}"

@@ -23,12 +23,21 @@ T = TypeVar("T")
 class Registry(Generic[T]):
     """Name -> entry, in registration order (the shipped entries first). ``what`` names an entry in
     messages (``"fault kind"``); ``group`` is the entry-point group a user's package registers under;
-    ``check(obj)`` returns what is wrong with an entry (None: fine)."""
+    ``check(obj)`` returns what is wrong with an entry (None: fine); ``from_module(module)``, when given,
+    makes the entry of an entry point that names a module (the aircraft table: the module's folder),
+    which otherwise is imported for the entries its import registers."""
 
-    def __init__(self, what: str, group: str, check: Callable[[object], str | None] | None = None) -> None:
+    def __init__(
+        self,
+        what: str,
+        group: str,
+        check: Callable[[object], str | None] | None = None,
+        from_module: Callable[[object], T] | None = None,
+    ) -> None:
         self.what = what
         self.group = group
         self._check = check
+        self._from_module = from_module
         self._entries: dict[str, T] = {}
         self._loaded = False
 
@@ -72,7 +81,9 @@ class Registry(Generic[T]):
             obj = ep.load()
         except Exception as e:
             raise FlightsimError(f"{where}: cannot be loaded: {type(e).__name__}: {e}") from e
-        if ep.attr is None:  # a module: its import registered its entries
+        if ep.attr is None:  # a module: its import registered its entries, or it is the entry's source
+            if self._from_module is not None:
+                self.register(ep.name, self._from_module(obj))
             return
         if obj in self._entries.values():
             return

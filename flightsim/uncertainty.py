@@ -15,7 +15,7 @@ import math
 import random
 from typing import Any
 
-from flightsim.airframe import Aero, Airframe, aircraft_root, load_airframe
+from flightsim.airframe import Aero, Airframe, aircraft_folder, aircraft_root, load_airframe
 
 AERO_NAMES = frozenset(f.name for f in dataclasses.fields(Aero))
 #: The aerodynamic derivatives ``level`` draws (the shape parameters of the polar and the stall
@@ -161,7 +161,7 @@ def check_uncertainty(sc: Any, bad: Any) -> None:
                 ok = False
     if not ok or (sc.uncertainty is None and all(u.uncertainty is None for u in sc.uavs)):
         return
-    if not (aircraft_root() / sc.aircraft / "airframe.yaml").is_file():
+    if aircraft_folder(sc.aircraft, aircraft_root()) is None:
         return  # an unknown aircraft is reported by the aircraft check
     af = load_airframe(sc.aircraft)
     lo, hi = FACTOR_RANGE

@@ -269,3 +269,64 @@ def test_a_log_topic_may_not_take_a_loop_topics_name(topic_table):
         register_log_topic("state")(type("S", (DerivedTopic,), {"doc": {"t": "s"}}))
     with pytest.raises(ValueError, match="source: expected one of the loop's topics"):
         register_log_topic("x")(type("X", (DerivedTopic,), {"source": "nope", "doc": {"t": "s"}}))
+
+
+@pytest.fixture
+def aircraft_table(monkeypatch):
+    """The aircraft table restored after the test (flightsim.airframe.AIRCRAFT_FOLDERS)."""
+    from flightsim.airframe import AIRCRAFT_FOLDERS
+
+    AIRCRAFT_FOLDERS.names()
+    monkeypatch.setattr(AIRCRAFT_FOLDERS, "_entries", dict(AIRCRAFT_FOLDERS._entries))
+    monkeypatch.setattr(AIRCRAFT_FOLDERS, "_loaded", False)
+    return AIRCRAFT_FOLDERS
+
+
+def test_the_aircraft_guide_example_flies_a_users_aircraft_on_both_plants(site, aircraft_table, monkeypatch):
+    import flightsim
+    from flightsim.airframe import aircraft_dir, load_airframe
+    from flightsim.errors import AircraftError
+    from flightsim.jsbsim_model import main as write_model
+    from flightsim.plants import make_plant
+
+    with pytest.raises(AircraftError, match="unknown aircraft 'aerosonde-cargo'"):
+        aircraft_dir("aerosonde-cargo")
+    monkeypatch.chdir(site)
+    exec(compile(blocks("adding-an-aircraft.md", "python")[0], "docs/adding-an-aircraft.md", "exec"), {})
+    entry = blocks("adding-an-aircraft.md", "toml")[0].strip().splitlines()[-1].replace('"', "")
+    info = site / "mypkg-0.1.dist-info"
+    info.mkdir()
+    info.joinpath("METADATA").write_text("Metadata-Version: 2.1\nName: mypkg\nVersion: 0.1\n")
+    info.joinpath("entry_points.txt").write_text(f"[flightsim.aircraft]\n{entry}\n")
+    (site / "mypkg" / "__init__.py").touch()
+    aircraft_table._loaded = False  # (as in a new process: the table loads the installed entry points)
+
+    assert aircraft_dir("aerosonde-cargo") == site / "mypkg" / "aircraft" / "aerosonde-cargo"
+    assert write_model(["aerosonde-cargo"]) == 0  # python -m flightsim.jsbsim_model aerosonde-cargo
+    assert (site / "mypkg" / "aircraft" / "aerosonde-cargo" / "aerosonde-cargo.xml").is_file()
+    cargo, base = load_airframe("aerosonde-cargo"), load_airframe("aerosonde")
+    assert cargo.mass_kg == 13.0 and cargo.inertia == base.inertia and cargo.aero == base.aero
+    jsb = make_plant("jsbsim", airframe=cargo, dt=0.002, origin_altitude_m=0.0)
+    try:
+        assert jsb.read_property("inertia/mass-slugs") * 14.59390294 == pytest.approx(13.0, rel=1e-6)
+    finally:
+        jsb.close()
+
+    data = {**copy.deepcopy(BASE), "aircraft": "aerosonde-cargo", "duration_s": 0.2}
+    runs = {plant: flightsim.run(data, plant=plant) for plant in ("analytic", "jsbsim")}
+    for plant, res in runs.items():
+        assert res.ok, plant
+        assert res.log.run["aircraft"] == res.log.run["nominal_aircraft"] == "aerosonde-cargo"
+    light = flightsim.run({**data, "aircraft": "aerosonde"}, plant="analytic")
+    # the same speed needs more lift: a larger trimmed angle of attack at t = 0 (both plants start trimmed)
+    a_cargo, a_light = runs["analytic"].log.uav(1).state.alpha[0], light.log.uav(1).state.alpha[0]
+    from flightsim.atmosphere import isa_density
+
+    # the lift the 2 kg need, (2 kg) g = qbar S (C_La d_alpha + C_Lde d_elevator) of the linear lift build-up
+    # (flightsim/aero.py), to the 1 % that the thrust's sin(alpha) and the flight-path angle (theta = 0:
+    # gamma = -alpha) carry (found 0.85 %)
+    q_S = 0.5 * isa_density(150.0) * 40.0**2 * base.S_m2
+    d_de = runs["analytic"].log.uav(1).actuator.elevator[0] - light.log.uav(1).actuator.elevator[0]
+    d_lift = q_S * (base.aero.C_La * (a_cargo - a_light) + base.aero.C_Lde * d_de)
+    assert d_lift == pytest.approx(2.0 * 9.80665, rel=0.01)
+    assert runs["jsbsim"].log.uav(1).state.alpha[0] == pytest.approx(a_cargo, abs=1e-6)
