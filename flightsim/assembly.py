@@ -17,10 +17,10 @@ from flightsim._version import __version__
 from flightsim.airframe import Airframe, aircraft_folder, aircraft_root, load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import BoundsSchedule, Controller, ControllerContext
-from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
+from flightsim.disturbances import DISTURBANCE_KINDS, DisturbanceModel, NoDisturbance, WindowedDisturbance
 from flightsim.errors import ScenarioError
 from flightsim.events import entry_lines, scheduled_events
-from flightsim.expressions import parse_expression_with_derivative, parse_expressions
+from flightsim.expressions import parse_expression_with_derivative
 from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.clock import epoch_ns
 from flightsim.log.contract import UAV_TOPICS, uav_topic
@@ -151,13 +151,14 @@ def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork
 
 
 def build_disturbance(sc: Scenario, uav: int) -> DisturbanceModel:
-    """The disturbances of UAV ``uav`` (1-based): per window ``(start_s, end_s]`` the expressions of
-    (dv in m/s^2, dw in rad/s^2) in the body frame, summed where windows overlap."""
+    """The disturbances of UAV ``uav`` (1-based): per window ``(start_s, end_s]`` its kind's term
+    (flightsim.disturbances.DISTURBANCE_KINDS: dv in m/s^2, dw in rad/s^2, body frame), summed where
+    windows overlap."""
     terms = []
     for d in sc.disturbances:
         if d.uav != uav:
             continue
-        f = parse_expressions([*d.dv_mps2, *d.dw_radps2], restricted=True)  # (dv, dw) in one call
+        f = DISTURBANCE_KINDS.get(d.kind).term(d, d.kind_params())
         terms.append((d.start_s, math.inf if d.end_s is None else d.end_s, f))
     return WindowedDisturbance(terms) if terms else NoDisturbance()
 

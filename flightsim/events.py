@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import yaml
 
+from flightsim.disturbances import DISTURBANCE_KINDS
 from flightsim.faults import fault_kind
 from flightsim.log.clock import log_time_ns, stamp
 from flightsim.scenario import Fault, Scenario
@@ -112,7 +113,7 @@ def scheduled_events(sc: Scenario, dt: float, lines: dict[str, int] | None = Non
             add(f.end_s, INFO, f"uav{f.uav} {f.channel} fault ends ({f.kind}, on {win})", name)
     for k, d in enumerate(sc.disturbances):
         name, win = f"disturbances[{k}]", _window(d.start_s, d.end_s)
-        what = f"d_v = {list(d.dv_mps2)} m/s^2, d_w = {list(d.dw_radps2)} rad/s^2"
+        what = DISTURBANCE_KINDS.get(d.kind).describe(d, d.kind_params())  # (flightsim.disturbances)
         add(d.start_s, INFO, f"uav{d.uav} disturbance begins: {what}, on {win}", name)
         if d.end_s is not None:
             add(d.end_s, INFO, f"uav{d.uav} disturbance ends (on {win})", name)

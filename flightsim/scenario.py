@@ -27,6 +27,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
 from pydantic_core import PydanticCustomError
 
+from flightsim.disturbances import DISTURBANCE_KINDS
 from flightsim.errors import ScenarioError
 from flightsim.expressions import ExpressionError, first_failure, parse_expression, parse_expression_with_derivative
 from flightsim.faults import FAULT_KINDS, fault_kind, holding_kinds
@@ -76,6 +77,8 @@ def _registered_in(table: Any) -> BeforeValidator:
 FaultKindName = Annotated[str, _registered_in(FAULT_KINDS)]
 #: A registered plant kind's name (flightsim.plants.PLANT_KINDS).
 PlantName = Annotated[str, _registered_in(PLANT_KINDS)]
+#: A registered disturbance kind's name (flightsim.disturbances.DISTURBANCE_KINDS).
+DisturbanceKindName = Annotated[str, _registered_in(DISTURBANCE_KINDS)]
 
 #: Ceilings of one run (flightsim run --no-limits lifts them): ticks (duration_s / dt_s; 10^6 ticks of
 #: Task 1 take about 2.5 min and a 3.4 GB log here) and UAVs (the largest team measured, N = 100).
@@ -345,14 +348,21 @@ class SplitSurfaceFault(Strict):
 
 class DisturbanceSpec(Strict):
     """The paper's d_v (body-axis acceleration, m/s^2) and d_w (body angular acceleration,
-    rad/s^2) on one UAV during (start_s, end_s]; each component a number or an expression in t
-    (flightsim.expressions)."""
+    rad/s^2) on one UAV during (start_s, end_s]. ``kind`` (a name of flightsim.disturbances'
+    ``DISTURBANCE_KINDS``): ``expression`` (default), each component of ``dv_mps2`` and ``dw_radps2`` a
+    number or an expression in t (flightsim.expressions); another kind takes its own ``params``."""
 
     uav: Annotated[int, Field(ge=1)]
     start_s: NonNeg = 0.0
     end_s: Positive | None = None
     dv_mps2: list[ExprItem] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
     dw_radps2: list[ExprItem] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
+    kind: DisturbanceKindName = "expression"
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    def kind_params(self) -> Any:
+        """``params`` validated by the kind's ``Params`` model (checked when the scenario is loaded)."""
+        return DISTURBANCE_KINDS.get(self.kind).Params.model_validate(self.params)
 
 
 class Window(Strict):
@@ -479,7 +489,7 @@ def _check(sc: Scenario, src: str) -> list[str]:
     _check_controller(sc, src, bad, errs)
     _check_faults(sc, bad)
     _check_split_surface_faults(sc, bad)
-    _check_disturbances(sc, bad)
+    _check_disturbances(sc, src, bad, errs)
     _check_environment(sc, bad)
     from flightsim.uncertainty import check_uncertainty
 
@@ -703,40 +713,31 @@ def turbulent_plants() -> str:
     return " or ".join(n for n, k in PLANT_KINDS.items() if k.turbulence)
 
 
-def _check_disturbances(sc: Scenario, bad: Any) -> None:
-    """``disturbances``: a UAV id in 1..n, end after start, each component a restricted expression."""
+def _check_disturbances(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
+    """``disturbances``: a UAV id in 1..n, end after start; its kind's ``params`` valid for the kind's
+    ``Params``, the ``expression`` fields only with that kind, and the kind's own checks (an expression
+    kind: each component a restricted expression, finite over its window)."""
     n = len(sc.uavs)
-    seen: dict[tuple, str | None] = {}
+    zero = [0.0, 0.0, 0.0]
     for k, d in enumerate(sc.disturbances):
         p = f"disturbances[{k}]"
         if d.uav > n:
             bad(f"{p}.uav", f"expected a UAV id in 1..{n}, got {d.uav}")
         if d.end_s is not None and not d.end_s > d.start_s:
             bad(f"{p}.end_s", f"expected end_s > start_s = {d.start_s}")
+        kind = DISTURBANCE_KINDS.get(d.kind)
+        if kind is not DISTURBANCE_KINDS.get("expression"):
+            for fld in ("dv_mps2", "dw_radps2"):
+                if getattr(d, fld) != zero:
+                    bad(f"{p}.{fld}", f"only used with kind expression (kind is {d.kind}); its parameters go in params")
+        try:
+            params = kind.Params.model_validate(d.params)
+        except ValidationError as e:
+            errs.extend(format_validation_error(e, src, kind.Params, ("disturbances", k, "params")).splitlines())
+            continue
         t1 = sc.duration_s if d.end_s is None else min(d.end_s, sc.duration_s)
-        for fld in ("dv_mps2", "dw_radps2"):
-            for j, ex in enumerate(getattr(d, fld)):
-                key = (ex, d.start_s, t1)
-                if key not in seen:  # (a dense file repeats its terms: each compiled and sampled once)
-                    seen[key] = _disturbance_problem(ex, d.start_s, t1)
-                if seen[key] is not None:
-                    bad(f"{p}.{fld}[{j}]", seen[key])
-
-
-def _disturbance_problem(ex: float | str, t0: float, t1: float) -> str | None:
-    """What is wrong with one disturbance term on its window [t0, t1] (s): outside the restricted
-    set, or not finite at a sampled time; None when it is fine."""
-    if isinstance(ex, float):
-        return None if math.isfinite(ex) else f"expected a finite number, got {ex!r}"
-    try:
-        f = parse_expression(ex, restricted=True)
-    except ExpressionError as e:
-        return str(e)
-    fail = first_failure(f, check_times(t0, max(t1, t0)))
-    if fail is None:
-        return None
-    return (f"{clip(repr(ex))} is not finite at t = {fail[0]:g} s ({fail[1]}); expected a disturbance finite over "
-            f"its window [{t0:g}, {t1:g}] s")  # fmt: skip
+        for fld, why in kind.problems(d, params, check_times, t1):
+            bad(f"{p}.{fld}", why)
 
 
 def _check_environment(sc: Scenario, bad: Any) -> None:

@@ -330,3 +330,55 @@ def test_the_aircraft_guide_example_flies_a_users_aircraft_on_both_plants(site, 
     d_lift = q_S * (base.aero.C_La * (a_cargo - a_light) + base.aero.C_Lde * d_de)
     assert d_lift == pytest.approx(2.0 * 9.80665, rel=0.01)
     assert runs["jsbsim"].log.uav(1).state.alpha[0] == pytest.approx(a_cargo, abs=1e-6)
+
+
+def test_a_disturbance_kind_is_one_entry_of_the_disturbance_table(monkeypatch):
+    """A disturbance kind registered in-process (flightsim.disturbances.DISTURBANCE_KINDS) is a scenario
+    entry's ``kind`` with its ``params`` checked, drives the plant, and writes its ``/events`` text: a
+    1 - cos gust flies as the same gust written as an expression (the shipped kind)."""
+    import math
+
+    from pydantic import Field
+
+    import flightsim
+    from flightsim.disturbances import DISTURBANCE_KINDS, DisturbanceKind, NoParams, register_disturbance_kind
+
+    DISTURBANCE_KINDS.names()
+    monkeypatch.setattr(DISTURBANCE_KINDS, "_entries", dict(DISTURBANCE_KINDS._entries))
+
+    class GustParams(NoParams):
+        peak_mps2: float = Field(ge=0)  # the peak of the body-z acceleration
+        length_s: float = Field(gt=0)  # the gust's length
+
+    @register_disturbance_kind("one_minus_cosine")
+    class Gust(DisturbanceKind):
+        """d_v,z = peak / 2 (1 - cos(2 pi (t - start_s) / length_s)) (the discrete gust's shape)."""
+
+        Params = GustParams
+
+        @classmethod
+        def term(cls, spec, params):
+            t0, a, w = spec.start_s, 0.5 * params.peak_mps2, 2.0 * math.pi / params.length_s
+            return lambda t: (0.0, 0.0, a * (1.0 - math.cos(w * (t - t0))), 0.0, 0.0, 0.0)
+
+        @classmethod
+        def describe(cls, spec, params):
+            return f"1 - cos gust, peak {params.peak_mps2:g} m/s^2 over {params.length_s:g} s"
+
+    gust = {"uav": 1, "start_s": 0.1, "end_s": 0.4, "kind": "one_minus_cosine",
+            "params": {"peak_mps2": 3.0, "length_s": 0.3}}  # fmt: skip
+    same = {"uav": 1, "start_s": 0.1, "end_s": 0.4, "dv_mps2": [0.0, 0.0, "1.5*(1 - cos(2*pi*(t - 0.1)/0.3))"]}
+    data = {**copy.deepcopy(BASE), "duration_s": 0.5}
+    res = flightsim.run({**data, "disturbances": [gust]})
+    ref = flightsim.run({**data, "disturbances": [same]})
+    calm = flightsim.run(data)
+    assert "uav1 disturbance begins: 1 - cos gust, peak 3 m/s^2 over 0.3 s, on (0.1, 0.4] s" in list(
+        res.log["/events"].message
+    )
+    w_gust, w_expr, w_calm = (r.log.uav(1).state.w for r in (res, ref, calm))
+    assert np.abs(w_gust - w_calm).max() > 1e-3  # the gust moves the UAV
+    np.testing.assert_allclose(w_gust, w_expr, rtol=0, atol=1e-9)  # as the expression of the same gust
+    with pytest.raises(ScenarioError, match=r"disturbances\[0\].params.length_s: Input should be greater than 0"):
+        flightsim.load_scenario({**data, "disturbances": [{**gust, "params": {"peak_mps2": 3.0, "length_s": 0.0}}]})
+    with pytest.raises(ScenarioError, match=r"disturbances\[0\].dv_mps2: only used with kind expression"):
+        flightsim.load_scenario({**data, "disturbances": [{**gust, "dv_mps2": [1.0, 0.0, 0.0]}]})
