@@ -11,13 +11,38 @@ costs nothing until it is asked.
 
 from __future__ import annotations
 
+import os
+import sys
 from collections.abc import Callable, Iterator, Sequence
-from importlib.metadata import EntryPoint, entry_points
+from importlib.metadata import EntryPoint, EntryPoints, entry_points
 from typing import Generic, TypeVar
 
 from flightsim.errors import FlightsimError
 
 T = TypeVar("T")
+
+_SCANNED: tuple[tuple, EntryPoints] | None = None
+
+
+def _path_key() -> tuple:
+    """``sys.path`` with each folder's modification time (a distribution installed there changes it)."""
+    out = []
+    for p in sys.path:
+        try:
+            out.append((p, os.stat(p or ".").st_mtime_ns))
+        except OSError:
+            out.append((p, None))
+    return tuple(out)
+
+
+def _entry_points(group: str) -> EntryPoints:
+    """The installed entry points of ``group``: the installed distributions are scanned once for all the
+    tables (about 20 ms a scan here), again only when ``sys.path`` or one of its folders has changed."""
+    global _SCANNED
+    key = _path_key()
+    if _SCANNED is None or _SCANNED[0] != key:
+        _SCANNED = (key, entry_points())
+    return _SCANNED[1].select(group=group)
 
 
 class Registry(Generic[T]):
@@ -65,7 +90,7 @@ class Registry(Generic[T]):
             return
         self._loaded = True
         try:
-            for ep in entry_points(group=self.group):
+            for ep in _entry_points(self.group):
                 self._load_entry_point(ep)
         except BaseException:
             self._loaded = False  # the next lookup tries again and fails the same way
