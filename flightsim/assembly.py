@@ -24,7 +24,7 @@ from flightsim.expressions import parse_expression_with_derivative
 from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.clock import epoch_ns
 from flightsim.log.contract import UAV_TOPICS, uav_topic
-from flightsim.network import LinkNetwork, LinkSpec, Network
+from flightsim.network import LINK_EFFECTS, LinkNetwork, LinkSpec, Network
 from flightsim.plants import PlantKind, make_plant, plant_kind
 from flightsim.plants.base import Command, InitialCondition, Plant
 from flightsim.reference import ReferenceSignal
@@ -144,6 +144,7 @@ def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork
             lk.delay_ticks,
             lk.loss_probability,
             tuple((w.start_s, math.inf if w.end_s is None else w.end_s) for w in lk.down),
+            tuple((LINK_EFFECTS.get(e.kind), e.kind_params()) for e in lk.effects),
         )
         for d in [(i, j)] if lk.one_way else [(i, j), (j, i)]:
             links[d] = spec

@@ -18,18 +18,31 @@ Per directed link (sender j -> receiver i) the scenario can set (``network.links
 
 With no link faults every message arrives after one tick, exactly as with
 :class:`NextTickNetwork`.
+
+Those three are the link's own fields. An effect of a user's package on a link's messages (a burst-loss
+model, ...) is an entry of the link-effect table :data:`LINK_EFFECTS` (none ships), named in the
+scenario's ``network.links[k].effects`` with its ``params``: a :class:`LinkEffect` per directed link,
+asked per message sent on the link whether it is lost (after the link's own loss draw and down
+windows, every effect each time, so that each effect's draws do not depend on the others), with its own
+generator ``numpy.random.default_rng([seed, 7919, j, i, crc32(name)])``.
 """
 
 from __future__ import annotations
 
+import zlib
 from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict
 
-from flightsim.control import Message
+from flightsim.registry import Registry
+
+if TYPE_CHECKING:  # (the message type only: flightsim.control loads the trim's scipy, which the scenario's
+    # check of the link effects does not need)
+    from flightsim.control import Message
 
 #: A constant mixed into every link's seed (keeps the link streams apart from other seeded draws).
 LINK_SEED_TAG = 7919
@@ -55,13 +68,69 @@ class Network(Protocol):
         ...
 
 
+class NoParams(BaseModel):
+    """An effect without parameters of its own (``params`` must be empty)."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class LinkEffect:
+    """One effect of a user's on the messages of one directed link (module docstring), registered in
+    :data:`LINK_EFFECTS` (``@register_link_effect("name")``, or a user's package under the entry-point
+    group ``flightsim.link_effects``). One instance per directed link of a run, made with its validated
+    ``params`` (the pydantic model ``Params``), its own seeded generator ``rng`` and the tick ``dt`` (s).
+    ``doc``: one line."""
+
+    name: ClassVar[str] = ""
+    doc: ClassVar[str] = ""
+    Params: ClassVar[type[BaseModel]] = NoParams
+
+    def __init__(self, params: Any, rng: np.random.Generator, dt: float) -> None:
+        self.params, self.rng, self.dt = params, rng, dt
+
+    def lose(self, t: float) -> bool:
+        """Whether the message sent at t (s) is lost; called once per message sent on the link."""
+        return False
+
+    def is_up(self, t: float) -> bool:
+        """Whether the link carries messages sent at t (s) (``/uav{i}/network`` ``link_from_{j}_up``)."""
+        return True
+
+
+def _effect_problem(obj: object) -> str | None:
+    if not (isinstance(obj, type) and issubclass(obj, LinkEffect)):
+        return f"{getattr(obj, '__qualname__', obj)!r} is not a flightsim.network.LinkEffect subclass"
+    return None
+
+
+#: The link effects of users' packages: name -> :class:`LinkEffect` subclass (none ships).
+LINK_EFFECTS: Registry[type[LinkEffect]] = Registry("link effect", "flightsim.link_effects", _effect_problem)
+
+
+def register_link_effect(name: str):
+    """Class decorator: register a :class:`LinkEffect` subclass as ``name`` (sets its ``name``)."""
+
+    def deco(cls: type[LinkEffect]) -> type[LinkEffect]:
+        cls.name = name
+        return LINK_EFFECTS.register(name, cls)
+
+    return deco
+
+
+def effect_seed_tag(name: str) -> int:
+    """The number that keeps an effect's generator apart from the link's loss draws and other effects'."""
+    return zlib.crc32(name.encode())
+
+
 @dataclass
 class LinkSpec:
-    """Faults of one directed link: delay (ticks, >= 1), loss probability, down windows (s, (start, end])."""
+    """Faults of one directed link: delay (ticks, >= 1), loss probability, down windows (s, (start, end]),
+    and a user's effects (``effects``: (kind, validated params) pairs of :data:`LINK_EFFECTS`)."""
 
     delay_ticks: int = 1
     loss_probability: float = 0.0
     down: Sequence[tuple[float, float]] = ()
+    effects: Sequence[tuple[type[LinkEffect], Any]] = ()
 
     def is_down(self, t: float) -> bool:
         return any(a < t <= b for a, b in self.down)
@@ -75,11 +144,12 @@ class _Link:
     draws: np.ndarray | None = None
     pos: int = 0
     lost: int = 0
-    ideal: bool = field(init=False, default=False)  # delay 1, no loss, no down window
+    effects: tuple[LinkEffect, ...] = ()
+    ideal: bool = field(init=False, default=False)  # delay 1, no loss, no down window, no effect
 
     def __post_init__(self) -> None:
         s = self.spec
-        self.ideal = self.rng is None and not s.down and s.delay_ticks == 1
+        self.ideal = self.rng is None and not s.down and s.delay_ticks == 1 and not self.effects
 
     def lose(self, t: float) -> bool:
         lost = False
@@ -91,6 +161,9 @@ class _Link:
             self.pos += 1
         if self.spec.down and self.spec.is_down(t):
             lost = True
+        for e in self.effects:  # every effect each time (module docstring)
+            if e.lose(t):
+                lost = True
         if lost:
             self.lost += 1
         return lost
@@ -122,7 +195,11 @@ class LinkNetwork:
             for j in js:
                 spec = links.get((j, i), LinkSpec())
                 rng = np.random.default_rng([seed, LINK_SEED_TAG, j, i]) if spec.loss_probability > 0 else None
-                lk = _Link(spec, rng)
+                effects = tuple(
+                    kind(params, np.random.default_rng([seed, LINK_SEED_TAG, j, i, effect_seed_tag(kind.name)]), dt)
+                    for kind, params in spec.effects
+                )
+                lk = _Link(spec, rng, effects=effects)
                 self._links[(j, i)] = lk
                 self._out.setdefault(j, []).append((i, lk))
         self._held: dict[int, dict[int, tuple[int, Message]]] = {i: {} for i in self.neighbours}
@@ -180,7 +257,8 @@ class LinkNetwork:
 
     def is_up(self, sender: int, receiver: int, t: float) -> bool:
         """Whether the link from ``sender`` to ``receiver`` carries messages sent at t (s)."""
-        return not self._links[(sender, receiver)].spec.is_down(t)
+        lk = self._links[(sender, receiver)]
+        return not lk.spec.is_down(t) and all(e.is_up(t) for e in lk.effects)
 
     def record(self, tick: int, receiver: int) -> dict[str, float]:
         """The ``/uav{i}/network`` fields (without t) of ``receiver`` at ``tick``: per neighbour j
@@ -195,7 +273,8 @@ class LinkNetwork:
                 age = tick - h[0]
                 out[k_ticks] = age
                 out[k_s] = age * self.dt
-            out[k_up] = 0.0 if lk.spec.is_down(t) else 1.0  # is_up
+            down = lk.spec.is_down(t) or (lk.effects and not all(e.is_up(t) for e in lk.effects))
+            out[k_up] = 0.0 if down else 1.0  # is_up
             out[k_lost] = lk.lost
         return out
 

@@ -33,6 +33,7 @@ from flightsim.expressions import ExpressionError, first_failure, parse_expressi
 from flightsim.faults import FAULT_KINDS, fault_kind, holding_kinds
 from flightsim.log.clock import NS_PER_S, epoch_ns
 from flightsim.log.contract import DEFAULT_RATES_HZ, UAV_TOPICS
+from flightsim.network import LINK_EFFECTS
 from flightsim.plants import PLANT_KINDS
 from flightsim.reference import PiecewiseReference
 from flightsim.yaml_input import (  # noqa: F401 (the limits and helpers, re-exported)
@@ -55,7 +56,9 @@ Channel = Literal["thrust", "aileron", "elevator", "rudder"]
 
 
 def _one_of(names: tuple[str, ...]) -> str:
-    """``'a', 'b' or 'c'``: pydantic's wording of a Literal's choices."""
+    """``'a', 'b' or 'c'``: pydantic's wording of a Literal's choices (none: what to install)."""
+    if not names:
+        return "the name of an installed one (none is installed)"
     quoted = [repr(n) for n in names]
     return quoted[0] if len(quoted) == 1 else f"{', '.join(quoted[:-1])} or {quoted[-1]}"
 
@@ -77,6 +80,8 @@ def _registered_in(table: Any) -> BeforeValidator:
 FaultKindName = Annotated[str, _registered_in(FAULT_KINDS)]
 #: A registered plant kind's name (flightsim.plants.PLANT_KINDS).
 PlantName = Annotated[str, _registered_in(PLANT_KINDS)]
+#: A registered link effect's name (flightsim.network.LINK_EFFECTS).
+LinkEffectName = Annotated[str, _registered_in(LINK_EFFECTS)]
 #: A registered disturbance kind's name (flightsim.disturbances.DISTURBANCE_KINDS).
 DisturbanceKindName = Annotated[str, _registered_in(DISTURBANCE_KINDS)]
 
@@ -372,18 +377,31 @@ class Window(Strict):
     end_s: Positive | None = None
 
 
+class LinkEffectSpec(Strict):
+    """An effect of a user's package on a link's messages: ``kind`` a name of flightsim.network's
+    ``LINK_EFFECTS``, ``params`` its parameters (checked against its ``Params``)."""
+
+    kind: LinkEffectName
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    def kind_params(self) -> Any:
+        """``params`` validated by the kind's ``Params`` model (checked when the scenario is loaded)."""
+        return LINK_EFFECTS.get(self.kind).Params.model_validate(self.params)
+
+
 class Link(Strict):
     """Faults of the link between two UAVs (an edge of ``graph.adjacency``): messages arrive
     ``delay_ticks`` ticks after they are sent (1 = the next tick, the ideal network), each is lost
     with probability ``loss_probability`` (seeded from the scenario seed and the link), and every
     message sent during a ``down`` window is lost. ``one_way``: only messages from ``between[0]`` to
-    ``between[1]`` (default: both directions)."""
+    ``between[1]`` (default: both directions). ``effects``: a user's link effects (:class:`LinkEffectSpec`)."""
 
     between: list[Annotated[int, Field(ge=1)]] = Field(min_length=2, max_length=2)
     one_way: bool = False
     delay_ticks: Annotated[int, Field(ge=1)] = 1
     loss_probability: Annotated[float, Field(ge=0, le=1)] = 0.0
     down: list[Window] = Field(default_factory=list)
+    effects: list[LinkEffectSpec] = Field(default_factory=list)
 
 
 class NetworkSpec(Strict):
@@ -494,7 +512,7 @@ def _check(sc: Scenario, src: str) -> list[str]:
     from flightsim.uncertainty import check_uncertainty
 
     check_uncertainty(sc, bad)  # plant uncertainty: names, distributions, the drawn values
-    _check_network(sc, bad)
+    _check_network(sc, src, bad, errs)
     _check_decimation(sc, bad)
     _check_start_time(sc, bad)
     return errs
@@ -854,8 +872,9 @@ def _check_split_surface_faults(sc: Scenario, bad: Any) -> None:
         seen[(f.uav, f.surface)] = k
 
 
-def _check_network(sc: Scenario, bad: Any) -> None:
-    """Links join UAVs that exist and are graph neighbours; each directed link is set once."""
+def _check_network(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
+    """Links join UAVs that exist and are graph neighbours; each directed link is set once; each effect's
+    ``params`` valid for its kind."""
     n = len(sc.uavs)
     A = sc.graph.adjacency
     seen: dict[tuple[int, int], int] = {}
@@ -876,6 +895,13 @@ def _check_network(sc: Scenario, bad: Any) -> None:
         for w, win in enumerate(lk.down):
             if win.end_s is not None and not win.end_s > win.start_s:
                 bad(f"{p}.down[{w}].end_s", f"expected end_s > start_s = {win.start_s}")
+        for m, eff in enumerate(lk.effects):
+            kind = LINK_EFFECTS.get(eff.kind)
+            try:
+                kind.Params.model_validate(eff.params)
+            except ValidationError as e:
+                at = ("network", "links", k, "effects", m, "params")
+                errs.extend(format_validation_error(e, src, kind.Params, at).splitlines())
         if not ok:
             continue
         for d in [(i, j)] if lk.one_way else [(i, j), (j, i)]:

@@ -382,3 +382,59 @@ def test_a_disturbance_kind_is_one_entry_of_the_disturbance_table(monkeypatch):
         flightsim.load_scenario({**data, "disturbances": [{**gust, "params": {"peak_mps2": 3.0, "length_s": 0.0}}]})
     with pytest.raises(ScenarioError, match=r"disturbances\[0\].dv_mps2: only used with kind expression"):
         flightsim.load_scenario({**data, "disturbances": [{**gust, "dv_mps2": [1.0, 0.0, 0.0]}]})
+
+
+def test_a_link_effect_is_one_entry_of_the_link_effect_table(monkeypatch):
+    """A link effect registered in-process (flightsim.network.LINK_EFFECTS), a burst-loss (Gilbert) model,
+    is named in a scenario's ``network.links[k].effects`` with its ``params`` checked, loses the messages
+    it says on the links it is set on, and the log's loss counts are those of the model re-run here on
+    the documented seed."""
+    import flightsim
+    from flightsim.network import LINK_EFFECTS, LinkEffect, NoParams, effect_seed_tag, register_link_effect
+
+    LINK_EFFECTS.names()
+    monkeypatch.setattr(LINK_EFFECTS, "_entries", dict(LINK_EFFECTS._entries))
+
+    class GilbertParams(NoParams):
+        p_good_to_bad: float  # per message sent
+        p_bad_to_good: float
+
+    @register_link_effect("gilbert")
+    class Gilbert(LinkEffect):
+        """Two-state burst loss: in the bad state every message is lost."""
+
+        Params = GilbertParams
+
+        def __init__(self, params, rng, dt):
+            super().__init__(params, rng, dt)
+            self.bad = False
+
+        def lose(self, t):
+            u = self.rng.random()
+            self.bad = u < (1.0 - self.params.p_bad_to_good if self.bad else self.params.p_good_to_bad)
+            return self.bad
+
+    params = {"p_good_to_bad": 0.05, "p_bad_to_good": 0.2}
+    data = {**copy.deepcopy(BASE), "duration_s": 0.4}
+    data["network"] = {
+        "links": [{"between": [1, 2], "one_way": True, "effects": [{"kind": "gilbert", "params": params}]}]
+    }
+    res = flightsim.run(data)
+    assert res.ok
+    # the model re-run on its generator: one draw per message UAV 1 sends, ticks 0..199
+    rng, bad, lost = np.random.default_rng([data["seed"], 7919, 1, 2, effect_seed_tag("gilbert")]), False, []
+    for _ in range(round(0.4 / BASE["dt_s"])):
+        bad = rng.random() < (0.8 if bad else 0.05)
+        lost.append(bad)
+    net2, net1 = res.log.uav(2).network, res.log.uav(1).network
+    # UAV 2's record at tick k counts UAV 1's messages through tick k (UAV 1 sends before UAV 2's turn)
+    np.testing.assert_array_equal(net2.lost_from_1, np.cumsum(lost))
+    assert 0 < net2.lost_from_1[-1] < len(lost)
+    assert set(net1.lost_from_2) == {0.0}  # one way: the other direction is ideal
+    bad_params = copy.deepcopy(data)
+    bad_params["network"]["links"][0]["effects"][0]["params"] = {"p_good_to_bad": 0.05}
+    with pytest.raises(ScenarioError, match=r"network.links\[0\].effects\[0\].params.p_bad_to_good: required field"):
+        flightsim.load_scenario(bad_params)
+    bad_params["network"]["links"][0]["effects"][0] = {"kind": "gilbrt"}
+    with pytest.raises(ScenarioError, match=r"effects\[0\].kind: Input should be 'gilbert' \(got 'gilbrt'\)"):
+        flightsim.load_scenario(bad_params)
