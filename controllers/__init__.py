@@ -1,11 +1,13 @@
 """Control laws, found by name from a scenario (``controller.name``): the package
 ``flightsim.controllers`` (the repository's ``controllers/``, installed inside ``flightsim``).
 
-A controller is a subclass of :class:`flightsim.control.Controller` registered under a name. On
-first lookup every module of this package is imported (each registers its classes with
-:func:`register`), then every entry point of the group ``flightsim.controllers`` is loaded: this is
-how a user's own package adds a controller, without writing into the installed tree. In the user's
-``pyproject.toml``::
+A controller is a subclass of :class:`flightsim.control.Controller` registered under a name in the
+controller table :data:`CONTROLLERS` (a flightsim.registry.Registry, as every extension point's). On
+first lookup every module of this package whose name does not start with ``_`` is imported (each
+registers its classes with :func:`register`), then every entry point of the group
+``flightsim.controllers`` is loaded: this is how a user's own package adds a controller, without writing
+into the installed tree (docs/adding-a-controller.md; the template ``_template.py`` is not registered).
+In the user's ``pyproject.toml``::
 
     [project.entry-points."flightsim.controllers"]
     my-law = "mypkg.laws:MyLaw"
@@ -18,74 +20,46 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
-from importlib.metadata import EntryPoint, entry_points
 
 from flightsim.control import Controller
-from flightsim.errors import FlightsimError
+from flightsim.registry import Registry
 
-_REGISTRY: dict[str, type[Controller]] = {}
-_loaded = False
+
+def _import_modules() -> None:
+    """Import this package's modules (not the ``_`` ones): each registers its laws."""
+    for mod in pkgutil.iter_modules(__path__):
+        if not mod.name.startswith("_"):
+            importlib.import_module(f"{__name__}.{mod.name}")
+
+
+def _problem(obj: object) -> str | None:
+    if isinstance(obj, type) and issubclass(obj, Controller):
+        return None
+    return f"{getattr(obj, '__qualname__', obj)} is not a flightsim.control.Controller subclass"
+
+
+def _named(name: str, cls: type[Controller]) -> None:
+    cls.name = name
+
+
+#: The controllers: name -> :class:`flightsim.control.Controller` subclass.
+CONTROLLERS: Registry[type[Controller]] = Registry(
+    "controller", "flightsim.controllers", _problem, discover=_import_modules, named=_named
+)
 
 
 def register(name: str):
-    """Class decorator registering a controller under ``name``."""
-
-    def deco(cls: type[Controller]) -> type[Controller]:
-        if name in _REGISTRY and _REGISTRY[name] is not cls:
-            raise ValueError(f"controller {name!r} registered twice")
-        cls.name = name
-        _REGISTRY[name] = cls
-        return cls
-
-    return deco
-
-
-def _load_all() -> None:
-    global _loaded
-    if _loaded:
-        return
-    _loaded = True
-    try:
-        for mod in pkgutil.iter_modules(__path__):
-            if not mod.name.startswith("_"):
-                importlib.import_module(f"{__name__}.{mod.name}")
-        for ep in entry_points(group="flightsim.controllers"):
-            _load_entry_point(ep)
-    except BaseException:
-        _loaded = False  # the next lookup tries again and fails the same way
-        raise
-
-
-def _load_entry_point(ep: EntryPoint) -> None:
-    """Load one entry point of the group ``flightsim.controllers`` (module docstring); a failure is one
-    error naming the entry point and its distribution."""
-    where = f"entry point {ep.name} = {ep.value!r} (group flightsim.controllers, from {_dist_name(ep)})"
-    try:
-        obj = ep.load()
-    except Exception as e:
-        raise FlightsimError(f"{where}: cannot be loaded: {type(e).__name__}: {e}") from e
-    if isinstance(obj, type):
-        if not issubclass(obj, Controller):
-            raise FlightsimError(f"{where}: {obj.__qualname__} is not a flightsim.control.Controller subclass")
-        if obj not in _REGISTRY.values():
-            register(ep.name)(obj)
-
-
-def _dist_name(ep: EntryPoint) -> str:
-    dist = getattr(ep, "dist", None)
-    return dist.name if dist is not None else "an unknown distribution"
+    """Class decorator registering a controller under ``name`` (sets its ``name``)."""
+    return CONTROLLERS.register(name)
 
 
 def available() -> list[str]:
-    """Names of all registered controllers."""
-    _load_all()
-    return sorted(_REGISTRY)
+    """Names of all registered controllers, sorted."""
+    return sorted(CONTROLLERS.names())
 
 
 def get(name: str) -> type[Controller]:
     """The controller class registered as ``name``; KeyError lists the known names."""
-    _load_all()
-    try:
-        return _REGISTRY[name]
-    except KeyError:
-        raise KeyError(f"unknown controller {name!r}; known: {', '.join(sorted(_REGISTRY))}") from None
+    if name not in CONTROLLERS:
+        raise KeyError(f"unknown controller {name!r}; known: {', '.join(available())}")
+    return CONTROLLERS.get(name)

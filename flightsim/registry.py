@@ -50,7 +50,10 @@ class Registry(Generic[T]):
     messages (``"fault kind"``); ``group`` is the entry-point group a user's package registers under;
     ``check(obj)`` returns what is wrong with an entry (None: fine); ``from_module(module)``, when given,
     makes the entry of an entry point that names a module (the aircraft table: the module's folder),
-    which otherwise is imported for the entries its import registers."""
+    which otherwise is imported for the entries its import registers. ``discover()``, when given, runs
+    on the first lookup before the entry points are loaded (the controllers: import the package's
+    modules, which register the shipped laws); ``named(name, obj)`` is told each registration (the
+    controllers: ``cls.name = name``)."""
 
     def __init__(
         self,
@@ -58,11 +61,15 @@ class Registry(Generic[T]):
         group: str,
         check: Callable[[object], str | None] | None = None,
         from_module: Callable[[object], T] | None = None,
+        discover: Callable[[], None] | None = None,
+        named: Callable[[str, T], None] | None = None,
     ) -> None:
         self.what = what
         self.group = group
         self._check = check
         self._from_module = from_module
+        self._discover = discover
+        self._named = named
         self._entries: dict[str, T] = {}
         self._loaded = False
 
@@ -76,6 +83,8 @@ class Registry(Generic[T]):
                 raise ValueError(f"{self.what} {name!r}: {problem}")
             if name in self._entries and self._entries[name] is not o:
                 raise ValueError(f"{self.what} {name!r} registered twice")
+            if self._named is not None:
+                self._named(name, o)
             self._entries[name] = o
             return o
 
@@ -90,6 +99,8 @@ class Registry(Generic[T]):
             return
         self._loaded = True
         try:
+            if self._discover is not None:
+                self._discover()
             for ep in _entry_points(self.group):
                 self._load_entry_point(ep)
         except BaseException:

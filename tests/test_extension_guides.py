@@ -140,15 +140,15 @@ def controller_table(monkeypatch):
     from flightsim import controllers
 
     controllers.available()
-    monkeypatch.setattr(controllers, "_REGISTRY", dict(controllers._REGISTRY))
-    monkeypatch.setattr(controllers, "_loaded", False)
+    monkeypatch.setattr(controllers.CONTROLLERS, "_entries", dict(controllers.CONTROLLERS._entries))
+    monkeypatch.setattr(controllers.CONTROLLERS, "_loaded", False)
     return controllers
 
 
 def test_the_controller_template_is_not_registered_by_default(controller_table):
     from flightsim.controllers import _template
 
-    assert _template.TemplateController not in controller_table._REGISTRY.values()
+    assert _template.TemplateController not in controller_table.CONTROLLERS._entries.values()
     assert "my-pd" not in controller_table.available()
 
 

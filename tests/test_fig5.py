@@ -143,7 +143,7 @@ def test_the_study_names_its_controllers_so_a_users_controller_changes_nothing(m
 
     before = F.controllers_in_order(QUOTED["compared"])
     controllers.available()
-    monkeypatch.setattr(controllers, "_REGISTRY", dict(controllers._REGISTRY))
+    monkeypatch.setattr(controllers.CONTROLLERS, "_entries", dict(controllers.CONTROLLERS._entries))
 
     class UserLaw(PIDController):
         pass

@@ -60,8 +60,8 @@ def user_site(tmp_path, monkeypatch):
     the test; the registry is a copy holding the shipped controllers, restored after the test."""
     site = tmp_path / "site"
     controllers.available()  # the shipped modules imported and registered (an import registers once)
-    monkeypatch.setattr(controllers, "_REGISTRY", dict(controllers._REGISTRY))
-    monkeypatch.setattr(controllers, "_loaded", False)
+    monkeypatch.setattr(controllers.CONTROLLERS, "_entries", dict(controllers.CONTROLLERS._entries))
+    monkeypatch.setattr(controllers.CONTROLLERS, "_loaded", False)
     added: list[str] = []
 
     def install(pkg: str, entry_points: dict[str, str]) -> None:
