@@ -124,7 +124,7 @@ class FaultKind:
     """One fault kind: its scenario parameters, its map (rho, bias) of the channel (:meth:`target`), its
     ``/events`` text (:meth:`describe`) and its severity in a sweep's rows (:meth:`severity`).
 
-    A kind is registered in :data:`FAULT_KINDS` (``@FAULT_KINDS.register("name")``, or a user's package
+    A kind is registered in :data:`FAULT_KINDS` (``@register_fault_kind("name")``, or a user's package
     under the entry-point group ``flightsim.fault_kinds``); the scenario's ``faults[k].kind`` accepts the
     registered names, the scenario's checks read ``params``/``required``/``holds``/``surfaces_only``, the
     loop calls :meth:`target` through :class:`ActuatorFaults`, and ``/uav{i}/fault`` records the

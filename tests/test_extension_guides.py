@@ -438,3 +438,15 @@ def test_a_link_effect_is_one_entry_of_the_link_effect_table(monkeypatch):
     bad_params["network"]["links"][0]["effects"][0] = {"kind": "gilbrt"}
     with pytest.raises(ScenarioError, match=r"effects\[0\].kind: Input should be 'gilbert' \(got 'gilbrt'\)"):
         flightsim.load_scenario(bad_params)
+
+
+def test_every_shipped_fault_kind_has_its_doc_line_in_the_modules_table():
+    """Each shipped kind's ``doc`` (its one line) says its map, and the kind is a row of flightsim.faults'
+    table (the module docstring, which docs/scenarios.md points to)."""
+    import flightsim.faults as F
+
+    table = F.__doc__
+    for name, kind in FAULT_KINDS.items():
+        assert kind.doc.startswith("(") and "):" in kind.doc, name  # (rho, bias): meaning
+        assert f"\n{name} " in table, name
+        assert kind.name == name
