@@ -202,7 +202,8 @@ def json_type(topic: str, key: str, value: object) -> str:
     raise ValueError(f"topic {topic}: field {key}: expected a number, boolean or string, got {type(value).__name__}")
 
 
-_UAV_RE = re.compile(r"^/uav(\d+)/(\w+)$")
+#: ``/uav{i}/<name>``: groups the UAV id and the name.
+UAV_TOPIC_RE = _UAV_RE = re.compile(r"^/uav(\d+)/(\w+)$")
 
 #: Per-UAV topics (``/uav{i}/<key>``) and global topics with a Foxglove well-known schema.
 FOXGLOVE_UAV_TOPICS = {"tf": "foxglove.FrameTransform", "fix": "foxglove.LocationFix"}

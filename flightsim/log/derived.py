@@ -4,13 +4,10 @@ the loop's sink is used as it is (:func:`with_derived_topics`), so the log is by
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 
-from flightsim.log.contract import LOG_TOPICS, DerivedTopic
+from flightsim.log.contract import LOG_TOPICS, UAV_TOPIC_RE, DerivedTopic
 from flightsim.log.sink import LogSink, RowWriter, row_writer
-
-_UAV_TOPIC = re.compile(r"^/uav(\d+)/(\w+)$")
 
 
 def with_derived_topics(sink: LogSink) -> LogSink:
@@ -36,7 +33,7 @@ class DerivedTopicsSink(LogSink):
         """The (topic, instance) pairs derived from ``topic`` (empty for most)."""
         out = self._instances.get(topic)
         if out is None:
-            m = _UAV_TOPIC.match(topic)
+            m = UAV_TOPIC_RE.match(topic)
             kinds = self._by_source.get(m.group(2), []) if m else []
             out = self._instances[topic] = [(f"/uav{m.group(1)}/{k.name}", k(int(m.group(1)))) for k in kinds]
         return out
