@@ -14,18 +14,18 @@ from typing import Any
 
 from flightsim import controllers
 from flightsim._version import __version__
-from flightsim.airframe import Airframe, aircraft_root, load_airframe
+from flightsim.airframe import Airframe, aircraft_folder, aircraft_root, load_airframe
 from flightsim.atmosphere import isa_density
 from flightsim.control import BoundsSchedule, Controller, ControllerContext
-from flightsim.disturbances import DisturbanceModel, NoDisturbance, WindowedDisturbance
+from flightsim.disturbances import DISTURBANCE_KINDS, DisturbanceModel, NoDisturbance, WindowedDisturbance
 from flightsim.errors import ScenarioError
 from flightsim.events import entry_lines, scheduled_events
-from flightsim.expressions import parse_expression_with_derivative, parse_expressions
+from flightsim.expressions import parse_expression_with_derivative
 from flightsim.faults import ActuatorFaults, ChannelFault, FaultModel, NoFault
 from flightsim.log.clock import epoch_ns
 from flightsim.log.contract import UAV_TOPICS, uav_topic
-from flightsim.network import LinkNetwork, LinkSpec, Network
-from flightsim.plants import make_plant
+from flightsim.network import LINK_EFFECTS, LinkNetwork, LinkSpec, Network
+from flightsim.plants import PlantKind, make_plant, plant_kind
 from flightsim.plants.base import Command, InitialCondition, Plant
 from flightsim.reference import ReferenceSignal
 from flightsim.scenario import LoadedScenario, Scenario, build_reference
@@ -144,6 +144,7 @@ def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork
             lk.delay_ticks,
             lk.loss_probability,
             tuple((w.start_s, math.inf if w.end_s is None else w.end_s) for w in lk.down),
+            tuple((LINK_EFFECTS.get(e.kind), e.kind_params()) for e in lk.effects),
         )
         for d in [(i, j)] if lk.one_way else [(i, j), (j, i)]:
             links[d] = spec
@@ -151,13 +152,14 @@ def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork
 
 
 def build_disturbance(sc: Scenario, uav: int) -> DisturbanceModel:
-    """The disturbances of UAV ``uav`` (1-based): per window ``(start_s, end_s]`` the expressions of
-    (dv in m/s^2, dw in rad/s^2) in the body frame, summed where windows overlap."""
+    """The disturbances of UAV ``uav`` (1-based): per window ``(start_s, end_s]`` its kind's term
+    (flightsim.disturbances.DISTURBANCE_KINDS: dv in m/s^2, dw in rad/s^2, body frame), summed where
+    windows overlap."""
     terms = []
     for d in sc.disturbances:
         if d.uav != uav:
             continue
-        f = parse_expressions([*d.dv_mps2, *d.dw_radps2], restricted=True)  # (dv, dw) in one call
+        f = DISTURBANCE_KINDS.get(d.kind).term(d, d.kind_params())
         terms.append((d.start_s, math.inf if d.end_s is None else d.end_s, f))
     return WindowedDisturbance(terms) if terms else NoDisturbance()
 
@@ -200,7 +202,7 @@ def _refuse_uncertainty_on_interfaced(loaded: LoadedScenario, uav: int, aircraft
     )
 
 
-def _split_failures(sc: Scenario, uav: int, plant_kind: str, af: Airframe) -> dict:
+def _split_failures(sc: Scenario, uav: int, plant: str, kind: PlantKind, af: Airframe) -> dict:
     """``{"split_failures": ...}`` for the plant of ``uav`` when the scenario sticks one of its split
     surfaces (scenario ``split_surface_faults``), else {} (every other plant is built as before).
     Refused, naming the field, on the analytic plant and on an aircraft without split surfaces."""
@@ -208,10 +210,10 @@ def _split_failures(sc: Scenario, uav: int, plant_kind: str, af: Airframe) -> di
     if not ks:
         return {}
     where = f"split_surface_faults[{ks[0]}]"
-    if plant_kind != "jsbsim":
+    if not kind.split_surfaces:
         raise ScenarioError(
             f"{where}: uav {uav}: a stuck split surface needs the JSBSim plant of an aircraft with split surfaces "
-            f"(the {plant_kind} plant flies the nominal's single aileron)"
+            f"(the {plant} plant flies the nominal's single aileron)"
         )
     from flightsim.aircraft_interface import interface_of
     from flightsim.plants.jsbsim_external import SplitFailure
@@ -256,6 +258,7 @@ class Assembly:
         self.loaded = loaded
         self.sc = sc
         self.plant_kind = plant or sc.plant
+        kind = plant_kind(self.plant_kind)  # what the plant can fly (flightsim.plants.PLANT_KINDS)
         self.controller_name = controller or sc.controller.name
         self.n = len(sc.uavs)
         self.dt = sc.dt_s
@@ -269,9 +272,9 @@ class Assembly:
         #: The failed physical checks of an aircraft flown with --allow-unphysical (flightsim.physical_checks);
         #: recorded in the run metadata only when set, so other logs do not change.
         self.unphysical = ""
-        if self.plant_kind == "analytic" and not (aircraft_root() / self.plant_aircraft / "airframe.yaml").is_file():
+        if kind.needs_airframe_yaml and aircraft_folder(self.plant_aircraft, aircraft_root()) is None:
             self.plant_note = (
-                f"the analytic plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
+                f"the {self.plant_kind} plant needs an airframe.yaml; {self.plant_aircraft!r} has none, "
                 f"so it flies the nominal aircraft {self.nominal_aircraft!r}"
             )
             self.plant_aircraft = self.nominal_aircraft
@@ -301,7 +304,7 @@ class Assembly:
                 # deflections and thrust the trimmed plant's actuators hold at t = 0 (what an autopilot reads
                 # from its servos when it engages): a bumpless start is bumpless on any plant
                 factors = draw_uncertainty(sc, i)
-                if factors and self.plant_kind == "jsbsim":
+                if factors and kind.interfaced_models:
                     _refuse_uncertainty_on_interfaced(loaded, i, self.plant_aircraft, self.plant_airframe)
                 self.uncertainty[i] = factors
                 plant_af = apply_uncertainty(self.plant_airframe, factors)
@@ -317,7 +320,7 @@ class Assembly:
                         f"(axial acceleration {ic_tp.axial_accel_mps2:+.3g} m/s^2 at t = 0)"
                     )
                 self.ics.append(ic)
-                split = _split_failures(sc, i, self.plant_kind, plant_af)
+                split = _split_failures(sc, i, self.plant_kind, kind, plant_af)
                 plant = make_plant(
                     self.plant_kind,
                     **split,

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 
 import yaml
 
+from flightsim.disturbances import DISTURBANCE_KINDS
+from flightsim.faults import fault_kind
 from flightsim.log.clock import log_time_ns, stamp
 from flightsim.scenario import Fault, Scenario
 
@@ -88,19 +90,9 @@ def _window(start: float, end: float | None) -> str:
 
 
 def _fault_text(f: Fault) -> str:
-    kind = f.kind
-    surf = f.channel != "thrust"
-    unit = "deg" if surf else "N"
-    if kind == "loss_of_effectiveness":
-        what = f"loss_of_effectiveness rho {f.rho:g}"
-    elif kind == "bias":
-        what = f"bias {getattr(f, f'bias_{unit}'):g} {unit}"
-    elif kind == "stuck":
-        what = f"stuck at {getattr(f, f'value_{unit}'):g} {unit}"
-    elif kind == "hard_over":
-        what = f"hard_over to the {'upper' if f.sign > 0 else 'lower'} limit"
-    else:
-        what = kind
+    """What a fault does, in its ``/events`` entry: its kind's text (flightsim.faults.FaultKind.describe),
+    where it acts and its ramp."""
+    what = fault_kind(f.kind).describe(f, "deg" if f.channel != "thrust" else "N")
     ramp = f", ramp {f.ramp_s:g} s" if f.ramp_s > 0 else ""
     return f"{what} at the {f.at}{ramp}"
 
@@ -121,7 +113,7 @@ def scheduled_events(sc: Scenario, dt: float, lines: dict[str, int] | None = Non
             add(f.end_s, INFO, f"uav{f.uav} {f.channel} fault ends ({f.kind}, on {win})", name)
     for k, d in enumerate(sc.disturbances):
         name, win = f"disturbances[{k}]", _window(d.start_s, d.end_s)
-        what = f"d_v = {list(d.dv_mps2)} m/s^2, d_w = {list(d.dw_radps2)} rad/s^2"
+        what = DISTURBANCE_KINDS.get(d.kind).describe(d, d.kind_params())  # (flightsim.disturbances)
         add(d.start_s, INFO, f"uav{d.uav} disturbance begins: {what}, on {win}", name)
         if d.end_s is not None:
             add(d.end_s, INFO, f"uav{d.uav} disturbance ends (on {win})", name)

@@ -24,12 +24,17 @@ import re
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic_core import PydanticCustomError
 
+from flightsim.disturbances import DISTURBANCE_KINDS
 from flightsim.errors import ScenarioError
 from flightsim.expressions import ExpressionError, first_failure, parse_expression, parse_expression_with_derivative
+from flightsim.faults import FAULT_KINDS, fault_kind, holding_kinds
 from flightsim.log.clock import NS_PER_S, epoch_ns
 from flightsim.log.contract import DEFAULT_RATES_HZ, UAV_TOPICS
+from flightsim.network import LINK_EFFECTS
+from flightsim.plants import PLANT_KINDS
 from flightsim.reference import PiecewiseReference
 from flightsim.yaml_input import (  # noqa: F401 (the limits and helpers, re-exported)
     MAX_ALIAS_NODES,
@@ -48,6 +53,37 @@ NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 ExprItem = Annotated[float | str, Field(union_mode="left_to_right")]
 Channel = Literal["thrust", "aileron", "elevator", "rudder"]
+
+
+def _one_of(names: tuple[str, ...]) -> str:
+    """``'a', 'b' or 'c'``: pydantic's wording of a Literal's choices (none: what to install)."""
+    if not names:
+        return "the name of an installed one (none is installed)"
+    quoted = [repr(n) for n in names]
+    return quoted[0] if len(quoted) == 1 else f"{', '.join(quoted[:-1])} or {quoted[-1]}"
+
+
+def _registered_in(table: Any) -> BeforeValidator:
+    """A name of ``table`` (a flightsim.registry.Registry: the fault kinds, the plant kinds), refused as
+    a Literal of its names would be (the table grows with a user's entries, so the schema asks it at
+    validation)."""
+
+    def check(v: Any) -> str:
+        if isinstance(v, str) and v in table:
+            return v
+        raise PydanticCustomError("literal_error", "Input should be {expected}", {"expected": _one_of(table.names())})
+
+    return BeforeValidator(check)
+
+
+#: A registered fault kind's name (flightsim.faults.FAULT_KINDS).
+FaultKindName = Annotated[str, _registered_in(FAULT_KINDS)]
+#: A registered plant kind's name (flightsim.plants.PLANT_KINDS).
+PlantName = Annotated[str, _registered_in(PLANT_KINDS)]
+#: A registered link effect's name (flightsim.network.LINK_EFFECTS).
+LinkEffectName = Annotated[str, _registered_in(LINK_EFFECTS)]
+#: A registered disturbance kind's name (flightsim.disturbances.DISTURBANCE_KINDS).
+DisturbanceKindName = Annotated[str, _registered_in(DISTURBANCE_KINDS)]
 
 #: Ceilings of one run (flightsim run --no-limits lifts them): ticks (duration_s / dt_s; 10^6 ticks of
 #: Task 1 take about 2.5 min and a 3.4 GB log here) and UAVs (the largest team measured, N = 100).
@@ -276,7 +312,8 @@ class ControllerSpec(Strict):
 
 class Fault(Strict):
     """An actuator fault per (12)/(16) on one UAV channel, active on (start_s, end_s] (end_s
-    omitted: to the end of the run); the kinds and their maps in flightsim.faults.
+    omitted: to the end of the run); the kinds and their maps in flightsim.faults (its table
+    ``FAULT_KINDS``: the shipped kinds below and any a user registers).
 
     ``loss_of_effectiveness``: rho * input; ``bias``: input + bias; ``stuck``: value;
     ``lock_in_place``: the position at onset; ``hard_over``: the position limit on the ``sign`` side;
@@ -287,7 +324,7 @@ class Fault(Strict):
 
     uav: Annotated[int, Field(ge=1)]
     channel: Channel
-    kind: Literal["loss_of_effectiveness", "bias", "stuck", "lock_in_place", "hard_over", "float"]
+    kind: FaultKindName
     start_s: NonNeg = 0.0
     end_s: Positive | None = None
     rho: Annotated[float, Field(ge=0, le=1)] = 1.0
@@ -316,14 +353,21 @@ class SplitSurfaceFault(Strict):
 
 class DisturbanceSpec(Strict):
     """The paper's d_v (body-axis acceleration, m/s^2) and d_w (body angular acceleration,
-    rad/s^2) on one UAV during (start_s, end_s]; each component a number or an expression in t
-    (flightsim.expressions)."""
+    rad/s^2) on one UAV during (start_s, end_s]. ``kind`` (a name of flightsim.disturbances'
+    ``DISTURBANCE_KINDS``): ``expression`` (default), each component of ``dv_mps2`` and ``dw_radps2`` a
+    number or an expression in t (flightsim.expressions); another kind takes its own ``params``."""
 
     uav: Annotated[int, Field(ge=1)]
     start_s: NonNeg = 0.0
     end_s: Positive | None = None
     dv_mps2: list[ExprItem] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
     dw_radps2: list[ExprItem] = Field(default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3)
+    kind: DisturbanceKindName = "expression"
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    def kind_params(self) -> Any:
+        """``params`` validated by the kind's ``Params`` model (checked when the scenario is loaded)."""
+        return DISTURBANCE_KINDS.get(self.kind).Params.model_validate(self.params)
 
 
 class Window(Strict):
@@ -333,18 +377,31 @@ class Window(Strict):
     end_s: Positive | None = None
 
 
+class LinkEffectSpec(Strict):
+    """An effect of a user's package on a link's messages: ``kind`` a name of flightsim.network's
+    ``LINK_EFFECTS``, ``params`` its parameters (checked against its ``Params``)."""
+
+    kind: LinkEffectName
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    def kind_params(self) -> Any:
+        """``params`` validated by the kind's ``Params`` model (checked when the scenario is loaded)."""
+        return LINK_EFFECTS.get(self.kind).Params.model_validate(self.params)
+
+
 class Link(Strict):
     """Faults of the link between two UAVs (an edge of ``graph.adjacency``): messages arrive
     ``delay_ticks`` ticks after they are sent (1 = the next tick, the ideal network), each is lost
     with probability ``loss_probability`` (seeded from the scenario seed and the link), and every
     message sent during a ``down`` window is lost. ``one_way``: only messages from ``between[0]`` to
-    ``between[1]`` (default: both directions)."""
+    ``between[1]`` (default: both directions). ``effects``: a user's link effects (:class:`LinkEffectSpec`)."""
 
     between: list[Annotated[int, Field(ge=1)]] = Field(min_length=2, max_length=2)
     one_way: bool = False
     delay_ticks: Annotated[int, Field(ge=1)] = 1
     loss_probability: Annotated[float, Field(ge=0, le=1)] = 0.0
     down: list[Window] = Field(default_factory=list)
+    effects: list[LinkEffectSpec] = Field(default_factory=list)
 
 
 class NetworkSpec(Strict):
@@ -392,7 +449,7 @@ class Scenario(Strict):
     name: str | None = None
     description: str = ""
     aircraft: str = "aerosonde"
-    plant: Literal["jsbsim", "analytic"] = "jsbsim"
+    plant: PlantName = "jsbsim"
     duration_s: Positive
     dt_s: Positive = 0.002
     seed: Annotated[int, Field(ge=0)] = 0
@@ -450,12 +507,12 @@ def _check(sc: Scenario, src: str) -> list[str]:
     _check_controller(sc, src, bad, errs)
     _check_faults(sc, bad)
     _check_split_surface_faults(sc, bad)
-    _check_disturbances(sc, bad)
+    _check_disturbances(sc, src, bad, errs)
     _check_environment(sc, bad)
     from flightsim.uncertainty import check_uncertainty
 
     check_uncertainty(sc, bad)  # plant uncertainty: names, distributions, the drawn values
-    _check_network(sc, bad)
+    _check_network(sc, src, bad, errs)
     _check_decimation(sc, bad)
     _check_start_time(sc, bad)
     return errs
@@ -669,40 +726,36 @@ def _check_controller(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None
             errs.extend(format_validation_error(e, src, gm, ("controller", "gains", cname)).splitlines())
 
 
-def _check_disturbances(sc: Scenario, bad: Any) -> None:
-    """``disturbances``: a UAV id in 1..n, end after start, each component a restricted expression."""
+def turbulent_plants() -> str:
+    """The plant kinds that fly a turbulence model, as a message names them (``jsbsim``)."""
+    return " or ".join(n for n, k in PLANT_KINDS.items() if k.turbulence)
+
+
+def _check_disturbances(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
+    """``disturbances``: a UAV id in 1..n, end after start; its kind's ``params`` valid for the kind's
+    ``Params``, the ``expression`` fields only with that kind, and the kind's own checks (an expression
+    kind: each component a restricted expression, finite over its window)."""
     n = len(sc.uavs)
-    seen: dict[tuple, str | None] = {}
+    zero = [0.0, 0.0, 0.0]
     for k, d in enumerate(sc.disturbances):
         p = f"disturbances[{k}]"
         if d.uav > n:
             bad(f"{p}.uav", f"expected a UAV id in 1..{n}, got {d.uav}")
         if d.end_s is not None and not d.end_s > d.start_s:
             bad(f"{p}.end_s", f"expected end_s > start_s = {d.start_s}")
+        kind = DISTURBANCE_KINDS.get(d.kind)
+        if kind is not DISTURBANCE_KINDS.get("expression"):
+            for fld in ("dv_mps2", "dw_radps2"):
+                if getattr(d, fld) != zero:
+                    bad(f"{p}.{fld}", f"only used with kind expression (kind is {d.kind}); its parameters go in params")
+        try:
+            params = kind.Params.model_validate(d.params)
+        except ValidationError as e:
+            errs.extend(format_validation_error(e, src, kind.Params, ("disturbances", k, "params")).splitlines())
+            continue
         t1 = sc.duration_s if d.end_s is None else min(d.end_s, sc.duration_s)
-        for fld in ("dv_mps2", "dw_radps2"):
-            for j, ex in enumerate(getattr(d, fld)):
-                key = (ex, d.start_s, t1)
-                if key not in seen:  # (a dense file repeats its terms: each compiled and sampled once)
-                    seen[key] = _disturbance_problem(ex, d.start_s, t1)
-                if seen[key] is not None:
-                    bad(f"{p}.{fld}[{j}]", seen[key])
-
-
-def _disturbance_problem(ex: float | str, t0: float, t1: float) -> str | None:
-    """What is wrong with one disturbance term on its window [t0, t1] (s): outside the restricted
-    set, or not finite at a sampled time; None when it is fine."""
-    if isinstance(ex, float):
-        return None if math.isfinite(ex) else f"expected a finite number, got {ex!r}"
-    try:
-        f = parse_expression(ex, restricted=True)
-    except ExpressionError as e:
-        return str(e)
-    fail = first_failure(f, check_times(t0, max(t1, t0)))
-    if fail is None:
-        return None
-    return (f"{clip(repr(ex))} is not finite at t = {fail[0]:g} s ({fail[1]}); expected a disturbance finite over "
-            f"its window [{t0:g}, {t1:g}] s")  # fmt: skip
+        for fld, why in kind.problems(d, params, check_times, t1):
+            bad(f"{p}.{fld}", why)
 
 
 def _check_environment(sc: Scenario, bad: Any) -> None:
@@ -710,8 +763,9 @@ def _check_environment(sc: Scenario, bad: Any) -> None:
     tb = sc.environment.turbulence
     if tb.model == "dryden" and tb.severity == 0:
         bad("environment.turbulence.severity", "expected 1..7 with model dryden (JSBSim switches the model off at 0)")
-    if tb.model == "dryden" and sc.plant == "analytic":
-        bad("environment.turbulence.model", "dryden needs plant jsbsim (the analytic plant has no turbulence model)")
+    if tb.model == "dryden" and not PLANT_KINDS.get(sc.plant).turbulence:
+        bad("environment.turbulence.model", f"dryden needs plant {turbulent_plants()} (the {sc.plant} plant has no "
+            "turbulence model)")  # fmt: skip
 
 
 def _bound_times(c: Constraints, t0: float, t1: float) -> list[float]:
@@ -753,14 +807,17 @@ def _overlap(a0: float, a1: float | None, b0: float, b1: float | None) -> bool:
 
 
 def _check_faults(sc: Scenario, bad: Any) -> None:
-    """Per fault: UAV id, window, ramp, the fields its kind uses; across faults: two that hold one
-    channel at a value at the same time contradict each other."""
-    from flightsim.faults import HOLDING_KINDS
-
+    """Per fault: UAV id, window, ramp, the fields its kind uses (its ``params`` and ``required`` in the
+    fault-kind table); across faults: two that hold one channel at a value at the same time contradict
+    each other."""
     n = len(sc.uavs)
-    used = {"loss_of_effectiveness": {"rho"}, "bias": {"bias"}, "stuck": {"value"}, "hard_over": {"sign"}}
+    owners = {
+        name: [k for k, kind in FAULT_KINDS.items() if name in kind.params] for name in ("rho", "bias", "value", "sign")
+    }
+    holding = holding_kinds()
     for k, f in enumerate(sc.faults):
         p = f"faults[{k}]"
+        kind = fault_kind(f.kind)
         if f.uav > n:
             bad(f"{p}.uav", f"expected a UAV id in 1..{n}, got {f.uav}")
         if f.end_s is not None and not f.end_s > f.start_s:
@@ -773,33 +830,30 @@ def _check_faults(sc: Scenario, bad: Any) -> None:
             if getattr(f, fld) is not None:
                 want = f"{fld.split('_')[0]}_{unit}"
                 bad(f"{p}.{fld}", f"not used on channel {f.channel}; use {want}")
-        wants = used.get(f.kind, set())
-        if f.kind == "bias" and getattr(f, f"bias_{unit}") is None:
-            bad(f"{p}.bias_{unit}", "required for kind bias")
-        if f.kind == "stuck" and getattr(f, f"value_{unit}") is None:
-            bad(f"{p}.value_{unit}", "required for kind stuck")
-        if f.kind == "hard_over" and f.sign is None:
-            bad(f"{p}.sign", "required for kind hard_over: 1 (to the upper limit) or -1 (to the lower limit)")
-        if f.kind != "loss_of_effectiveness" and f.rho != 1.0:
-            bad(f"{p}.rho", f"only used with kind loss_of_effectiveness (kind is {f.kind})")
-        for name, fld in (("bias", f"bias_{unit}"), ("value", f"value_{unit}"), ("sign", "sign")):
-            if name not in wants and getattr(f, fld) is not None:
-                owner = {"bias": "bias", "value": "stuck", "sign": "hard_over"}[name]
-                bad(f"{p}.{fld}", f"only used with kind {owner} (kind is {f.kind})")
-        if f.kind == "float" and not surface:
-            bad(f"{p}.kind", "float applies to a control surface (aileron, elevator, rudder), not thrust")
+        fields = {"rho": "rho", "bias": f"bias_{unit}", "value": f"value_{unit}", "sign": "sign"}
+        for name, hint in kind.required.items():
+            if getattr(f, fields[name]) is None:
+                bad(f"{p}.{fields[name]}", f"required for kind {f.kind}{hint}")
+        for name, fld in fields.items():
+            unset = f.rho == 1.0 if name == "rho" else getattr(f, fld) is None
+            if name not in kind.params and not unset:
+                who = owners[name]
+                owner = f"kind {who[0]}" if len(who) == 1 else f"kinds {', '.join(who)}" if who else "no kind"
+                bad(f"{p}.{fld}", f"only used with {owner} (kind is {f.kind})")
+        if kind.surfaces_only and not surface:
+            bad(f"{p}.kind", f"{f.kind} applies to a control surface (aileron, elevator, rudder), not thrust")
     for k, f in enumerate(sc.faults):
-        if f.kind not in HOLDING_KINDS:
+        if f.kind not in holding:
             continue
         for j in range(k):
             g = sc.faults[j]
-            if (g.kind in HOLDING_KINDS and (g.uav, g.channel) == (f.uav, f.channel)
+            if (g.kind in holding and (g.uav, g.channel) == (f.uav, f.channel)
                     and _overlap(f.start_s, f.end_s, g.start_s, g.end_s)):  # fmt: skip
                 bad(
                     f"faults[{k}]",
                     f"contradicts faults[{j}]: {f.kind} and {g.kind} both hold uav {f.uav} {f.channel} at a value "
-                    f"at the same time (windows overlap); expected at most one of stuck, lock_in_place, "
-                    "hard_over, float per channel at a time",
+                    f"at the same time (windows overlap); expected at most one of {', '.join(holding)} "
+                    "per channel at a time",
                 )
                 break
 
@@ -818,8 +872,9 @@ def _check_split_surface_faults(sc: Scenario, bad: Any) -> None:
         seen[(f.uav, f.surface)] = k
 
 
-def _check_network(sc: Scenario, bad: Any) -> None:
-    """Links join UAVs that exist and are graph neighbours; each directed link is set once."""
+def _check_network(sc: Scenario, src: str, bad: Any, errs: list[str]) -> None:
+    """Links join UAVs that exist and are graph neighbours; each directed link is set once; each effect's
+    ``params`` valid for its kind."""
     n = len(sc.uavs)
     A = sc.graph.adjacency
     seen: dict[tuple[int, int], int] = {}
@@ -840,6 +895,13 @@ def _check_network(sc: Scenario, bad: Any) -> None:
         for w, win in enumerate(lk.down):
             if win.end_s is not None and not win.end_s > win.start_s:
                 bad(f"{p}.down[{w}].end_s", f"expected end_s > start_s = {win.start_s}")
+        for m, eff in enumerate(lk.effects):
+            kind = LINK_EFFECTS.get(eff.kind)
+            try:
+                kind.Params.model_validate(eff.params)
+            except ValidationError as e:
+                at = ("network", "links", k, "effects", m, "params")
+                errs.extend(format_validation_error(e, src, kind.Params, at).splitlines())
         if not ok:
             continue
         for d in [(i, j)] if lk.one_way else [(i, j), (j, i)]:

@@ -227,6 +227,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
         (
             "flightsim._version",
             "flightsim.errors",
+            "flightsim.registry",
             "flightsim.resources",
             "flightsim.expressions",
             "flightsim.yaml_input",
@@ -244,6 +245,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
             "flightsim.jsbsim_files",
             "flightsim.log",  # (the package: the sink interface)
             "flightsim.log.sink",
+            "flightsim.log.derived",
             "flightsim.log.contract",
             "flightsim.log.clock",
             "flightsim.log.files",
@@ -393,7 +395,6 @@ NOT_DEFERRING: dict[str, set[str]] = {
     "flightsim.scenario": {
         "flightsim.airframe",
         "flightsim.errors",
-        "flightsim.faults",
         "flightsim.uncertainty",
     },
     "flightsim.studies.claims": {"flightsim.analysis.compare", "flightsim.log.reader", "flightsim.scenario"},
