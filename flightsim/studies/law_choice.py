@@ -38,7 +38,7 @@ CANDIDATES: dict[str, tuple[str, dict[str, Any]]] = {
 
 
 #: train seeds per family for a candidate (default: --count)
-COUNTS = {"c60s": 10}
+COUNTS: dict[str, int] = {}
 
 
 def laws() -> list[Law]:
