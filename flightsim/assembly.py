@@ -9,7 +9,7 @@ import dataclasses
 import json
 import math
 import platform
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from typing import Any
 
 from flightsim import controllers
@@ -135,8 +135,13 @@ def build_faults(sc: Scenario, uav: int, af: Airframe) -> FaultModel:
     return ActuatorFaults(fs, {ch: (a.lo, a.hi) for ch, a in af.actuators.items()})
 
 
-def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork:
-    """The scenario's network: ideal links except those ``network.links`` sets."""
+def build_network(
+    sc: Scenario, neighbours: dict[int, list[int]], receivers: Collection[int] | None = None
+) -> LinkNetwork:
+    """The scenario's network: ideal links except those ``network.links`` sets. ``receivers``: only
+    the links into these UAVs (ids from 1; a worker's share of a run over several processes,
+    flightsim.multicore): each link has its own queue and loss stream, so those links carry the same
+    messages as in the whole network."""
     links: dict[tuple[int, int], LinkSpec] = {}
     for lk in sc.network.links:
         i, j = lk.between
@@ -147,6 +152,9 @@ def build_network(sc: Scenario, neighbours: dict[int, list[int]]) -> LinkNetwork
         )
         for d in [(i, j)] if lk.one_way else [(i, j), (j, i)]:
             links[d] = spec
+    if receivers is not None:
+        neighbours = {i: js for i, js in neighbours.items() if i in receivers}
+        links = {d: spec for d, spec in links.items() if d[1] in receivers}
     return LinkNetwork(neighbours, links, seed=sc.seed, dt=sc.dt_s)
 
 
@@ -239,7 +247,10 @@ class Assembly:
     ``instrument(role, uav, obj) -> obj``, when given, is handed each object as it is built (role
     ``"plant"``, ``"controller"`` or ``"faults"`` with the UAV's id; ``"network"`` with uav 0) and
     what it returns is used instead: the way benchmarks time and tests wrap or replace the parts of a
-    run. The plants are closed if building any part fails."""
+    run. ``uavs``: build the plant, controller, faults and disturbance of these UAVs only (ids from 1;
+    ``plants`` and the other lists then hold theirs, in id order; a share of a run over several
+    processes, flightsim.multicore); everything else (initial conditions, metadata) is of every UAV.
+    The plants are closed if building any part fails."""
 
     def __init__(
         self,
@@ -250,6 +261,7 @@ class Assembly:
         aircraft: str | None = None,
         instrument: Instrument | None = None,
         reference: ReferenceSignal | None = None,
+        uavs: Collection[int] | None = None,
     ) -> None:
         wrap: Instrument = instrument or _as_built
         sc = loaded.model
@@ -317,6 +329,8 @@ class Assembly:
                         f"(axial acceleration {ic_tp.axial_accel_mps2:+.3g} m/s^2 at t = 0)"
                     )
                 self.ics.append(ic)
+                if uavs is not None and i not in uavs:
+                    continue
                 split = _split_failures(sc, i, self.plant_kind, plant_af)
                 plant = make_plant(
                     self.plant_kind,
