@@ -122,6 +122,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     from flightsim.sim import EndReason, Simulation
 
     _check_aircraft_option(args)
+    if args.processes < 1:
+        raise FlightsimError(f"--processes: expected a number of processes >= 1, got {args.processes}")
     loaded = load_scenario(args.scenario, limits=not args.no_limits)
     sc = loaded.model
     plant = args.plant or sc.plant
@@ -142,7 +144,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     try:  # the set-up (aircraft, trim, kernels) before any log exists: Ctrl-C here leaves none
         if not args.quiet:
             notice.start()
-        sim = Simulation(loaded, plant=plant, controller=ctrl, aircraft=args.aircraft)
+        if args.processes > 1:
+            from flightsim.multicore import MulticoreSimulation
+
+            sim = MulticoreSimulation(
+                loaded, processes=args.processes, plant=plant, controller=ctrl, aircraft=args.aircraft
+            )
+        else:
+            sim = Simulation(loaded, plant=plant, controller=ctrl, aircraft=args.aircraft)
     except BaseException as e:
         notice.cancel()
         if not isinstance(e, KeyboardInterrupt):
@@ -554,6 +563,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="fly runs beyond the ceilings of ticks (duration_s / dt_s, 10^6) and UAVs (100)",
     )
     r.add_argument("-q", "--quiet", action="store_true", help="no progress bar or set-up notice")
+    r.add_argument(
+        "--processes", type=int, default=1, metavar="N", help="step the UAVs in N worker processes, one per core "
+        "(default 1: this process); the same log (docs/performance.md, one run over several cores)"
+    )  # fmt: skip
     r.add_argument(
         "--live",
         action="store_true",

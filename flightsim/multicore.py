@@ -46,6 +46,8 @@ import multiprocessing as mp
 import os
 import pickle
 import signal
+import sys
+import time
 import traceback
 from array import array
 from collections.abc import Callable, Sequence
@@ -70,6 +72,8 @@ _HEADER = 8
 _MSG = 8
 #: Tape floats reserved per UAV and slot (a longer tape goes through the pipe instead).
 _TAPE_PER_UAV = 512
+#: Non-blocking tries at the exchange before a worker sleeps on its semaphore (about 0.1 us each).
+_SPIN = 2000
 #: Seconds between two looks at the abort flag and the other processes while waiting.
 _POLL_S = 0.05
 
@@ -105,14 +109,14 @@ def _topic_codes(ids: Sequence[int]) -> dict[str, int]:
 
 class _Layout:
     """Where worker ``w``'s slot ``s`` and its parts are in the shared buffer (float indices); index 0
-    is the abort flag."""
+    is the abort flag, index 1 + w worker w's CPU time (s) over its ticks, written when it stops."""
 
     def __init__(self, share_sizes: Sequence[int]) -> None:
         self.sizes = list(share_sizes)
         self.cap = [_TAPE_PER_UAV * n + 1024 for n in self.sizes]
         self.slot = [_HEADER + n + _MSG * n + c for n, c in zip(self.sizes, self.cap)]
         self.base: list[int] = []
-        pos = 1
+        pos = 1 + len(self.sizes)
         for size in self.slot:
             self.base.append(pos)
             pos += SLOTS * size
@@ -268,8 +272,7 @@ def _worker(
     groups: list[list[int]],
     conn: Any,
     raw: Any,
-    free: list[Any],
-    arrive: list[Any],
+    sems: tuple[list[Any], list[Any], list[Any]],
 ) -> None:
     """Worker ``w``: build the share ``groups[w]``, then step it tick by tick (module docstring)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to take
@@ -281,16 +284,33 @@ def _worker(
         conn.send_bytes(pickle.dumps(_pickled_error(e, where)))
         return
     try:
-        _step_share(w, asm, groups, conn, raw, free, arrive, where)
+        _step_share(w, asm, groups, conn, raw, sems, where)
     except (_Abort, BrokenPipeError, EOFError):
         pass
     finally:
         for p in asm.plants:
             p.close()
+    # no interpreter teardown (about a second with JSBSim and numba loaded): nothing is left to flush
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
-def _wait(sem: Any, mv: memoryview, ppid: int) -> None:
-    """Take one token of ``sem``; raise _Abort when the parent sets the abort flag or is gone."""
+def _wait(sem: Any, mv: memoryview, ppid: int, spin: int = 0) -> None:
+    """Take one token of ``sem``, trying ``spin`` times without blocking first (a peer on the other
+    core is often a few microseconds away: no sleep, no wake-up); raise _Abort when the parent sets the
+    abort flag or is gone."""
+    take = sem.acquire
+    for _ in range(spin):
+        if take(False):
+            break
+    else:
+        _block(sem, mv, ppid)
+    if mv[0] != 0.0:
+        raise _Abort
+
+
+def _block(sem: Any, mv: memoryview, ppid: int) -> None:
     while not sem.acquire(timeout=_POLL_S):
         if mv[0] != 0.0 or os.getppid() != ppid:
             raise _Abort
@@ -304,27 +324,51 @@ def _step_share(
     groups: list[list[int]],
     conn: Any,
     raw: Any,
-    free: list[Any],
-    arrive: list[Any],
+    sems: tuple[list[Any], list[Any], list[Any]],
     where: str,
 ) -> None:
+    """Worker ``w``'s loop over its built share: its network replica, tape and phases, then, on the
+    parent's go, its ticks; its CPU time over them left in the shared buffer."""
     ids = groups[w]
-    all_ids = asm.ids
-    mine = set(ids)
-    replica = build_network(asm.sc, asm.neighbours, receivers=mine)
+    replica = build_network(asm.sc, asm.neighbours, receivers=set(ids))
     outbox = _Outbox(replica)
-    tape = _Tape(_topic_codes(all_ids))
+    tape = _Tape(_topic_codes(asm.ids))
     tick = _Tick(_Share(asm, ids, outbox), tape)
     layout = _Layout([len(g) for g in groups])
     mv = memoryview(raw).cast("B").cast("d")
-    ppid = os.getppid()
-    n_workers = len(groups)
     # the senders whose messages reach this worker's UAVs, per worker: (index in its share, id)
     heard = {j for i in ids for j in asm.neighbours[i]}
     senders = [[(j, i) for j, i in enumerate(g) if i in heard] for g in groups]
     conn.send_bytes(b"built")
     if conn.recv_bytes() != b"go":
         return
+    cpu0 = time.process_time()
+    try:
+        _ticks(w, asm, groups, conn, mv, layout, sems, where, tick, tape, outbox, replica, senders)
+    finally:
+        mv[1 + w] = time.process_time() - cpu0
+
+
+def _ticks(
+    w: int,
+    asm: Assembly,
+    groups: list[list[int]],
+    conn: Any,
+    mv: memoryview,
+    layout: _Layout,
+    sems: tuple[list[Any], list[Any], list[Any]],
+    where: str,
+    tick: _Tick,
+    tape: _Tape,
+    outbox: _Outbox,
+    replica: Any,
+    senders: list[list[tuple[int, int]]],
+) -> None:
+    """Worker ``w``'s ticks, each written into its slot, announced and exchanged (module docstring)."""
+    free, ready, arrive = sems
+    ids = groups[w]
+    ppid = os.getppid()
+    n_workers = len(groups)
     ticks, dt = asm.ticks, asm.dt
     phase, code, extra = 0, _GO, None
     try:
@@ -401,13 +445,15 @@ def _step_share(
         mv[m0 : m0 + len(ids)] = array("d", [mm[i] for i in ids])
         done = len(tick.applied)
         mv[h : h + _HEADER] = array("d", (k, n_tape, end_a, end_b, code, done, len(sent), 1.0 if extras else 0.0))
-        conn.send_bytes(pickle.dumps(extras, protocol=pickle.HIGHEST_PROTOCOL) if extras else b"")
+        if extras:  # (on the pipe before the slot is announced: the parent reads it after)
+            conn.send_bytes(pickle.dumps(extras, protocol=pickle.HIGHEST_PROTOCOL))
+        ready[w].release()
         # the exchange: every worker's slot for tick k written, then every message into the replica
         for v in range(n_workers):
             if v != w:
                 arrive[v].release()
         for _ in range(n_workers - 1):
-            _wait(arrive[w], mv, ppid)
+            _wait(arrive[w], mv, ppid, _SPIN)
         if any(mv[layout.at(v, k)[0] + 4] != _GO for v in range(n_workers)):
             break  # the run ends at this tick
         for v in range(n_workers):
@@ -460,6 +506,8 @@ class MulticoreSimulation(Simulation):
         self.processes = len(self.groups)
         self._procs: list[Any] = []
         self._conns: list[Any] = []
+        #: Per worker its CPU time (s) over its ticks (set when the workers are stopped).
+        self.worker_cpu_s: list[float] = []
         self._start()
 
     # -- the workers --------------------------------------------------------------------------------
@@ -471,13 +519,15 @@ class MulticoreSimulation(Simulation):
         self._mv = memoryview(self._raw).cast("B").cast("d")
         n = self.processes
         self._free = [ctx.Semaphore(SLOTS) for _ in range(n)]
+        self._ready = [ctx.Semaphore(0) for _ in range(n)]
         self._arrive = [ctx.Semaphore(0) for _ in range(n)]
+        sems = (self._free, self._ready, self._arrive)
         try:
             for w in range(n):
                 here, there = ctx.Pipe()
                 p = ctx.Process(
                     target=_worker,
-                    args=(w, self.loaded, self.build, self.groups, there, self._raw, self._free, self._arrive),
+                    args=(w, self.loaded, self.build, self.groups, there, self._raw, sems),
                     name=f"flightsim-worker-{w + 1}",
                     daemon=True,
                 )
@@ -492,6 +542,17 @@ class MulticoreSimulation(Simulation):
         except BaseException:
             self.close()
             raise
+
+    def _wait_ready(self, w: int, interrupted: list[bool]) -> None:
+        """Until worker ``w`` announces its next slot; WorkerError when a worker exited,
+        KeyboardInterrupt on Ctrl-C."""
+        sem = self._ready[w]
+        while not sem.acquire(timeout=_POLL_S):
+            if interrupted[0]:
+                raise KeyboardInterrupt
+            for v, p in enumerate(self._procs):
+                if not p.is_alive():
+                    raise WorkerError(self._died(v))
 
     def _recv(self, w: int, interrupted: list[bool] | None) -> bytes:
         """The next message of worker ``w``; WorkerError when it exited, KeyboardInterrupt on Ctrl-C."""
@@ -525,7 +586,7 @@ class MulticoreSimulation(Simulation):
             return
         if getattr(self, "_mv", None) is not None:
             self._mv[0] = 1.0
-        for s in (*self._free, *self._arrive):
+        for s in (*self._free, *self._ready, *self._arrive):
             for _ in range(self.processes):
                 s.release()
         for c in self._conns:
@@ -539,6 +600,7 @@ class MulticoreSimulation(Simulation):
                 p.terminate()
                 p.join(5.0)
         self._procs, self._conns = [], []
+        self.worker_cpu_s = [self._mv[1 + w] for w in range(self.processes)]
 
     def __del__(self) -> None:
         try:
@@ -621,10 +683,11 @@ class _Replay:
         self.last: dict[int, dict] = {}  # per topic code, its last record from the extras
 
     def read(self, w: int, k: int, interrupted: list[bool]) -> _Slot:
-        msg = self.sim._recv(w, interrupted)
+        self.sim._wait_ready(w, interrupted)
         mv, layout = self.sim._mv, self.sim.layout
         h, m0, s0, t0 = layout.at(w, k)
         hdr = mv[h : h + _HEADER].tolist()
+        msg = self.sim._recv(w, interrupted) if hdr[7] else b""
         s = _Slot()
         s.k = int(hdr[0])
         if s.k != k:
