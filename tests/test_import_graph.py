@@ -273,7 +273,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
         ),
     ),
     ("scenario", ("flightsim.scenario", "flightsim.events", "flightsim.distributions")),
-    ("loop", ("flightsim.assembly", "flightsim.sim")),
+    ("loop", ("flightsim.assembly", "flightsim.sim", "flightsim.multicore")),
     (
         "log writers, analysis, studies",
         (
