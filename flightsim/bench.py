@@ -237,10 +237,20 @@ def _load(
 
 
 def _make_sim(
-    loaded: Any, sink: Any, plant: str, controller: str, aircraft: str | None = None, instrument: Any = None
+    loaded: Any,
+    sink: Any,
+    plant: str,
+    controller: str,
+    aircraft: str | None = None,
+    instrument: Any = None,
+    processes: int = 1,
 ) -> Any:
     from flightsim.sim import Simulation
 
+    if processes > 1:  # the UAVs over worker processes (flightsim.multicore; started here, not timed)
+        from flightsim.multicore import MulticoreSimulation
+
+        return MulticoreSimulation(loaded, sink, processes, plant=plant, controller=controller, aircraft=aircraft)
     return Simulation(loaded, sink, plant=plant, controller=controller, aircraft=aircraft, instrument=instrument)
 
 
@@ -277,6 +287,7 @@ def bench_closed_loop(
     live: bool = False,
     aircraft: str | None = None,
     repeat: int = DEFAULT_REPEAT,
+    processes: int = 1,
 ) -> dict[str, Any]:
     """Fly ``scenario_path`` (optionally shortened to ``duration_s``, or scaled to ``uavs`` UAVs on a
     ``graph``) ``repeat`` times in rounds, each round the logged run, the run without logging and the
@@ -287,7 +298,10 @@ def bench_closed_loop(
     spreads, and the instrumented split of the cost per UAV-step (us) into plant, controller, faults
     and network, sink and the rest. ``writer``: the MCAP writer (``process``, ``inline`` or ``sdk``,
     flightsim.log.foxglove.open_log); ``live``: also serve the run (a flightsim.log.live.LiveServer on
-    a free loopback port, no client, not paced), as ``flightsim run --live --realtime 0`` does."""
+    a free loopback port, no client, not paced), as ``flightsim run --live --realtime 0`` does.
+    ``processes`` > 1: the logged and unlogged runs step the UAVs in that many worker processes
+    (flightsim.multicore; the bare pass stays one process, the instrumented run too), their CPU time
+    over the ticks reported as ``workers_cpu``."""
     from flightsim.log.foxglove import open_log as _open_log
     from flightsim.log.sink import NullSink
 
@@ -303,10 +317,15 @@ def bench_closed_loop(
     if repeat < 1:
         raise ValueError(f"--repeat: expected at least 1 round, got {repeat}")
 
+    workers_cpu: list[float] = []  # per multicore run: its workers' CPU time (s) over the ticks
+
     def run(sim: Any) -> tuple[float, Any]:
         t0 = time.perf_counter()
         res = sim.run()
-        return time.perf_counter() - t0, res
+        wall = time.perf_counter() - t0
+        if hasattr(sim, "worker_cpu_s"):  # (the instrumented run is one process)
+            workers_cpu.append(sum(sim.worker_cpu_s))
+        return wall, res
 
     load_start = _load_average()
     walls: list[float] = []
@@ -320,7 +339,7 @@ def bench_closed_loop(
         sc = loaded.model
         # 0. warm-up, not timed: one-time costs (imports, numba's cache, JSBSim's first model load)
         warm = _load(scenario_path, 4 * sc.dt_s, True, uavs, graph)
-        sim = _make_sim(warm, NullSink(), plant, controller, aircraft)
+        sim = _make_sim(warm, NullSink(), plant, controller, aircraft, processes=processes)
         sim.run()
         n_uav, flown = sim.parts.n, sim.parts.plant_aircraft
         log_path = Path(tmp) / "wall.mcap"
@@ -330,12 +349,16 @@ def bench_closed_loop(
             for part in ("logged", "nolog", "bare") if r % 2 == 0 else ("bare", "nolog", "logged"):
                 if part == "logged":
                     cpu0 = _cpu_s()
-                    wall, res = run(_make_sim(loaded, open_log(log_path, sc, writer), plant, controller, aircraft))
+                    logged_sim = _make_sim(loaded, None, plant, controller, aircraft, processes=processes)
+                    logged_sim.sink = open_log(log_path, sc, writer)
+                    wall, res = run(logged_sim)
                     cpus.append(tuple(b - a for a, b in zip(cpu0, _cpu_s())))
                     walls.append(wall)
                     ticks = res.ticks
                 elif part == "nolog":
-                    nologs.append(run(_make_sim(unlogged, NullSink(), plant, controller, aircraft))[0])
+                    nologs.append(
+                        run(_make_sim(unlogged, NullSink(), plant, controller, aircraft, processes=processes))[0]
+                    )
                 else:
                     bares.append(bare_plant_seconds(n_uav, ticks, flown, bare_cpus))
         log_bytes = log_path.stat().st_size
@@ -383,6 +406,7 @@ def bench_closed_loop(
         "writer": writer,
         "live": live,
         "graph": graph if uavs is not None else "scenario",
+        "processes": processes,
         "end": res.reason.value,
         "uavs": n_uav,
         "ticks": ticks,
@@ -404,6 +428,7 @@ def bench_closed_loop(
             "writer_cpu_us": [per(c[1]) for c in cpus],
             "bare_plant_cpu_us": [per(c) for c in bare_cpus],
             "cpu_ratio": cpu_ratios,
+            "workers_cpu_us": [per(c) for c in workers_cpu],
         },
         "overhead_ratio": median(ratios),
         "overhead_ratio_range": [min(ratios), max(ratios)],
@@ -428,6 +453,8 @@ def bench_closed_loop(
             "loop_cpu": median([per(c[0]) for c in cpus]),
             "writer_cpu": median([per(c[1]) for c in cpus]),
             "bare_plant_cpu": median([per(c) for c in bare_cpus]),
+            # with processes > 1: the workers' CPU over their ticks, per UAV-step (logged and unlogged runs)
+            "workers_cpu": median([per(c) for c in workers_cpu]) if workers_cpu else 0.0,
         },
         "instrumented_per_uav_step_us": split,
         "instrumented_calls_per_uav_step": calls / uav_steps,
@@ -626,6 +653,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.repeat < 1:
         print(f"error: --repeat: expected at least 1 round, got {args.repeat}", file=sys.stderr)
         return 1
+    if args.processes < 1:
+        print(f"error: --processes: expected at least 1 process, got {args.processes}", file=sys.stderr)
+        return 1
     if args.against:
         try:
             ab = bench_against(args, args.against)
@@ -658,6 +688,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         live=args.live,
         aircraft=args.aircraft,
         repeat=args.repeat,
+        processes=args.processes,
     )
     out: dict[str, Any] = {
         "machine": _machine(),
@@ -697,9 +728,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def _print_costs(c: dict[str, Any], b: dict[str, float] | None) -> None:
     """The closed-loop (and bare JSBSim) cost lines of one aircraft."""
     p, s = c["per_uav_step_us"], c["instrumented_per_uav_step_us"]
+    procs = f", {c['processes']} processes" if c.get("processes", 1) > 1 else ""
     print(
         f"closed loop {c['scenario']} ({c['plant']}, aircraft {c['aircraft']}, {c['controller']}, {c['uavs']} UAVs, "
         f"graph {c['graph']}, {c['sim_time_s']:g} s, log {c['log']}, writer {c['writer']}"
+        f"{procs}"
         f"{', live' if c['live'] else ''}, {c['end']}): wall {c['wall_s']:.2f} s "
         f"({c['realtime_factor']:.2f}x real time), without logging {c['wall_no_log_s']:.2f} s"
     )
@@ -767,6 +800,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         "foxglove-sdk package's writer",
     )  # fmt: skip
     b.add_argument("--live", action="store_true", help="also serve the run live (no client, not paced)")
+    b.add_argument(
+        "--processes", type=int, default=1, metavar="N",
+        help="step the UAVs of the logged and unlogged runs in N worker processes (default 1; flightsim.multicore)",
+    )  # fmt: skip
     b.add_argument("--steps", type=int, default=0, help="also time N bare FGFDMExec.run() steps alone")
     b.add_argument("--memory", nargs=2, metavar=("S1", "S2"), help="peak RSS of runs of S1 and S2 seconds")
     b.set_defaults(func=cmd_bench)
