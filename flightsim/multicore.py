@@ -1,43 +1,48 @@
-"""One run over several processes: the UAVs spread over worker processes, the log written by this one.
+"""One run over several processes: the UAVs in shares, one process per share, the log written by this one.
 
 ``flightsim run --processes P`` (and ``flightsim bench --processes P``) flies a scenario with
-:class:`MulticoreSimulation`: P worker processes (``spawn``; no JSBSim instance crosses a fork) each
-build and step a contiguous share of the UAVs (plants, controllers, faults, disturbances: the phases of
-:class:`flightsim.sim._Tick`, written once, over the worker's share), in lockstep, tick by tick, and
-this process writes the log. The log is the one :class:`flightsim.sim.Simulation` writes for the same
-scenario and seed, record for record and byte for byte (tests/test_multicore.py), because:
+:class:`MulticoreSimulation`: this process and P - 1 worker processes (``spawn``; no JSBSim instance
+crosses a fork) each build and step a contiguous share of the UAVs (plants, controllers, faults,
+disturbances: the phases of :class:`flightsim.sim._Tick`, written once, over the share), in
+lockstep, tick by tick; this process steps the first share (:data:`_PARENT_SHARE` times a worker's
+size, as it writes the log too) and writes the log. The log is the one
+:class:`flightsim.sim.Simulation` writes for the same scenario and seed, record for record and byte
+for byte (tests/test_multicore.py), because:
 
-- each worker writes its records, in the order the loop makes them, onto a tape (:class:`_Tape`, a
+- each share writes its records, in the order the loop makes them, onto a tape (:class:`_Tape`, a
   :class:`flightsim.log.sink.LogSink`): a row of floats as its topic's code, t, its fields' code and
   the floats; any other record as a reference into the tick's pickled extras. This process replays
   the tapes into the real sink with the same calls in the order one process makes them: phase by phase
-  (state checks; commands; plants, flightsim.sim's module docstring), and within a phase worker by
-  worker, which is UAV order, the shares being contiguous;
+  (state checks; commands; plants, flightsim.sim's module docstring), and within a phase share by
+  share, which is UAV order, the shares being contiguous;
 - the network is replayed here in that same order: before UAV i's commands its ``/uav{i}/network``
   record (as of its turn: the messages the UAVs before it sent this tick counted), after them its
-  message sent (flightsim.network.LinkNetwork); each worker keeps a replica of the links into its
-  UAVs only (flightsim.assembly.build_network ``receivers``; every link has its own queue and loss
-  stream), which all the tick's messages reach in UAV order when the workers exchange them;
+  message sent (flightsim.network.LinkNetwork), into the whole network, where the first share's
+  inboxes come from; each worker keeps a replica of the links into its UAVs only
+  (flightsim.assembly.build_network ``receivers``; every link has its own queue and loss stream),
+  which every message of the tick reaches in UAV order after the exchange;
 - a stop ends the run where one process ends it: the first UAV, in phase and UAV order, whose state
   check fails, whose law, broadcast, fault model or plant raises; what the UAVs after it did in their
-  worker is not written (their smallest margins are those of the tick before).
+  share is not written (their smallest margins are those of the tick before).
 
 Per tick, through one shared buffer (:class:`multiprocessing.RawArray` of float64, :data:`SLOTS`
-ticks deep per worker): each worker writes its tape, its UAVs' smallest margins and their messages
-(8 floats each) into its slot for the tick, tells this process on its pipe (an empty message, or the
-pickled extras: fields seen for the first time, records other than rows, an error), then meets the
-other workers (a barrier of one semaphore per worker) and reads their messages; a worker waits for
-this process to have replayed the slot it writes next (a semaphore per worker, :data:`SLOTS` deep),
-so this process may trail the workers by a few ticks. No per-tick pickle on the fast path: the one
-record of the loop that is not a row (a UAV's ``/uav{i}/fault`` record) goes onto the tape as "the
-same as last time, at this t" while its fields and values are the same objects.
+ticks deep per share): each share writes its tape, its UAVs' smallest margins and their messages (8
+floats each) into its slot for the tick, then the shares meet (:func:`_exchange`: one semaphore per
+share, tried without blocking a few hundred times before sleeping), and each reads the others'
+messages; a worker then sends its extras on its pipe when it has any (fields seen for the first
+time, records other than rows, an error), and goes on to the next tick while this process replays
+this one. No pickle on the fast path: the one record of the loop that is not a row (a UAV's
+``/uav{i}/fault`` record) goes onto the tape as "the same as last time, at this t" while its fields
+and values are the same objects. One exchange per tick: on a machine whose cores are taken by other
+work, each exchange waits for the scheduler (docs/performance.md measures it).
 
 Stops, errors and Ctrl-C keep docs/reliability.md's rules: a worker's error is raised here at the
 point of the run where one process raises it, with the worker's traceback as a note (the log records
 ``ERROR`` and its message as with one process); a worker that dies (killed, out of memory) ends the
 run with :class:`WorkerError`; Ctrl-C (the workers ignore SIGINT, this process takes it as
 flightsim.sim does) ends it as ``interrupted``; in every case the sink is closed, so the log opens,
-and the workers are stopped and joined.
+and the workers are stopped and joined. A script that uses it needs the ``if __name__ ==
+"__main__":`` guard (``spawn`` imports the main module in each worker).
 """
 
 from __future__ import annotations
@@ -72,8 +77,10 @@ _HEADER = 8
 _MSG = 8
 #: Tape floats reserved per UAV and slot (a longer tape goes through the pipe instead).
 _TAPE_PER_UAV = 512
-#: Non-blocking tries at the exchange before a worker sleeps on its semaphore (about 0.1 us each).
-_SPIN = 2000
+#: Non-blocking tries at the exchange before a process sleeps on its semaphore (about 0.1 us each).
+_SPIN = 300
+#: The first share's size relative to a worker's: this process steps it and writes the log too.
+_PARENT_SHARE = 0.75
 #: Seconds between two looks at the abort flag and the other processes while waiting.
 _POLL_S = 0.05
 
@@ -89,13 +96,16 @@ class WorkerError(RuntimeError):
     """A worker process of a run over several processes exited or could not be reached."""
 
 
-def shares(ids: Sequence[int], processes: int) -> list[list[int]]:
-    """``ids`` in ``processes`` contiguous shares as even as can be (the first ones one longer)."""
+def shares(ids: Sequence[int], processes: int, first: float = 1.0) -> list[list[int]]:
+    """``ids`` in at most ``processes`` contiguous shares, none empty: the first about ``first`` times
+    the size of each of the others (as even as can be), which the rest share evenly."""
     n = len(ids)
     p = max(1, min(processes, n))
-    out, start = [], 0
-    for w in range(p):
-        size = n // p + (1 if w < n % p else 0)
+    n0 = min(n - (p - 1), max(1, round(n * first / (first + p - 1))))
+    rest, out = n - n0, [list(ids[:n0])]
+    start = n0
+    for w in range(p - 1):
+        size = rest // (p - 1) + (1 if w < rest % (p - 1) else 0)
         out.append(list(ids[start : start + size]))
         start += size
     return out
@@ -272,19 +282,29 @@ def _worker(
     groups: list[list[int]],
     conn: Any,
     raw: Any,
-    sems: tuple[list[Any], list[Any], list[Any]],
+    arrive: list[Any],
 ) -> None:
-    """Worker ``w``: build the share ``groups[w]``, then step it tick by tick (module docstring)."""
+    """Worker process of share ``w`` (>= 1): build it, then, on the parent's go, step it tick by tick
+    (module docstring); its CPU time over the ticks is left in the shared buffer."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to take
-    ids = groups[w]
-    where = f"worker process {w + 1} (UAVs {ids[0]}-{ids[-1]})"
+    where = _who(groups, w)
     try:
-        asm = Assembly(loaded, uavs=set(ids), **build)
+        asm = Assembly(loaded, uavs=set(groups[w]), **build)
     except BaseException as e:
         conn.send_bytes(pickle.dumps(_pickled_error(e, where)))
         return
+    layout = _Layout([len(g) for g in groups])
+    mv = memoryview(raw).cast("B").cast("d")
     try:
-        _step_share(w, asm, groups, conn, raw, sems, where)
+        replica = build_network(asm.sc, asm.neighbours, receivers=set(groups[w]))
+        share = _Stepper(w, asm, groups, layout, mv, replica, where)
+        conn.send_bytes(b"built")
+        if conn.recv_bytes() == b"go":
+            cpu0 = time.process_time()
+            try:
+                _worker_ticks(share, conn, arrive, replica)
+            finally:
+                mv[1 + w] = time.process_time() - cpu0
     except (_Abort, BrokenPipeError, EOFError):
         pass
     finally:
@@ -296,101 +316,102 @@ def _worker(
     os._exit(0)
 
 
-def _wait(sem: Any, mv: memoryview, ppid: int, spin: int = 0) -> None:
-    """Take one token of ``sem``, trying ``spin`` times without blocking first (a peer on the other
-    core is often a few microseconds away: no sleep, no wake-up); raise _Abort when the parent sets the
-    abort flag or is gone."""
+def _worker_ticks(share: _Stepper, conn: Any, arrive: list[Any], replica: Any) -> None:
+    """A worker's ticks: its share stepped into its slot, the exchange, then its extras to the parent
+    and every message of the tick into its replica, until a share stops the run."""
+    mv, w, ppid = share.mv, share.w, os.getppid()
+    for k in range(share.ticks + 1):
+        extras = share.step(k)
+        _exchange(arrive, w, lambda: _check_parent(mv, ppid))
+        if extras:  # (after the exchange: the parent reads it then, so a full pipe cannot hold either up)
+            conn.send_bytes(pickle.dumps(extras, protocol=pickle.HIGHEST_PROTOCOL))
+        if share.stopped(k):
+            return
+        share.deliver(k, replica)
+
+
+def _who(groups: list[list[int]], w: int) -> str:
+    g = groups[w]
+    what = "this process" if w == 0 else f"worker process {w}"
+    return f"{what} (UAVs {g[0]}-{g[-1]})" if len(g) > 1 else f"{what} (UAV {g[0]})"
+
+
+class _Abort(Exception):
+    """The parent asked the worker to stop (or is gone)."""
+
+
+def _check_parent(mv: memoryview, ppid: int) -> None:
+    if mv[0] != 0.0 or os.getppid() != ppid:
+        raise _Abort
+
+
+def _exchange(arrive: list[Any], w: int, check: Callable[[], None]) -> None:
+    """The tick's barrier: a token to every other share's semaphore, then one from each of them on
+    share ``w``'s (tried :data:`_SPIN` times without blocking first: a share on the other core is
+    often microseconds away; then blocking, ``check()`` every :data:`_POLL_S` s)."""
+    n = len(arrive)
+    for v in range(n):
+        if v != w:
+            arrive[v].release()
+    sem = arrive[w]
     take = sem.acquire
-    for _ in range(spin):
-        if take(False):
-            break
-    else:
-        _block(sem, mv, ppid)
-    if mv[0] != 0.0:
-        raise _Abort
+    for _ in range(n - 1):
+        for _ in range(_SPIN):
+            if take(False):
+                break
+        else:
+            while not take(timeout=_POLL_S):
+                check()
+    check()
 
 
-def _block(sem: Any, mv: memoryview, ppid: int) -> None:
-    while not sem.acquire(timeout=_POLL_S):
-        if mv[0] != 0.0 or os.getppid() != ppid:
-            raise _Abort
-    if mv[0] != 0.0:
-        raise _Abort
+class _Stepper:
+    """Share ``w`` of a run stepped through :class:`flightsim.sim._Tick`'s phases onto its tape, each
+    tick written into its slot of the shared buffer (module docstring). ``network``: where its UAVs'
+    inboxes come from (a worker's replica of the links into them; the parent's whole network)."""
 
+    def __init__(
+        self,
+        w: int,
+        asm: Assembly,
+        groups: list[list[int]],
+        layout: _Layout,
+        mv: memoryview,
+        network: Any,
+        where: str,
+    ) -> None:
+        self.w, self.ids, self.groups, self.layout, self.mv, self.where = w, groups[w], groups, layout, mv, where
+        self.ticks, self.dt = asm.ticks, asm.dt
+        self.outbox = _Outbox(network)
+        self.tape = _Tape(_topic_codes(asm.ids))
+        self.tick = _Tick(_Share(asm, self.ids, self.outbox), self.tape)
+        # per share, the senders whose messages reach this share's UAVs: (index in its share, id)
+        heard = {j for i in self.ids for j in asm.neighbours[i]}
+        self.senders = [[(j, i) for j, i in enumerate(g) if i in heard] for g in groups]
+        self.code, self.extra = _GO, None
+        try:
+            self.tick.reset()  # the plants' and controllers' reset (an error: the run's, at tick 0)
+        except BaseException as e:
+            self.code, self.extra = _ERROR, _pickled_error(e, where)
+        self.phase = 0
 
-def _step_share(
-    w: int,
-    asm: Assembly,
-    groups: list[list[int]],
-    conn: Any,
-    raw: Any,
-    sems: tuple[list[Any], list[Any], list[Any]],
-    where: str,
-) -> None:
-    """Worker ``w``'s loop over its built share: its network replica, tape and phases, then, on the
-    parent's go, its ticks; its CPU time over them left in the shared buffer."""
-    ids = groups[w]
-    replica = build_network(asm.sc, asm.neighbours, receivers=set(ids))
-    outbox = _Outbox(replica)
-    tape = _Tape(_topic_codes(asm.ids))
-    tick = _Tick(_Share(asm, ids, outbox), tape)
-    layout = _Layout([len(g) for g in groups])
-    mv = memoryview(raw).cast("B").cast("d")
-    # the senders whose messages reach this worker's UAVs, per worker: (index in its share, id)
-    heard = {j for i in ids for j in asm.neighbours[i]}
-    senders = [[(j, i) for j, i in enumerate(g) if i in heard] for g in groups]
-    conn.send_bytes(b"built")
-    if conn.recv_bytes() != b"go":
-        return
-    cpu0 = time.process_time()
-    try:
-        _ticks(w, asm, groups, conn, mv, layout, sems, where, tick, tape, outbox, replica, senders)
-    finally:
-        mv[1 + w] = time.process_time() - cpu0
-
-
-def _ticks(
-    w: int,
-    asm: Assembly,
-    groups: list[list[int]],
-    conn: Any,
-    mv: memoryview,
-    layout: _Layout,
-    sems: tuple[list[Any], list[Any], list[Any]],
-    where: str,
-    tick: _Tick,
-    tape: _Tape,
-    outbox: _Outbox,
-    replica: Any,
-    senders: list[list[tuple[int, int]]],
-) -> None:
-    """Worker ``w``'s ticks, each written into its slot, announced and exchanged (module docstring)."""
-    free, ready, arrive = sems
-    ids = groups[w]
-    ppid = os.getppid()
-    n_workers = len(groups)
-    ticks, dt = asm.ticks, asm.dt
-    phase, code, extra = 0, _GO, None
-    try:
-        tick.reset()
-    except BaseException as e:
-        code, extra = _ERROR, _pickled_error(e, where)
-    for k in range(ticks + 1):
-        _wait(free[w], mv, ppid)
-        t = k * dt
+    def step(self, k: int) -> dict[str, Any]:
+        """Tick k of the share into its slot; the extras (empty on the fast path)."""
+        tick, tape, outbox, where = self.tick, self.tape, self.outbox, self.where
+        t = k * self.dt
         tape.clear()
         outbox.sent = []
         end_a = end_b = 0
+        code, extra, phase = self.code, self.extra, 0
         if code == _GO:
             try:
-                phase = 0
                 ref = tick.reference_at(k, t)
                 phase = 1
                 ok = tick.check_states(k, t)
                 end_a = end_b = len(tape.buf)
                 if not ok:
                     code, extra = _CHECK, (tick.reason, tick.msg)
-                elif k == ticks:
+                elif k == self.ticks:
                     code = _LAST
                 else:
                     phase = 2
@@ -415,8 +436,13 @@ def _ticks(
                     end_a = end_b = len(tape.buf)
                 else:
                     end_b = len(tape.buf)
-        h, m0, s0, t0 = layout.at(w, k)
-        sent = outbox.sent
+        self.code, self.extra = code, extra
+        return self._write(k, code, phase, extra, end_a, end_b)
+
+    def _write(self, k: int, code: int, phase: int, extra: Any, end_a: int, end_b: int) -> dict[str, Any]:
+        mv, tape, w = self.mv, self.tape, self.w
+        h, m0, s0, t0 = self.layout.at(w, k)
+        sent = self.outbox.sent
         extras: dict[str, Any] = {}
         if tape.new_fields:
             extras["fields"] = tape.new_fields
@@ -435,62 +461,60 @@ def _ticks(
                 extras.setdefault("messages", {})[j] = m
             msgs.extend(row)
         n_tape = len(tape.buf)
-        if n_tape > layout.cap[w]:
+        if n_tape > self.layout.cap[w]:
             extras["tape"] = tape.buf.tobytes()
             n_tape = -1
         else:
             mv[t0 : t0 + n_tape] = tape.buf
         mv[s0 : s0 + len(msgs)] = msgs
-        mm = tick.min_margin
-        mv[m0 : m0 + len(ids)] = array("d", [mm[i] for i in ids])
-        done = len(tick.applied)
+        mm = self.tick.min_margin
+        mv[m0 : m0 + len(self.ids)] = array("d", [mm[i] for i in self.ids])
+        done = len(self.tick.applied)
         mv[h : h + _HEADER] = array("d", (k, n_tape, end_a, end_b, code, done, len(sent), 1.0 if extras else 0.0))
-        if extras:  # (on the pipe before the slot is announced: the parent reads it after)
-            conn.send_bytes(pickle.dumps(extras, protocol=pickle.HIGHEST_PROTOCOL))
-        ready[w].release()
-        # the exchange: every worker's slot for tick k written, then every message into the replica
-        for v in range(n_workers):
-            if v != w:
-                arrive[v].release()
-        for _ in range(n_workers - 1):
-            _wait(arrive[w], mv, ppid, _SPIN)
-        if any(mv[layout.at(v, k)[0] + 4] != _GO for v in range(n_workers)):
-            break  # the run ends at this tick
-        for v in range(n_workers):
-            if not senders[v]:
+        return extras
+
+    def stopped(self, k: int) -> bool:
+        """Whether a share stopped the run at tick k (after the exchange: every slot written)."""
+        mv, at = self.mv, self.layout.at
+        return any(mv[at(v, k)[0] + 4] != _GO for v in range(len(self.groups)))
+
+    def deliver(self, k: int, replica: Any) -> None:
+        """Every message of tick k that reaches this share, into ``replica``, in UAV order."""
+        mv, at = self.mv, self.layout.at
+        for v, heard in enumerate(self.senders):
+            if not heard:
                 continue
-            _, _, sv, _ = layout.at(v, k)
-            nv = int(mv[layout.at(v, k)[0] + 6])
+            h, _, sv, _ = at(v, k)
+            nv = int(mv[h + 6])
             vals = mv[sv : sv + _MSG * nv].tolist()
-            for j, _i in senders[v]:
+            for j, _i in heard:
                 if j >= nv:
                     break
                 o = j * _MSG
-                if vals[o] == -1.0:  # through the extras: only the sender's own worker has it
+                if vals[o] == -1.0:  # through the extras: only the sender's own process has it
                     continue
                 replica.send(
                     k,
                     message(int(vals[o]), vals[o + 1], (vals[o + 2], vals[o + 3], vals[o + 4]),
                             (vals[o + 5], vals[o + 6], vals[o + 7])),
                 )  # fmt: skip
-        if code != _GO:
-            break
 
 
 class _Slot:
-    """What this process read of one worker's slot for one tick."""
+    """What this process read of one share's slot for one tick."""
 
     __slots__ = ("k", "tape", "end_a", "end_b", "code", "done", "msgs", "mins", "extras", "phase", "extra")
 
 
 class MulticoreSimulation(Simulation):
-    """:class:`flightsim.sim.Simulation` over ``processes`` worker processes (module docstring): the
-    same constructor (a scenario and ``plant``, ``controller``, ``aircraft``; not an Assembly, a
-    ``network``, ``instrument`` or ``reference``, which cannot cross to the workers) and the same
-    :meth:`run`, which writes the same log. The workers are started, and build their shares, here
-    (a build error is raised here, as Simulation's); :meth:`run` steps them and stops them, and
-    :meth:`close` stops them when run is never called. ``parts`` is an Assembly without plants or
-    controllers (``uavs=()``): the run's metadata, network, events and decimation."""
+    """:class:`flightsim.sim.Simulation` over ``processes`` processes (module docstring): this one and
+    ``processes - 1`` workers, each stepping a share of the UAVs; the same constructor (a scenario and
+    ``plant``, ``controller``, ``aircraft``; not an Assembly, a ``network``, ``instrument`` or
+    ``reference``, which cannot cross to the workers) and the same :meth:`run`, which writes the same
+    log. The workers are started, and build their shares, here (a build error is raised here, as
+    Simulation's); :meth:`run` steps them and stops them, and :meth:`close` stops them when run is
+    never called. ``parts`` is an Assembly of this process's share (``uavs=``): its plants and
+    controllers, and the run's metadata, network, events and decimation."""
 
     def __init__(self, parts: LoadedScenario, sink: LogSink | None = None, processes: int = 2, **build: Any) -> None:
         if isinstance(parts, Assembly):
@@ -500,95 +524,86 @@ class MulticoreSimulation(Simulation):
                 raise TypeError(f"MulticoreSimulation: {key!r} cannot cross to the worker processes")
         if processes < 1:
             raise ValueError(f"processes: expected at least 1, got {processes}")
-        super().__init__(Assembly(parts, uavs=(), **build), sink)
-        self.loaded, self.build = parts, build
-        self.groups = shares(self.parts.ids, processes)
+        n = len(parts.model.uavs)
+        self.groups = shares(list(range(1, n + 1)), processes, _PARENT_SHARE)
         self.processes = len(self.groups)
         self._procs: list[Any] = []
         self._conns: list[Any] = []
-        #: Per worker its CPU time (s) over its ticks (set when the workers are stopped).
+        #: Per worker process its CPU time (s) over its ticks (set when the workers are stopped).
         self.worker_cpu_s: list[float] = []
-        self._start()
+        self._mv: memoryview | None = None
+        self._start(parts, build)  # the workers build their shares while this process builds its own
+        try:
+            super().__init__(Assembly(parts, uavs=set(self.groups[0]), **build), sink)
+            self._wait_built()
+        except BaseException:
+            self.close()
+            raise
+        self.loaded, self.build = parts, build
 
     # -- the workers --------------------------------------------------------------------------------
 
-    def _start(self) -> None:
+    def _start(self, loaded: LoadedScenario, build: dict[str, Any]) -> None:
         ctx = mp.get_context("spawn")
         self.layout = _Layout([len(g) for g in self.groups])
         self._raw = ctx.RawArray("d", self.layout.total)
         self._mv = memoryview(self._raw).cast("B").cast("d")
-        n = self.processes
-        self._free = [ctx.Semaphore(SLOTS) for _ in range(n)]
-        self._ready = [ctx.Semaphore(0) for _ in range(n)]
-        self._arrive = [ctx.Semaphore(0) for _ in range(n)]
-        sems = (self._free, self._ready, self._arrive)
+        self._arrive = [ctx.Semaphore(0) for _ in self.groups]
         try:
-            for w in range(n):
+            for w in range(1, self.processes):
                 here, there = ctx.Pipe()
                 p = ctx.Process(
                     target=_worker,
-                    args=(w, self.loaded, self.build, self.groups, there, self._raw, sems),
-                    name=f"flightsim-worker-{w + 1}",
+                    args=(w, loaded, build, self.groups, there, self._raw, self._arrive),
+                    name=f"flightsim-worker-{w}",
                     daemon=True,
                 )
                 p.start()
                 there.close()
                 self._procs.append(p)
                 self._conns.append(here)
-            for w in range(n):  # each share built, or its error raised (the first in UAV order)
-                msg = self._recv(w, None)
-                if msg != b"built":
-                    raise pickle.loads(msg)
         except BaseException:
             self.close()
             raise
 
-    def _wait_ready(self, w: int, interrupted: list[bool]) -> None:
-        """Until worker ``w`` announces its next slot; WorkerError when a worker exited,
-        KeyboardInterrupt on Ctrl-C."""
-        sem = self._ready[w]
-        while not sem.acquire(timeout=_POLL_S):
-            if interrupted[0]:
-                raise KeyboardInterrupt
-            for v, p in enumerate(self._procs):
-                if not p.is_alive():
-                    raise WorkerError(self._died(v))
+    def _wait_built(self) -> None:
+        for w in range(1, self.processes):  # each share built, or its error raised (the first in UAV order)
+            msg = self._recv(w)
+            if msg != b"built":
+                raise pickle.loads(msg)
 
-    def _recv(self, w: int, interrupted: list[bool] | None) -> bytes:
-        """The next message of worker ``w``; WorkerError when it exited, KeyboardInterrupt on Ctrl-C."""
-        conn, proc = self._conns[w], self._procs[w]
+    def _who(self, w: int) -> str:
+        return _who(self.groups, w)
+
+    def _check_workers(self, interrupted: list[bool] | None = None) -> None:
+        """WorkerError when a worker exited; KeyboardInterrupt on Ctrl-C (``interrupted[0]``)."""
+        if interrupted is not None and interrupted[0]:
+            raise KeyboardInterrupt
+        for w, p in enumerate(self._procs, start=1):
+            if not p.is_alive():
+                p.join(1.0)
+                raise WorkerError(f"{self._who(w)} exited with code {p.exitcode} before the end of the run")
+
+    def _recv(self, w: int) -> bytes:
+        """The next message of worker ``w``; WorkerError when it exited."""
+        conn = self._conns[w - 1]
         while not conn.poll(_POLL_S):
-            if interrupted is not None and interrupted[0]:
-                raise KeyboardInterrupt
-            if not proc.is_alive() and not conn.poll(0):
-                raise WorkerError(self._died(w))
-            if interrupted is not None and any(not p.is_alive() for p in self._procs):
-                # another worker died: this one waits for it at the exchange
-                v = next(v for v, p in enumerate(self._procs) if not p.is_alive())
-                raise WorkerError(self._died(v))
+            self._check_workers()
         try:
             return conn.recv_bytes()
         except (EOFError, OSError):
-            raise WorkerError(self._died(w)) from None
-
-    def _died(self, w: int) -> str:
-        g = self.groups[w]
-        self._procs[w].join(1.0)
-        return (
-            f"worker process {w + 1} (UAVs {g[0]}-{g[-1]}) exited with code {self._procs[w].exitcode} "
-            "before the end of the run"
-        )
+            self._procs[w - 1].join(1.0)  # (its pipe closes as it exits, a moment before it can be waited for)
+            self._check_workers()
+            raise WorkerError(f"{self._who(w)} closed its pipe before the end of the run") from None
 
     def close(self) -> None:
         """Stop the workers (idempotent): the abort flag, every semaphore released, then joined (and
         terminated when one does not stop within seconds)."""
-        if not self._procs:
-            return
-        if getattr(self, "_mv", None) is not None:
+        if self._mv is not None:
             self._mv[0] = 1.0
-        for s in (*self._free, *self._ready, *self._arrive):
-            for _ in range(self.processes):
-                s.release()
+            for s in getattr(self, "_arrive", ()):
+                for _ in range(self.processes):
+                    s.release()
         for c in self._conns:
             try:
                 c.close()
@@ -599,8 +614,9 @@ class MulticoreSimulation(Simulation):
             if p.is_alive():
                 p.terminate()
                 p.join(5.0)
+        if self._procs and self._mv is not None:
+            self.worker_cpu_s = [self._mv[1 + w] for w in range(1, self.processes)]
         self._procs, self._conns = [], []
-        self.worker_cpu_s = [self._mv[1 + w] for w in range(self.processes)]
 
     def __del__(self) -> None:
         try:
@@ -611,11 +627,12 @@ class MulticoreSimulation(Simulation):
     # -- the run ------------------------------------------------------------------------------------
 
     def run(self, progress: Callable[[int], None] | None = None, sink: LogSink | None = None) -> RunResult:
-        """As :meth:`flightsim.sim.Simulation.run`, the UAVs stepped by the workers."""
+        """As :meth:`flightsim.sim.Simulation.run`: this process steps the first share and writes the
+        log, the workers step the others."""
         sink = sink if sink is not None else self.sink
         if sink is None:
             raise ValueError("Simulation.run: no log sink (give one to the constructor or to run)")
-        if not self._procs:
+        if self._mv is None or self._mv[0] != 0.0:
             raise RuntimeError("MulticoreSimulation.run: the workers are stopped (a simulation runs once)")
         parts = self.parts
         sink.metadata("run", parts.run_metadata())
@@ -627,17 +644,19 @@ class MulticoreSimulation(Simulation):
         k, t = 0, 0.0
         with _sigint_flag() as interrupted:
             try:
+                # this process's share, its inboxes from the whole network (which the replay brings up to date)
+                own = _Stepper(0, parts, self.groups, self.layout, self._mv, parts.network, self._who(0))
                 for c in self._conns:
                     c.send_bytes(b"go")
                 for k in range(self.ticks + 1):
                     if interrupted[0]:
                         raise KeyboardInterrupt
-                    slots = [replay.read(w, k, interrupted) for w in range(self.processes)]
+                    extras = own.step(k)
+                    _exchange(self._arrive, 0, lambda: self._check_workers(interrupted))
+                    slots = [replay.read(0, k, extras)] + [replay.read(w, k) for w in range(1, self.processes)]
                     t = k * self.dt
                     if replay.write_tick(k, t, slots):
                         break
-                    for s in self._free:
-                        s.release()
                     if progress is not None and k % 250 == 0:
                         progress(k)
             except KeyboardInterrupt:
@@ -651,7 +670,11 @@ class MulticoreSimulation(Simulation):
                     try:
                         sink.close()
                     finally:
-                        self.close()
+                        try:
+                            self.close()
+                        finally:
+                            for p in parts.plants:
+                                p.close()
         if error is not None:
             raise error
         return RunResult(tick.reason, t, k, tick.msg, tick.min_margin)
@@ -682,24 +705,26 @@ class _Replay:
         self.fields: list[dict[int, tuple[str, ...]]] = [{} for _ in sim.groups]
         self.last: dict[int, dict] = {}  # per topic code, its last record from the extras
 
-    def read(self, w: int, k: int, interrupted: list[bool]) -> _Slot:
-        self.sim._wait_ready(w, interrupted)
+    def read(self, w: int, k: int, extras: dict | None = None) -> _Slot:
+        """Share ``w``'s slot for tick k (every share has written it: after the exchange); its extras
+        from the pipe when the header says so (``extras``: this process's own, in memory)."""
         mv, layout = self.sim._mv, self.sim.layout
         h, m0, s0, t0 = layout.at(w, k)
         hdr = mv[h : h + _HEADER].tolist()
-        msg = self.sim._recv(w, interrupted) if hdr[7] else b""
+        if extras is None:
+            extras = pickle.loads(self.sim._recv(w)) if hdr[7] else {}
         s = _Slot()
         s.k = int(hdr[0])
         if s.k != k:
-            raise WorkerError(f"worker process {w + 1} is at tick {s.k}, expected {k}")
+            raise WorkerError(f"{self.sim._who(w)} is at tick {s.k}, expected {k}")
         s.end_a, s.end_b, s.code, s.done = int(hdr[2]), int(hdr[3]), int(hdr[4]), int(hdr[5])
         n = len(self.sim.groups[w])
-        s.extras = pickle.loads(msg) if msg else {}
-        s.tape = mv[t0 : t0 + int(hdr[1])].tolist() if hdr[1] >= 0 else array("d", s.extras["tape"]).tolist()
+        s.extras = extras
+        s.tape = mv[t0 : t0 + int(hdr[1])].tolist() if hdr[1] >= 0 else array("d", extras["tape"]).tolist()
         s.mins = mv[m0 : m0 + n].tolist()
         s.msgs = mv[s0 : s0 + _MSG * int(hdr[6])].tolist()
-        s.phase, s.extra = s.extras.get("stop", (_GO, 0, None))[1:]
-        for fid, fields in s.extras.get("fields", ()):
+        s.phase, s.extra = extras.get("stop", (_GO, 0, None))[1:]
+        for fid, fields in extras.get("fields", ()):
             self.fields[w][fid] = fields
         return s
 

@@ -2,10 +2,10 @@
 
 The runs here fly a short five-UAV scenario with every kind of fault (command and surface placed,
 ramps, lock-in-place), a disturbance, Dryden turbulence and a lossy, delayed network with a link down
-window, on JSBSim, in one process and in 2 and 3 worker processes (shares of 3 + 2 and 2 + 2 + 1
-UAVs: the boundaries cut the graph's links, so messages cross between workers every tick), and
+window, on JSBSim, in one process and in 2 and 3 processes (shares of 2 + 3 and 1 + 2 + 2 UAVs, this
+process stepping the first: the boundaries cut the graph's links, so messages cross every tick), and
 compare the MCAP files byte for byte and their decoded messages record for record, and the outcome.
-The stops are held the same way: a constraint breach in the second worker's share (the UAVs after it
+The stops are held the same way: a constraint breach in a worker's share (the UAVs after it
 not written), a law that raises in a worker (a user's controller, loaded in the worker through its
 entry point), a worker killed mid-run and Ctrl-C: each leaves a log that opens, with the end reason.
 No timed assertion (the speed is measured by flightsim.studies.scale, docs/performance.md).
@@ -94,9 +94,12 @@ def _fly(path: Path, processes: int, plant: str | None = None, progress=None, **
 
 
 def test_shares_are_contiguous_and_even():
-    assert shares([1, 2, 3, 4, 5], 2) == [[1, 2, 3], [4, 5]]
+    assert shares([1, 2, 3, 4, 5], 2) == [[1, 2], [3, 4, 5]]
     assert shares([1, 2, 3, 4, 5], 3) == [[1, 2], [3, 4], [5]]
     assert shares([1, 2], 4) == [[1], [2]]  # never an empty share
+    # the first share (this process's, which also writes the log) smaller
+    assert shares(list(range(1, 11)), 2, 0.75) == [[1, 2, 3, 4], [5, 6, 7, 8, 9, 10]]
+    assert shares([1, 2, 3], 3, 0.1) == [[1], [2], [3]]
 
 
 def test_two_and_three_processes_write_the_one_process_log_byte_for_byte(tmp_path):
@@ -132,7 +135,7 @@ def _five_analytic() -> dict:
 def _breach_scenario() -> dict:
     """:func:`_five_analytic` under on_breach: stop, 0.15 s, the roll angle's bound closing in
     (20 - 100 t deg) on UAV 4, which starts banked at 15 deg: the run stops in UAV 4's state check
-    at tick 27 (in the second worker's share with 2 processes)."""
+    at tick 27 (in the worker's share with 2 processes)."""
     data = _five_analytic()
     data["duration_s"] = 0.15
     data["uavs"][3]["initial"]["attitude_deg"] = {"phi": 15.0, "theta": 0.0, "psi": 0.0}
@@ -140,7 +143,7 @@ def _breach_scenario() -> dict:
     return data
 
 
-def test_a_breach_in_the_second_share_stops_where_one_process_stops(tmp_path):
+def test_a_breach_in_a_workers_share_stops_where_one_process_stops(tmp_path):
     path = write_scenario(tmp_path, _breach_scenario())
     res1, log1 = _fly(path, 1)
     res2, log2 = _fly(path, 2)
@@ -201,7 +204,7 @@ def test_a_law_raising_in_a_worker_is_raised_and_logged_as_with_one_process(tmp_
     e2, log2 = _fly(path, 2)
     assert isinstance(e1, RuntimeError) and isinstance(e2, RuntimeError)
     assert str(e2) == str(e1) == "law of uav4 failed on purpose"
-    assert any("worker process 2" in n for n in getattr(e2, "__notes__", []))  # where it came from
+    assert any("worker process 1" in n for n in getattr(e2, "__notes__", []))  # where it came from
     log = read_log(log2)  # the log opens
     assert log.metadata["result"]["reason"] == "error"
     assert log.metadata["result"]["message"] == read_log(log1).metadata["result"]["message"]
@@ -213,14 +216,14 @@ def test_a_killed_worker_ends_the_run_with_an_error_and_a_log_that_opens(tmp_pat
     path = write_scenario(tmp_path, data)
     loaded = load_scenario(path)
     sim = MulticoreSimulation(loaded, processes=2)
-    victim = sim._procs[1].pid
+    victim = sim._procs[0].pid
 
     def kill(k: int) -> None:
         if k == 250:
             os.kill(victim, signal.SIGKILL)
 
     out = tmp_path / "killed.mcap"
-    with pytest.raises(WorkerError, match=r"worker process 2 \(UAVs 4-5\) exited with code -9"):
+    with pytest.raises(WorkerError, match=r"worker process 1 \(UAVs 3-5\) exited with code -9"):
         sim.run(progress=kill, sink=open_log(out, loaded.model))
     log = read_log(out)
     assert log.metadata["result"]["reason"] == "error"
