@@ -68,8 +68,9 @@ from flightsim.sim import Simulation, _sigint_flag, _Tick
 
 __all__ = ["SLOTS", "MulticoreSimulation", "WorkerError", "shares"]
 
-#: Ticks a worker may run ahead of this process's replay (slots of the shared buffer per worker).
-SLOTS = 4
+#: Slots of the shared buffer per share: a worker runs at most one tick ahead of this process's replay
+#: (it cannot pass tick k + 1's exchange before this process has replayed tick k).
+SLOTS = 2
 #: Floats of a slot's header: k, tape length (-1: on the pipe), end of phase A, end of phase B, stop
 #: code, UAVs through phase 5, messages sent, extras on the pipe (1/0).
 _HEADER = 8
@@ -81,6 +82,8 @@ _TAPE_PER_UAV = 512
 _SPIN = 300
 #: The first share's size relative to a worker's: this process steps it and writes the log too.
 _PARENT_SHARE = 0.75
+#: Seconds a share waits at the exchange yielding its core before it sleeps (module docstring).
+_YIELD_S = 0.05
 #: Seconds between two looks at the abort flag and the other processes while waiting.
 _POLL_S = 0.05
 
@@ -347,22 +350,38 @@ def _check_parent(mv: memoryview, ppid: int) -> None:
 
 def _exchange(arrive: list[Any], w: int, check: Callable[[], None]) -> None:
     """The tick's barrier: a token to every other share's semaphore, then one from each of them on
-    share ``w``'s (tried :data:`_SPIN` times without blocking first: a share on the other core is
-    often microseconds away; then blocking, ``check()`` every :data:`_POLL_S` s)."""
+    share ``w``'s. A share waits without sleeping (tries, then tries between ``sched_yield``s, for up
+    to :data:`_YIELD_S`): a sleeping share must be woken by the one that releases it, and on a machine
+    whose cores are all busy the waker then loses its core to it, milliseconds each tick; a share
+    that yields stays runnable and lets the others run. Past that it blocks, ``check()`` every
+    :data:`_POLL_S` s."""
     n = len(arrive)
     for v in range(n):
         if v != w:
             arrive[v].release()
-    sem = arrive[w]
-    take = sem.acquire
+    take = arrive[w].acquire
     for _ in range(n - 1):
-        for _ in range(_SPIN):
-            if take(False):
-                break
-        else:
-            while not take(timeout=_POLL_S):
-                check()
+        if _take(take):
+            continue
+        while not take(timeout=_POLL_S):
+            check()
     check()
+
+
+def _take(take: Callable[..., bool]) -> bool:
+    """One token without sleeping, within :data:`_YIELD_S` s: True when taken."""
+    for _ in range(_SPIN):
+        if take(False):
+            return True
+    deadline = time.perf_counter() + _YIELD_S
+    yield_ = os.sched_yield
+    while True:
+        for _ in range(20):
+            if take(False):
+                return True
+            yield_()
+        if time.perf_counter() > deadline:
+            return False
 
 
 class _Stepper:
