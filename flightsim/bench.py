@@ -751,9 +751,14 @@ def _print_costs(c: dict[str, Any], b: dict[str, float] | None) -> None:
         f"+-{100 * c['logging_spread']:.0f} % of it), "
         f"rest; bare JSBSim {p['bare_plant']:.1f} us"
     )
+    children = (
+        f"the writer process {p['writer_cpu']:.1f} us"
+        if not procs
+        else f"the workers over their ticks {p['workers_cpu']:.1f} us (children, whole lives: {p['writer_cpu']:.1f} us)"
+    )
     print(
-        f"  CPU per UAV-step of the logged runs: the loop's process {p['loop_cpu']:.1f} us, the writer process "
-        f"{p['writer_cpu']:.1f} us; bare JSBSim {p['bare_plant_cpu']:.1f} us; CPU ratio (loop's process / bare) "
+        f"  CPU per UAV-step of the logged runs: the loop's process {p['loop_cpu']:.1f} us, {children}; bare JSBSim "
+        f"{p['bare_plant_cpu']:.1f} us; CPU ratio (loop's process / bare) "
         f"{c['cpu_ratio']:.2f} ({c['cpu_ratio_range'][0]:.2f}-{c['cpu_ratio_range'][1]:.2f})"
     )
     print(

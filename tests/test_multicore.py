@@ -255,3 +255,35 @@ def test_what_cannot_cross_to_the_workers_is_refused(tmp_path):
         MulticoreSimulation(loaded, processes=2, instrument=lambda role, i, obj: obj)
     with pytest.raises(ValueError, match="processes: expected at least 1"):
         MulticoreSimulation(loaded, processes=0)
+
+
+def test_the_bench_flies_its_runs_over_processes(capsys):
+    import argparse
+
+    from flightsim.bench import add_parser, cmd_bench
+
+    ap = argparse.ArgumentParser()
+    add_parser(ap.add_subparsers())
+    args = ap.parse_args(["bench", "--json", "--duration", "0.04", "--uavs", "4", "--log", "core", "--repeat", "1",
+                          "--processes", "2"])  # fmt: skip
+    assert cmd_bench(args) == 0
+    c = json.loads(capsys.readouterr().out)["closed_loop"]
+    assert (c["processes"], c["uavs"], c["end"]) == (2, 4, "finished")
+    # the logged and the unlogged run each had a worker, whose CPU over its ticks is reported
+    assert len(c["rounds"]["workers_cpu_us"]) == 2 and all(x > 0 for x in c["rounds"]["workers_cpu_us"])
+    args.processes = 0
+    assert cmd_bench(args) == 1
+    assert "--processes: expected at least 1" in capsys.readouterr().err
+
+
+def test_flightsim_run_processes_writes_the_same_log(tmp_path, capsys):
+    from flightsim.cli import main
+
+    path = write_scenario(tmp_path, _five_analytic())
+    one, two = tmp_path / "one.mcap", tmp_path / "two.mcap"
+    assert main(["run", str(path), "-o", str(one), "-q"]) == 0
+    assert main(["run", str(path), "-o", str(two), "-q", "--processes", "2"]) == 0
+    assert two.read_bytes() == one.read_bytes()
+    capsys.readouterr()
+    assert main(["run", str(path), "-o", str(tmp_path / "x.mcap"), "--processes", "0"]) == 1
+    assert "--processes: expected a number of processes >= 1, got 0" in capsys.readouterr().err
