@@ -302,6 +302,9 @@ def _worker(
         replica = build_network(asm.sc, asm.neighbours, receivers=set(groups[w]))
         share = _Stepper(w, asm, groups, layout, mv, replica, where)
         conn.send_bytes(b"built")
+        ppid = os.getppid()
+        while not conn.poll(_POLL_S):  # (a parent killed before its go leaves no worker behind)
+            _check_parent(mv, ppid)
         if conn.recv_bytes() == b"go":
             cpu0 = time.process_time()
             try:
