@@ -428,7 +428,8 @@ def bench_closed_loop(
             "writer_cpu_us": [per(c[1]) for c in cpus],
             "bare_plant_cpu_us": [per(c) for c in bare_cpus],
             "cpu_ratio": cpu_ratios,
-            "workers_cpu_us": [per(c) for c in workers_cpu],
+            # with processes > 1: per logged and unlogged run (two a round), its workers' CPU over the ticks
+            **({"workers_cpu_us": [per(c) for c in workers_cpu]} if workers_cpu else {}),
         },
         "overhead_ratio": median(ratios),
         "overhead_ratio_range": [min(ratios), max(ratios)],

@@ -234,7 +234,7 @@ def render(data: dict[str, Any]) -> str:
         "",
         "| N | graph (edges) | s flown | load average (1 min, start -> end) | bare JSBSim (us per UAV-step) "
         "| ratio, 1 process | ratio, 2 processes | k UAV-steps/s per core, 1 process | k UAV-steps/s per core, "
-        "2 processes | CPU us per UAV-step, 1 process | CPU us per UAV-step, 2 processes (all 3) |",
+        "2 processes | CPU us per UAV-step, 1 process | CPU us per UAV-step, 2 processes (both) |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["runs"]:
