@@ -123,6 +123,7 @@ def run(
     log: str | Path | None = None,
     force: bool = False,
     limits: bool = True,
+    processes: int = 1,
 ) -> Result:
     """Fly ``scenario`` (anything :func:`load_scenario` takes) and return its :class:`Result`.
 
@@ -132,7 +133,9 @@ def run(
     scenario's ``duration_s``. ``log``: an MCAP file to write too (the log ``flightsim run -o`` writes,
     with the Foxglove topics), refused when it exists unless ``force``; without it the log is kept in
     memory only (``Result.log``). A run that ends early (a breach, a divergence) returns its Result with
-    ``ok`` False; an error in the loop is raised after the log is closed (it still opens)."""
+    ``ok`` False; an error in the loop is raised after the log is closed (it still opens). ``processes``:
+    step the UAVs in that many processes (``flightsim run --processes``, flightsim.multicore; the same
+    log; a script calling it needs the ``if __name__ == "__main__":`` guard)."""
     from flightsim import controllers
     from flightsim.sim import Simulation
 
@@ -146,6 +149,8 @@ def run(
         known = ", ".join(controllers.available())
         raise FlightsimError(f"run: controller: unknown controller {ctrl!r}; known: {known}")
     check_plant(loaded, plant)
+    if processes < 1:
+        raise FlightsimError(f"run: processes: expected a number of processes >= 1, got {processes}")
     mem = RunLogSink(epoch_ns(sc.log.start_time_utc), path=log or f"<{loaded.name}-{plant}-{ctrl}>")
     sink: Any = mem
     mcap = None
@@ -158,7 +163,12 @@ def run(
         mcap = fox.inner
         sink = TeeSink(fox, mem)
     try:
-        sim = Simulation(loaded, plant=plant, controller=ctrl, aircraft=aircraft)
+        if processes > 1:
+            from flightsim.multicore import MulticoreSimulation
+
+            sim = MulticoreSimulation(loaded, processes=processes, plant=plant, controller=ctrl, aircraft=aircraft)
+        else:
+            sim = Simulation(loaded, plant=plant, controller=ctrl, aircraft=aircraft)
     except BaseException:
         sink.close()
         raise

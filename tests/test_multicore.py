@@ -287,3 +287,15 @@ def test_flightsim_run_processes_writes_the_same_log(tmp_path, capsys):
     capsys.readouterr()
     assert main(["run", str(path), "-o", str(tmp_path / "x.mcap"), "--processes", "0"]) == 1
     assert "--processes: expected a number of processes >= 1, got 0" in capsys.readouterr().err
+
+
+def test_the_api_run_over_processes_gives_the_same_result_and_file(tmp_path):
+    from flightsim.api import run
+
+    path = write_scenario(tmp_path, _five_analytic())
+    one = run(path, duration_s=0.3, log=tmp_path / "one.mcap")
+    two = run(path, duration_s=0.3, log=tmp_path / "two.mcap", processes=2)
+    assert two.metrics.pop("log") == str(tmp_path / "two.mcap")  # (the metrics name their log)
+    one.metrics.pop("log")
+    assert (two.outcome, two.message, two.metrics) == (one.outcome, one.message, one.metrics)
+    assert two.log_path.read_bytes() == one.log_path.read_bytes()
