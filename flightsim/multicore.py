@@ -87,9 +87,9 @@ _YIELD_S = 0.05
 #: Seconds between two looks at the abort flag and the other processes while waiting.
 _POLL_S = 0.05
 
-# stop codes of a slot (what ended the worker's tick, if anything)
+# stop codes of a slot (what ended the share's tick, if anything)
 _GO, _CHECK, _LAST, _BREACH, _RAISED_B, _RAISED_C, _ERROR = range(7)
-# the phase a worker was in: 0 before the state checks (the reset, the reference), 1 the checks,
+# the phase a share was in: 0 before the state checks (the reset, the reference), 1 the checks,
 # 2 the laws, sends, faults and their records, 3 the plants
 _FIELDS_DICT = -1.0  # a tape entry that is a record from the extras
 _FIELDS_SAME = -2.0  # a tape entry that is the topic's last record from the extras, at this t
@@ -121,8 +121,8 @@ def _topic_codes(ids: Sequence[int]) -> dict[str, int]:
 
 
 class _Layout:
-    """Where worker ``w``'s slot ``s`` and its parts are in the shared buffer (float indices); index 0
-    is the abort flag, index 1 + w worker w's CPU time (s) over its ticks, written when it stops."""
+    """Where share ``w``'s slot for a tick and its parts are in the shared buffer (float indices); index
+    0 is the abort flag, index 1 + w worker w's CPU time (s) over its ticks, written when it stops."""
 
     def __init__(self, share_sizes: Sequence[int]) -> None:
         self.sizes = list(share_sizes)
@@ -136,16 +136,16 @@ class _Layout:
         self.total = pos
 
     def at(self, w: int, k: int) -> tuple[int, int, int, int]:
-        """(header, smallest margins, messages, tape) offsets of worker ``w``'s slot for tick ``k``."""
+        """(header, smallest margins, messages, tape) offsets of share ``w``'s slot for tick ``k``."""
         h = self.base[w] + (k % SLOTS) * self.slot[w]
         n = self.sizes[w]
         return h, h + _HEADER, h + _HEADER + n, h + _HEADER + n + _MSG * n
 
 
 class _Tape(LogSink):
-    """A worker's sink: the records of a tick onto a float tape, in the order they come (module
-    docstring). The network records are left out (this process writes them) and so are ``/events``
-    (the worker's share has none)."""
+    """A share's sink: the records of a tick onto a float tape, in the order they come (module
+    docstring). The network records are left out (this process writes them from its network) and so
+    are ``/events`` (a share has none)."""
 
     def __init__(self, codes: dict[str, int]) -> None:
         self.codes = codes
@@ -225,9 +225,9 @@ def _same_but_t(record: dict, last: dict, t: float) -> bool:
 
 
 class _Outbox:
-    """The network as a worker's UAVs see it (flightsim.network.Network): their inboxes from the
-    worker's replica of the links into them; what they send kept for the exchange at the end of the
-    tick; their records left to the parent (which writes them)."""
+    """The network as a share's UAVs see it (flightsim.network.Network): their inboxes from
+    ``replica`` (a worker's replica of the links into them; this process's whole network); what they
+    send kept for the slot and the exchange; their records left to this process's replay."""
 
     def __init__(self, replica: Any) -> None:
         self.replica = replica
@@ -245,8 +245,8 @@ class _Outbox:
 
 
 class _Share:
-    """A worker's share of the run: what :class:`flightsim.sim._Tick` reads of an Assembly, for the
-    UAVs ``ids`` only (the Assembly built with ``uavs=ids``), with the worker's network."""
+    """A share of the run: what :class:`flightsim.sim._Tick` reads of an Assembly, for the UAVs
+    ``ids`` only (the Assembly built with ``uavs=ids``), with the share's network (an _Outbox)."""
 
     def __init__(self, asm: Assembly, ids: list[int], network: _Outbox) -> None:
         self.ids, self.n, self.ticks, self.dt = ids, len(ids), asm.ticks, asm.dt
