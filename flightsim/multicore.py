@@ -20,21 +20,27 @@ for byte (tests/test_multicore.py), because:
   message sent (flightsim.network.LinkNetwork), into the whole network, where the first share's
   inboxes come from; each worker keeps a replica of the links into its UAVs only
   (flightsim.assembly.build_network ``receivers``; every link has its own queue and loss stream),
-  which every message of the tick reaches in UAV order after the exchange;
+  which every message of the tick reaches in UAV order once its tokens say so;
 - a stop ends the run where one process ends it: the first UAV, in phase and UAV order, whose state
   check fails, whose law, broadcast, fault model or plant raises; what the UAVs after it did in their
   share is not written (their smallest margins are those of the tick before).
 
 Per tick, through one shared buffer (:class:`multiprocessing.RawArray` of float64, :data:`SLOTS`
-ticks deep per share): each share writes its tape, its UAVs' smallest margins and their messages (8
-floats each) into its slot for the tick, then the shares meet (:func:`_exchange`: one semaphore per
-share, tried without blocking a few hundred times before sleeping), and each reads the others'
-messages; a worker then sends its extras on its pipe when it has any (fields seen for the first
-time, records other than rows, an error), and goes on to the next tick while this process replays
-this one. No pickle on the fast path: the one record of the loop that is not a row (a UAV's
-``/uav{i}/fault`` record) goes onto the tape as "the same as last time, at this t" while its fields
-and values are the same objects. One exchange per tick: on a machine whose cores are taken by other
-work, each exchange waits for the scheduler (docs/performance.md measures it).
+slots per share, no pickle on the fast path): a worker checks its states (tick k), takes a token from
+every other share saying its messages of tick k - 1 are in its slot and feeds them to its replica,
+runs its commands, puts its messages (8 floats each) in its slot and gives every other worker a token,
+steps its plants, then writes the rest of its slot (tape, smallest margins, header) and gives this
+process a ``done`` token (its extras, when it has any, on its pipe after it: fields seen for the
+first time, records other than rows, a stop). This process checks its own states (tick k), waits for
+every worker's ``done`` of tick k - 1 and replays tick k - 1 (which brings its network, where its own
+UAVs' inboxes come from, up to tick k), checks Ctrl-C (as one process does between ticks), then runs
+its commands, gives every worker its token and steps its plants. So a share waits only for the
+messages it needs, and the plants and the next state checks of one share overlap the other's
+commands; the tokens are one semaphore per (sender, receiver), so a fast share's next token is
+never counted as another's. The one record of the loop that is not a row (a UAV's ``/uav{i}/fault``
+record) goes onto the tape as "the same as last time, at this t" while its fields and values are the
+same objects. A wait tries without sleeping first (:func:`_take`): on a machine whose cores are taken
+by other work, a sleeping process's waker lost its core to it at every tick (docs/performance.md).
 
 Stops, errors and Ctrl-C keep docs/reliability.md's rules: a worker's error is raised here at the
 point of the run where one process raises it, with the worker's traceback as a note (the log records
@@ -68,9 +74,9 @@ from flightsim.sim import Simulation, _sigint_flag, _Tick
 
 __all__ = ["SLOTS", "MulticoreSimulation", "WorkerError", "shares"]
 
-#: Slots of the shared buffer per share: a worker runs at most one tick ahead of this process's replay
-#: (it cannot pass tick k + 1's exchange before this process has replayed tick k).
-SLOTS = 2
+#: Slots of the shared buffer per share. Two are live at a time: a worker writes tick k + 1's slot
+#: after this process's tick k + 1 token, which comes after its replay of tick k - 1 (module docstring).
+SLOTS = 3
 #: Floats of a slot's header: k, tape length (-1: on the pipe), end of phase A, end of phase B, stop
 #: code, UAVs through phase 5, messages sent, extras on the pipe (1/0).
 _HEADER = 8
@@ -78,11 +84,11 @@ _HEADER = 8
 _MSG = 8
 #: Tape floats reserved per UAV and slot (a longer tape goes through the pipe instead).
 _TAPE_PER_UAV = 512
-#: Non-blocking tries at the exchange before a process sleeps on its semaphore (about 0.1 us each).
+#: Non-blocking tries before a waiting process sleeps on its semaphore (about 0.1 us each).
 _SPIN = 300
 #: The first share's size relative to a worker's: this process steps it and writes the log too.
 _PARENT_SHARE = 0.75
-#: Seconds a share waits at the exchange yielding its core before it sleeps (module docstring).
+#: Seconds a waiting share yields its core between tries before it sleeps (module docstring).
 _YIELD_S = 0.05
 #: Seconds between two looks at the abort flag and the other processes while waiting.
 _POLL_S = 0.05
@@ -227,7 +233,7 @@ def _same_but_t(record: dict, last: dict, t: float) -> bool:
 class _Outbox:
     """The network as a share's UAVs see it (flightsim.network.Network): their inboxes from
     ``replica`` (a worker's replica of the links into them; this process's whole network); what they
-    send kept for the slot and the exchange; their records left to this process's replay."""
+    send kept for the slot; their records left to this process's replay."""
 
     def __init__(self, replica: Any) -> None:
         self.replica = replica
@@ -285,7 +291,7 @@ def _worker(
     groups: list[list[int]],
     conn: Any,
     raw: Any,
-    arrive: list[Any],
+    sems: tuple[list[list[Any]], list[Any]],
 ) -> None:
     """Worker process of share ``w`` (>= 1): build it, then, on the parent's go, step it tick by tick
     (module docstring); its CPU time over the ticks is left in the shared buffer."""
@@ -306,11 +312,7 @@ def _worker(
         while not conn.poll(_POLL_S):  # (a parent killed before its go leaves no worker behind)
             _check_parent(mv, ppid)
         if conn.recv_bytes() == b"go":
-            cpu0 = time.process_time()
-            try:
-                _worker_ticks(share, conn, arrive, replica)
-            finally:
-                mv[1 + w] = time.process_time() - cpu0
+            _worker_ticks(share, conn, sems, replica)
     except (_Abort, BrokenPipeError, EOFError):
         pass
     finally:
@@ -322,18 +324,43 @@ def _worker(
     os._exit(0)
 
 
-def _worker_ticks(share: _Stepper, conn: Any, arrive: list[Any], replica: Any) -> None:
-    """A worker's ticks: its share stepped into its slot, the exchange, then its extras to the parent
-    and every message of the tick into its replica, until a share stops the run."""
+def _worker_ticks(share: _Stepper, conn: Any, sems: tuple[list[list[Any]], list[Any]], replica: Any) -> None:
+    """A worker's ticks (module docstring): the state checks; the messages of the tick before from
+    every other share (its tokens, then the slots) into the replica; the commands, and a token to every
+    other worker; the plants; the slot written whole and the parent told (``done``), the extras on the
+    pipe. After a stop or the last tick it waits for the parent to end the run."""
+    tok, done = sems
     mv, w, ppid = share.mv, share.w, os.getppid()
-    for k in range(share.ticks + 1):
-        extras = share.step(k)
-        _exchange(arrive, w, lambda: _check_parent(mv, ppid))
-        if extras:  # (after the exchange: the parent reads it then, so a full pipe cannot hold either up)
-            conn.send_bytes(pickle.dumps(extras, protocol=pickle.HIGHEST_PROTOCOL))
-        if share.stopped(k):
-            return
-        share.deliver(k, replica)
+    n = len(share.groups)
+    others = [v for v in range(n) if v != w]
+    workers = [v for v in others if v != 0]
+    cpu0 = time.process_time()
+
+    def check() -> None:
+        _check_parent(mv, ppid)
+
+    try:
+        for k in range(share.ticks + 1):
+            if share.check(k):
+                if k > 0:
+                    for v in others:
+                        _take(tok[v][w], check)
+                    share.deliver(k - 1, replica)
+                if share.commands(k):
+                    for v in workers:
+                        tok[w][v].release()
+                    share.plants(k)
+            extras = share.finish(k)
+            done[w].release()
+            if extras:  # (after done: the parent reads it then, so a full pipe cannot hold either up)
+                conn.send_bytes(pickle.dumps(extras, protocol=pickle.HIGHEST_PROTOCOL))
+            if share.code != _GO:
+                break
+    finally:
+        mv[1 + w] = time.process_time() - cpu0
+    while True:  # the run ends at this tick: until the parent stops the workers
+        time.sleep(_POLL_S)
+        check()
 
 
 def _who(groups: list[list[int]], w: int) -> str:
@@ -351,45 +378,35 @@ def _check_parent(mv: memoryview, ppid: int) -> None:
         raise _Abort
 
 
-def _exchange(arrive: list[Any], w: int, check: Callable[[], None]) -> None:
-    """The tick's barrier: a token to every other share's semaphore, then one from each of them on
-    share ``w``'s. A share waits without sleeping (tries, then tries between ``sched_yield``s, for up
-    to :data:`_YIELD_S`): a sleeping share must be woken by the one that releases it, and on a machine
-    whose cores are all busy the waker then loses its core to it, milliseconds each tick; a share
-    that yields stays runnable and lets the others run. Past that it blocks, ``check()`` every
+def _take(sem: Any, check: Callable[[], None]) -> None:
+    """One token of ``sem``. Without sleeping first: tried :data:`_SPIN` times, then tried between
+    ``sched_yield``s for up to :data:`_YIELD_S` s (a sleeping process must be woken by the one that
+    releases it, and on a machine whose cores are all busy the waker then loses its core to it, every
+    tick; one that yields stays runnable and lets the others run); then blocking, ``check()`` every
     :data:`_POLL_S` s."""
-    n = len(arrive)
-    for v in range(n):
-        if v != w:
-            arrive[v].release()
-    take = arrive[w].acquire
-    for _ in range(n - 1):
-        if _take(take):
-            continue
-        while not take(timeout=_POLL_S):
-            check()
-    check()
-
-
-def _take(take: Callable[..., bool]) -> bool:
-    """One token without sleeping, within :data:`_YIELD_S` s: True when taken."""
+    take = sem.acquire
     for _ in range(_SPIN):
         if take(False):
-            return True
+            check()
+            return
     deadline = time.perf_counter() + _YIELD_S
     yield_ = os.sched_yield
-    while True:
+    while time.perf_counter() < deadline:
         for _ in range(20):
             if take(False):
-                return True
+                check()
+                return
             yield_()
-        if time.perf_counter() > deadline:
-            return False
+    while not take(timeout=_POLL_S):
+        check()
+    check()
 
 
 class _Stepper:
     """Share ``w`` of a run stepped through :class:`flightsim.sim._Tick`'s phases onto its tape, each
-    tick written into its slot of the shared buffer (module docstring). ``network``: where its UAVs'
+    tick written into its slot of the shared buffer (module docstring): :meth:`check` (the states),
+    :meth:`commands` (the laws, sends, faults and their records; the messages into the slot),
+    :meth:`plants`, then :meth:`finish` (the slot written whole). ``network``: where its UAVs'
     inboxes come from (a worker's replica of the links into them; the parent's whole network)."""
 
     def __init__(
@@ -410,95 +427,114 @@ class _Stepper:
         # per share, the senders whose messages reach this share's UAVs: (index in its share, id)
         heard = {j for i in self.ids for j in asm.neighbours[i]}
         self.senders = [[(j, i) for j, i in enumerate(g) if i in heard] for g in groups]
-        self.code, self.extra = _GO, None
+        self.code, self.extra, self.phase = _GO, None, 0
+        self.end_a = self.end_b = 0
+        self.ref: Any = None
         try:
             self.tick.reset()  # the plants' and controllers' reset (an error: the run's, at tick 0)
         except BaseException as e:
             self.code, self.extra = _ERROR, _pickled_error(e, where)
+
+    def _failed(self, e: BaseException) -> None:
+        """An error outside the phases' own handling (raised where one process raises it)."""
+        self.code, self.extra = _ERROR, _pickled_error(e, self.where)
+        if self.phase <= 1:
+            self.end_a = self.end_b = len(self.tape.buf)
+        else:
+            self.end_b = len(self.tape.buf)
+
+    def check(self, k: int) -> bool:
+        """Tick k's reference and state checks; True when the tick goes on to the commands."""
+        self.tape.clear()
+        self.outbox.sent = []
+        self.end_a = self.end_b = 0
         self.phase = 0
+        if self.code != _GO:
+            return False
+        tick, t = self.tick, k * self.dt
+        try:
+            self.ref = tick.reference_at(k, t)
+            self.phase = 1
+            ok = tick.check_states(k, t)
+            self.end_a = self.end_b = len(self.tape.buf)
+            if not ok:
+                self.code, self.extra = _CHECK, (tick.reason, tick.msg)
+            elif k == self.ticks:
+                self.code = _LAST
+        except BaseException as e:
+            self._failed(e)
+        return self.code == _GO
 
-    def step(self, k: int) -> dict[str, Any]:
-        """Tick k of the share into its slot; the extras (empty on the fast path)."""
-        tick, tape, outbox, where = self.tick, self.tape, self.outbox, self.where
-        t = k * self.dt
-        tape.clear()
-        outbox.sent = []
-        end_a = end_b = 0
-        code, extra, phase = self.code, self.extra, 0
-        if code == _GO:
+    def commands(self, k: int) -> bool:
+        """Tick k's laws, sends, faults and their records, the messages into the slot; True when the
+        tick goes on to the plants."""
+        tick, t, ref = self.tick, k * self.dt, self.ref
+        self.phase = 2
+        try:
+            cmds, law_error = tick.run_laws(k, t, ref)
+            tick.send_and_apply_faults(k, t, ref, cmds)
+            tick.log_commands(k, t, ref, cmds)
             try:
-                ref = tick.reference_at(k, t)
-                phase = 1
-                ok = tick.check_states(k, t)
-                end_a = end_b = len(tape.buf)
-                if not ok:
-                    code, extra = _CHECK, (tick.reason, tick.msg)
-                elif k == self.ticks:
-                    code = _LAST
-                else:
-                    phase = 2
-                    cmds, law_error = tick.run_laws(k, t, ref)
-                    tick.send_and_apply_faults(k, t, ref, cmds)
-                    tick.log_commands(k, t, ref, cmds)
-                    try:
-                        if not tick.go_on(t, law_error):
-                            code, extra = _BREACH, (tick.reason, tick.msg)
-                    except BaseException as e:
-                        code, extra = _RAISED_B, _pickled_error(e, where)
-                    end_b = len(tape.buf)
-                    if code == _GO:
-                        phase = 3
-                        try:
-                            tick.step_plants(k, t)
-                        except BaseException as e:
-                            code, extra = _RAISED_C, _pickled_error(e, where)
-            except BaseException as e:  # outside the phases' own handling (as one process raises it)
-                code, extra = _ERROR, _pickled_error(e, where)
-                if phase <= 1:
-                    end_a = end_b = len(tape.buf)
-                else:
-                    end_b = len(tape.buf)
-        self.code, self.extra = code, extra
-        return self._write(k, code, phase, extra, end_a, end_b)
+                if not tick.go_on(t, law_error):
+                    self.code, self.extra = _BREACH, (tick.reason, tick.msg)
+            except BaseException as e:
+                self.code, self.extra = _RAISED_B, _pickled_error(e, self.where)
+            self.end_b = len(self.tape.buf)
+        except BaseException as e:
+            self._failed(e)
+        self._messages(k)
+        return self.code == _GO
 
-    def _write(self, k: int, code: int, phase: int, extra: Any, end_a: int, end_b: int) -> dict[str, Any]:
-        mv, tape, w = self.mv, self.tape, self.w
-        h, m0, s0, t0 = self.layout.at(w, k)
-        sent = self.outbox.sent
+    def plants(self, k: int) -> None:
+        """Tick k's plants."""
+        self.phase = 3
+        try:
+            self.tick.step_plants(k, k * self.dt)
+        except BaseException as e:
+            self.code, self.extra = _RAISED_C, _pickled_error(e, self.where)
+
+    def _messages(self, k: int) -> None:
+        """The messages sent this tick into the slot (8 floats each; another kind through the extras)."""
+        h, _, s0, _ = self.layout.at(self.w, k)
+        msgs = array("d")
+        for m in self.outbox.sent:
+            if type(m) is not Message or len(m.err) != 3 or len(m.err_rate) != 3:
+                e = TypeError(
+                    f"uav{m.sender if isinstance(m, Message) else '?'}: a run over several processes carries "
+                    f"flightsim.control.Message broadcasts (sender, t, err and err_rate of 3 floats each), got "
+                    f"{type(m).__name__}"
+                )
+                self.code, self.extra = _ERROR, _pickled_error(e, self.where)
+                break
+            msgs.extend((m.sender, m.t, *m.err, *m.err_rate))
+        self.mv[s0 : s0 + len(msgs)] = msgs
+        self.mv[h + 6] = len(self.outbox.sent)
+
+    def finish(self, k: int) -> dict[str, Any]:
+        """Tick k's slot written whole (the header last); the extras (empty on the fast path)."""
+        mv, tape, w, code = self.mv, self.tape, self.w, self.code
+        if self.phase < 2:  # no commands this tick: no messages
+            mv[self.layout.at(w, k)[0] + 6] = 0.0
+        h, m0, _, t0 = self.layout.at(w, k)
         extras: dict[str, Any] = {}
         if tape.new_fields:
             extras["fields"] = tape.new_fields
         if tape.dicts:
             extras["dicts"] = tape.dicts
         if code != _GO:
-            extras["stop"] = (code, phase, extra)
-        msgs = array("d")
-        for j, m in enumerate(sent):
-            try:
-                if type(m) is not Message or len(m.err) != 3 or len(m.err_rate) != 3:
-                    raise TypeError
-                row = array("d", (m.sender, m.t, *m.err, *m.err_rate))
-            except TypeError:  # another message: through the extras
-                row = array("d", (-1.0,) * _MSG)
-                extras.setdefault("messages", {})[j] = m
-            msgs.extend(row)
+            extras["stop"] = (code, self.phase, self.extra)
         n_tape = len(tape.buf)
         if n_tape > self.layout.cap[w]:
             extras["tape"] = tape.buf.tobytes()
             n_tape = -1
         else:
             mv[t0 : t0 + n_tape] = tape.buf
-        mv[s0 : s0 + len(msgs)] = msgs
         mm = self.tick.min_margin
         mv[m0 : m0 + len(self.ids)] = array("d", [mm[i] for i in self.ids])
         done = len(self.tick.applied)
-        mv[h : h + _HEADER] = array("d", (k, n_tape, end_a, end_b, code, done, len(sent), 1.0 if extras else 0.0))
+        hdr = (k, n_tape, self.end_a, self.end_b, code, done, mv[h + 6], 1.0 if extras else 0.0)
+        mv[h : h + _HEADER] = array("d", hdr)
         return extras
-
-    def stopped(self, k: int) -> bool:
-        """Whether a share stopped the run at tick k (after the exchange: every slot written)."""
-        mv, at = self.mv, self.layout.at
-        return any(mv[at(v, k)[0] + 4] != _GO for v in range(len(self.groups)))
 
     def deliver(self, k: int, replica: Any) -> None:
         """Every message of tick k that reaches this share, into ``replica``, in UAV order."""
@@ -513,8 +549,6 @@ class _Stepper:
                 if j >= nv:
                     break
                 o = j * _MSG
-                if vals[o] == -1.0:  # through the extras: only the sender's own process has it
-                    continue
                 replica.send(
                     k,
                     message(int(vals[o]), vals[o + 1], (vals[o + 2], vals[o + 3], vals[o + 4]),
@@ -570,13 +604,19 @@ class MulticoreSimulation(Simulation):
         self.layout = _Layout([len(g) for g in self.groups])
         self._raw = ctx.RawArray("d", self.layout.total)
         self._mv = memoryview(self._raw).cast("B").cast("d")
-        self._arrive = [ctx.Semaphore(0) for _ in self.groups]
+        n = self.processes
+        # tokens: tok[v][w] from share v to worker w (tick k's messages are in v's slot), one per pair so
+        # that a token of a fast share's next tick is never counted for another's; done[w]: worker w's
+        # slot of the tick is whole
+        self._tok = [[ctx.Semaphore(0) for _ in range(n)] for _ in range(n)]
+        self._done = [ctx.Semaphore(0) for _ in range(n)]
+        sems = (self._tok, self._done)
         try:
             for w in range(1, self.processes):
                 here, there = ctx.Pipe()
                 p = ctx.Process(
                     target=_worker,
-                    args=(w, loaded, build, self.groups, there, self._raw, self._arrive),
+                    args=(w, loaded, build, self.groups, there, self._raw, sems),
                     name=f"flightsim-worker-{w}",
                     daemon=True,
                 )
@@ -623,9 +663,8 @@ class MulticoreSimulation(Simulation):
         terminated when one does not stop within seconds)."""
         if self._mv is not None:
             self._mv[0] = 1.0
-            for s in getattr(self, "_arrive", ()):
-                for _ in range(self.processes):
-                    s.release()
+            for s in (*(x for row in getattr(self, "_tok", ()) for x in row), *getattr(self, "_done", ())):
+                s.release()
         for c in self._conns:
             try:
                 c.close()
@@ -668,19 +707,35 @@ class MulticoreSimulation(Simulation):
             try:
                 # this process's share, its inboxes from the whole network (which the replay brings up to date)
                 own = _Stepper(0, parts, self.groups, self.layout, self._mv, parts.network, self._who(0))
+                tok, done, workers = self._tok, self._done, range(1, self.processes)
+
+                def check() -> None:
+                    self._check_workers(interrupted)
+
                 for c in self._conns:
                     c.send_bytes(b"go")
-                for k in range(self.ticks + 1):
+                extras: dict[str, Any] = {}
+                # iteration k: tick k's states checked, tick k - 1 written (the workers' slots whole), then
+                # tick k's commands and plants; Ctrl-C between, as one process checks it between ticks
+                for i in range(self.ticks + 2):
+                    go = own.check(i) if i <= self.ticks else False
+                    if i > 0:
+                        k, t = i - 1, (i - 1) * self.dt  # (k, t: the tick being written, as in one process)
+                        for v in workers:  # each worker's slot of tick k whole
+                            _take(done[v], check)
+                        slots = [replay.read(0, k, extras)] + [replay.read(w, k) for w in workers]
+                        if replay.write_tick(k, t, slots):
+                            break
+                        if progress is not None and k % 250 == 0:
+                            progress(k)
+                    k = i  # (one process's loop at its Ctrl-C check: tick i, not begun; t of the one before)
                     if interrupted[0]:
                         raise KeyboardInterrupt
-                    extras = own.step(k)
-                    _exchange(self._arrive, 0, lambda: self._check_workers(interrupted))
-                    slots = [replay.read(0, k, extras)] + [replay.read(w, k) for w in range(1, self.processes)]
-                    t = k * self.dt
-                    if replay.write_tick(k, t, slots):
-                        break
-                    if progress is not None and k % 250 == 0:
-                        progress(k)
+                    if go and own.commands(i):
+                        for v in workers:
+                            tok[0][v].release()
+                        own.plants(i)
+                    extras = own.finish(i)
             except KeyboardInterrupt:
                 tick.reason, tick.msg = EndReason.INTERRUPTED, f"interrupted by the user at t = {t:.3f} s"
             except BaseException as e:  # recorded in the log, then re-raised
@@ -728,7 +783,7 @@ class _Replay:
         self.last: dict[int, dict] = {}  # per topic code, its last record from the extras
 
     def read(self, w: int, k: int, extras: dict | None = None) -> _Slot:
-        """Share ``w``'s slot for tick k (every share has written it: after the exchange); its extras
+        """Share ``w``'s slot for tick k (whole: after its done token); its extras
         from the pipe when the header says so (``extras``: this process's own, in memory)."""
         mv, layout = self.sim._mv, self.sim.layout
         h, m0, s0, t0 = layout.at(w, k)
