@@ -172,6 +172,20 @@ class RaisingPID(PIDController):
         if self.ctx.index == 4 and t >= 0.1:
             raise RuntimeError("law of uav4 failed on purpose")
         return super().update(t, state, reference, neighbours)
+
+
+class OddMessage:
+    """A message of the user's own: Message's fields, not a flightsim.control.Message."""
+
+    def __init__(self, m):
+        self.sender, self.t, self.err, self.err_rate = m.sender, m.t, m.err, m.err_rate
+
+
+class OddMessagePID(PIDController):
+    """The PID baseline (which reads no neighbour), broadcasting an OddMessage."""
+
+    def broadcast(self, t, state, reference):
+        return OddMessage(super().broadcast(t, state, reference))
 '''
 
 
@@ -185,7 +199,9 @@ def raising_law(tmp_path, monkeypatch):
     info = site / "userlaws-0.1.dist-info"
     info.mkdir()
     info.joinpath("METADATA").write_text("Metadata-Version: 2.1\nName: userlaws\nVersion: 0.1\n")
-    info.joinpath("entry_points.txt").write_text("[flightsim.controllers]\nraising-pid = userlaws:RaisingPID\n")
+    info.joinpath("entry_points.txt").write_text(
+        "[flightsim.controllers]\nraising-pid = userlaws:RaisingPID\nodd-message-pid = userlaws:OddMessagePID\n"
+    )
     from flightsim import controllers
 
     controllers.available()  # the shipped laws registered, then the registry copied (restored after)
@@ -209,6 +225,18 @@ def test_a_law_raising_in_a_worker_is_raised_and_logged_as_with_one_process(tmp_
     assert log.metadata["result"]["reason"] == "error"
     assert log.metadata["result"]["message"] == read_log(log1).metadata["result"]["message"]
     assert log2.read_bytes() == log1.read_bytes()
+
+
+def test_a_broadcast_that_is_not_a_message_is_refused_over_processes_not_dropped(tmp_path, raising_law):
+    data = _five_analytic()
+    data["duration_s"] = 0.1
+    data["controller"] = {"name": "odd-message-pid"}
+    path = write_scenario(tmp_path, data)
+    res1, _ = _fly(path, 1)
+    assert res1.reason is EndReason.FINISHED  # one process carries any object
+    e2, log2 = _fly(path, 2)
+    assert isinstance(e2, TypeError) and "carries flightsim.control.Message broadcasts" in str(e2)
+    assert read_log(log2).metadata["result"]["reason"] == "error"  # the log opens
 
 
 def test_a_killed_worker_ends_the_run_with_an_error_and_a_log_that_opens(tmp_path):
