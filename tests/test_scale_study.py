@@ -57,6 +57,7 @@ def test_the_docs_table_is_the_json_rendered():
 
 def test_the_jsons_figures_are_the_medians_of_its_rounds():
     data = _data()
+    assert data["targets"] == scale.targets(data)
     assert {(r["uavs"], r["graph"]) for r in data["runs"]} == {(n, g) for n in scale.UAVS for g in scale.GRAPHS}
     for r in data["runs"]:
         rounds = r["rounds"]

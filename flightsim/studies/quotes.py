@@ -45,6 +45,7 @@ SOURCES = {
     "fig5": "fig5.json",
     "fixed_time": "fixed_time.json",
     "robustness": "robustness.json",
+    "scale": "scale.json",
 }
 #: Studies ``--rerun`` runs (their ``--write`` writes the JSON and the blocks).
 RERUN = {

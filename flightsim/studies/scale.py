@@ -278,8 +278,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-write", action="store_true", help="print the JSON, write nothing")
     ap.add_argument("--render-only", action="store_true", help="only render the block from the JSON")
     a = ap.parse_args(argv)
-    if a.render_only:
-        write_block(json.loads(SCALE_JSON.read_text()))
+    if a.render_only:  # (the targets are derived: recomputed with the block)
+        data = json.loads(SCALE_JSON.read_text())
+        data["targets"] = targets(data)
+        SCALE_JSON.write_text(json.dumps(data, indent=1) + "\n")
+        write_block(data)
         return 0
     runs = []
     for n in (int(x) for x in a.uavs.split(",")):
@@ -294,6 +297,7 @@ def main(argv: list[str] | None = None) -> int:
         "repeat": a.repeat,
         "runs": runs,
     }
+    data["targets"] = targets(data)
     if a.no_write:
         print(json.dumps(data, indent=1))
         return 0
