@@ -28,14 +28,29 @@ from __future__ import annotations
 import argparse
 import datetime
 import json
+import random
 import statistics
 import subprocess
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-from flightsim.bench import DEFAULT_SCENARIO, _load, _load_average, _machine, _make_sim, bare_plant_seconds
+import yaml
+
+from flightsim.bench import (
+    DEFAULT_SCENARIO,
+    _load,
+    _load_average,
+    _machine,
+    _make_sim,
+    bare_plant_seconds,
+    scaled_scenario,
+)
+from flightsim.log.foxglove import open_log
+from flightsim.log.sink import NullSink
 from flightsim.resources import data_file
+from flightsim.studies.quotes import replace_block
 
 ROOT = Path(__file__).resolve().parents[2]
 SCALE_JSON = data_file("scale.json")
@@ -62,8 +77,6 @@ def _marks() -> tuple[str, str]:
 
 def adjacency(n: int, graph: str, seed: int = 0) -> list[list[float]]:
     """The symmetric 0/1 adjacency of ``n`` UAVs, mean degree 4 (module docstring; n = 3: complete)."""
-    import random
-
     A = [[0.0] * n for _ in range(n)]
 
     def link(a: int, b: int) -> None:
@@ -90,10 +103,6 @@ def adjacency(n: int, graph: str, seed: int = 0) -> list[list[float]]:
 
 def scaled(n: int, graph: str) -> str:
     """Task 1 scaled to ``n`` UAVs on ``graph`` (module docstring), as scenario YAML."""
-    import yaml
-
-    from flightsim.bench import scaled_scenario
-
     data = scaled_scenario(yaml.safe_load(DEFAULT_SCENARIO.read_text()), n, "ring")
     data["graph"]["adjacency"] = adjacency(n, graph)
     data["name"] = f"task1_{n}_{graph}"
@@ -102,8 +111,6 @@ def scaled(n: int, graph: str) -> str:
 
 def measure(n: int, graph: str, repeat: int, log: str, duration_s: float) -> dict[str, Any]:
     """(n, graph) over ``repeat`` rounds (module docstring): every round's walls, ratios and CPU times."""
-    import tempfile
-
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"task1_{n}_{graph}.yaml"
         path.write_text(scaled(n, graph))
@@ -151,8 +158,6 @@ def _ticks(loaded: Any) -> int:
 
 
 def _null() -> Any:
-    from flightsim.log.sink import NullSink
-
     return NullSink()
 
 
@@ -160,10 +165,6 @@ def _sink(loaded: Any, log: str) -> Any:
     """The run's sink: the MCAP log (to a temporary file, removed when closed) or, for ``none``, a NullSink."""
     if log == "none":
         return _null()
-    import tempfile
-
-    from flightsim.log.foxglove import open_log
-
     tmp = Path(tempfile.mkdtemp(prefix="flightsim-scale-"))
     sink = open_log(tmp / "run.mcap", loaded.model)
     close = sink.close
@@ -264,8 +265,6 @@ def render(data: dict[str, Any]) -> str:
 
 
 def write_block(data: dict[str, Any]) -> None:
-    from flightsim.studies.quotes import replace_block
-
     replace_block(PERFORMANCE_MD, BLOCK, render(data))
 
 
