@@ -47,6 +47,7 @@ SOURCES = {
     "robustness": "robustness.json",
     "law_choice": "law_choice.json",
     "speed_loop": "speed_loop.json",
+    "scale": "scale.json",
 }
 #: Studies ``--rerun`` runs (their ``--write`` writes the JSON and the blocks).
 RERUN = {
