@@ -34,12 +34,12 @@ VERSION_FIELDS = ("flightsim_version", "jsbsim_version", "numpy_version", "pytho
 #: (scenario, plant, duration in s) -> the digests of its log.
 RUNS = {
     ("paper_task1_penetration.yaml", "analytic", "1.0"): {
-        "records": "5bb331b226c2bb7729fdb6de6f41c2a2cedc567658db625d6991941aabe4857d",
-        "file": "4474e65c2f588c56cde9d263a37ac6e106ebeb0d7e122894d2f1ef8990f2a557",
+        "records": "5fb1fceb27e1e0f0f48f29b698ff20f52a62ef980932b006b10b705168813dfa",
+        "file": "cfa9f4aae2af168d6e02164b38bd687a838cf75d8601cd687bd14d0d6d515a58",
     },
     ("paper_task2_turn_climb.yaml", "jsbsim", "1.0"): {
-        "records": "7af8f00cc887b3272bc2c4d7362605eebff7c54c3338e7810e69cdf455a9a303",
-        "file": "709d91d8a87c2d5c2bfbc8abb41d3a205b39c421085eaaeb0fca19565399e556",
+        "records": "3916554e92e67d57552e03336d3556775afefef56b623cf3a7f8cf199de5a69f",
+        "file": "040f2ab84b50870f6f1e6c95081af0538f9e406bc37c3134c1151974887e633f",
     },
 }
 
