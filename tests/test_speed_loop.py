@@ -29,7 +29,7 @@ def test_c172p_first_segment_flown_again_gives_the_studys_row() -> None:
     its prefix is the full run's)."""
     d = _data()["runs"]["c172p_turn_climb"]
     r = SL.fly("c172p_turn_climb.yaml", duration_s=5.0)
-    assert r["windows_s"] == [[2.0, 5.0]] or r["windows_s"] == [(2.0, 5.0)]
+    assert r["windows_s"] == [[2.0, 5.0]]
     for u, v in r["mean_error_mps"].items():
         assert v[0] == pytest.approx(d["mean_error_mps"][u][0], abs=1e-9)
 

@@ -21,7 +21,7 @@ from typing import Any
 
 from flightsim.resources import data_file
 from flightsim.studies import quotes as Q
-from flightsim.studies.benchmark import Law, run_benchmark, shipped_gains, summarise
+from flightsim.studies.benchmark import BenchmarkRun, Law, run_benchmark, shipped_gains, summarise
 
 LAW_CHOICE_JSON = data_file("law_choice.json")
 CONTROLLER_MD = Q.ROOT / "docs" / "controller.md"
@@ -54,8 +54,6 @@ def laws() -> list[Law]:
 
 def measure(out: Path, count: int, workers: int | None = None) -> dict[str, Any]:
     """Fly (or resume) every candidate on the first ``count`` train seeds of :data:`FAMILIES`."""
-    from flightsim.studies.benchmark import BenchmarkRun
-
     res = BenchmarkRun([], [], 0, 0.0, out)
     for law in laws():
         n = min(count, COUNTS.get(law.id, count))

@@ -13,8 +13,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import tempfile
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -31,22 +29,21 @@ def windows(data: dict[str, Any], duration_s: float | None = None) -> list[tuple
     """The last WINDOW_S seconds of each reference segment of a scenario's data, (start, end) in s."""
     end = float(duration_s if duration_s is not None else data["duration_s"])
     starts = [float(s["start_s"]) for s in data["reference"]["segments"]]
-    ends = [s for s in starts[1:] if s <= end] + [end]
+    ends = [s for s in starts[1:] if s < end] + [end]
     return [(b - WINDOW_S, b) for b in ends[: len(ends)]]
 
 
-def steady_errors(log_path: Path, wins: list[tuple[float, float]]) -> dict[str, list[float]]:
-    """Per UAV (a str from 1), the mean of V - V_r (m/s) over each window, from the log."""
-    import flightsim
-
-    L = flightsim.read_log(log_path)
+def steady_errors(records: dict[str, list], wins: list[tuple[float, float]]) -> dict[str, list[float]]:
+    """Per UAV (a str from 1), the mean of V - V_r (m/s) over each window, from a run's records (MemorySink)."""
     out = {}
-    for u in L.uav_ids():
-        st, rf = L.topics[f"/uav{u}/state"], L.topics[f"/uav{u}/reference"]
-        n = min(len(st.t), len(rf.t))
-        t = (st.t - st.t[0])[:n]
-        e = np.asarray(st["V"])[:n] - np.asarray(rf["V"])[:n]
+    u = 1
+    while f"/uav{u}/state" in records:
+        st = {round(r["t"], 6): r["V"] for _, r in records[f"/uav{u}/state"]}
+        rf = {round(r["t"], 6): r["V"] for _, r in records[f"/uav{u}/reference"]}
+        t = np.array(sorted(set(st) & set(rf)))
+        e = np.array([st[x] - rf[x] for x in t])
         out[str(u)] = [float(np.mean(e[(t >= a - 1e-9) & (t <= b + 1e-9)])) for a, b in wins]
+        u += 1
     return out
 
 
@@ -58,7 +55,7 @@ def fly(name: str, duration_s: float | None = None, before: bool = False) -> dic
     """Fly the shipped scenario ``name`` on JSBSim (``duration_s``: only its first seconds)."""
     import yaml
 
-    import flightsim
+    from flightsim.studies.common import fly as fly_data
 
     data = yaml.safe_load((shipped_dir("scenarios") / name).read_text())
     data["plant"] = "jsbsim"
@@ -69,12 +66,15 @@ def fly(name: str, duration_s: float | None = None, before: bool = False) -> dic
     if duration_s is not None:
         data["duration_s"] = duration_s
     wins = windows(data)
-    with tempfile.TemporaryDirectory() as d:
-        log = Path(d) / "run.mcap"
-        res = flightsim.run(flightsim.load_scenario(data), log=log)
-        errs = steady_errors(log, wins)
+    res, sink = fly_data(data, "jsbsim")
+    errs = steady_errors(sink.records, wins)
     worst = max(abs(x) for v in errs.values() for x in v)
-    return {"windows_s": wins, "mean_error_mps": errs, "worst_abs_mps": worst, "outcome": res.outcome}
+    return {
+        "windows_s": [list(w) for w in wins],
+        "mean_error_mps": errs,
+        "worst_abs_mps": worst,
+        "outcome": str(res.reason),
+    }
 
 
 def main(argv: list[str] | None = None) -> None:
