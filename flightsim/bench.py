@@ -607,6 +607,13 @@ def bench_against(args: argparse.Namespace, ref: str) -> dict[str, Any]:
         return [f[key] if key in f else f["per_uav_step_us"][key] for f in figures[side]]
 
     keys = ("overhead_ratio", "wall_s", "bare_plant_s", "total_no_log", "logging")
+    # the CPU times (a process waiting for a core is not charged: they move less with the load), where
+    # both benches report them
+    keys += tuple(
+        k
+        for k in ("cpu_ratio", "loop_cpu", "writer_cpu")
+        if all(k in f or k in f.get("per_uav_step_us", {}) for f in figures["this"] + figures["ref"])
+    )
     out: dict[str, Any] = {"ref": ref, "repeat": args.repeat, "load_average": {"start": load_start, "end": load_end}}
     for key in keys:
         a, b = series("this", key), series("ref", key)
