@@ -317,6 +317,56 @@ def test_a_derived_message_needs_a_row_before_it():
         dec.payloads(array("H", [DERIVED_FLAG]), array("q", [0, 10**18]), array("d"), b"")
 
 
+@pytest.mark.parametrize("seed", range(3))
+def test_the_writers_row_encoding_is_the_dict_encoding_message_by_message(seed):
+    """_BatchDecoder.payloads encodes a batch's rows a channel at a time (one array through orjson,
+    then the keys put in); against the definition written per message here: each row
+    ``orjson.dumps(dict(zip(fields, row)))`` (a repeated field name keeps one key, the dict's), each
+    derived message its encoder on the last row before it (from an earlier batch too) at its log
+    time, each plain message as sent. Special floats, one-field rows and channels of several widths
+    interleaved, over several batches."""
+    from array import array
+
+    from flightsim.log.foxglove_messages import tf_encoder
+    from flightsim.log.mcap_sink import DERIVED_FLAG, ROW_FLAG, _BatchDecoder
+
+    rng = random.Random(seed)
+    chans = {0: STATE_FIELDS, 1: ("t",), 2: ("t", "x", "t", "y"), 3: COMMAND_RECORD_FIELDS}
+    dec = _BatchDecoder()
+    for c, f in chans.items():
+        dec.rows[c] = f
+    dec.add_derived(5, "flightsim.log.foxglove_messages:tf_encoder", (2,))
+    tf = tf_encoder(2)
+    last_state, ts = None, 0
+    for _ in range(6):
+        cids, marks, vals, plain, want = array("H"), array("q"), array("d"), b"", []
+        for i in range(rng.randrange(0, 200)):
+            if rng.random() < 0.2:
+                ts += rng.randrange(1, 10**7)
+                marks.extend((i, ts))
+            kind = 0.0 if i == 0 else rng.random()  # a batch that starts with a tf: the last batch's row
+            if kind < 0.15 and last_state is not None:  # a tf from the last state row
+                cids.append(5 | DERIVED_FLAG)
+                want.append(tf(STATE_FIELDS, last_state, ts))
+            elif kind < 0.25:
+                data = orjson.dumps({"text": f"note {i}", "k": [i, None]})
+                cids.append(4)
+                plain += data + b"\n"
+                want.append(data)
+            else:
+                c = rng.choice(list(chans))
+                row = [rng.uniform(-1e6, 1e6) if rng.random() < 0.8 else rng.choice(SPECIAL) for _ in chans[c]]
+                # a derived message is made from the row just before it, of whatever channel: here only
+                # a finite state row is followed by one (the loop's case)
+                last_state = row if c == 0 and all(map(math.isfinite, row)) else None
+                cids.append(c | ROW_FLAG)
+                vals.extend(row)
+                want.append(orjson.dumps(dict(zip(chans[c], row))))
+        got_c, got = dec.payloads(cids, marks, vals, plain)
+        assert list(got_c) == [c & (DERIVED_FLAG - 1) for c in cids]
+        assert got == want
+
+
 def test_derived_messages_are_the_tf_and_fix_of_the_row_before(tmp_path):
     """McapSink.derived_writer: each queued message is the encoder's JSON of the last row, at the log
     time of its sim time; before the topic has a channel there is no derived writer."""

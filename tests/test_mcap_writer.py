@@ -87,3 +87,68 @@ def test_an_empty_file_is_valid():
     McapWriter(buf).finish()
     r = SeekingReader(io.BytesIO(buf.getvalue()), validate_crcs=True)
     assert list(r.iter_messages()) == [] and r.get_summary().statistics.message_count == 0
+
+
+def _per_message(chunk_size: int, batches: list, schema_after: int) -> bytes:
+    """The file of ``batches`` (channel ids, marks, payloads) written one ``add_message`` at a time,
+    as add_json_messages documents it: each message at the last mark at or before it, its sequence
+    number the count of its channel so far; a schema and a channel registered after batch
+    ``schema_after``."""
+    buf = io.BytesIO()
+    w = McapWriter(buf, chunk_size=chunk_size)
+    sid = w.register_schema("a.A", "jsonschema", b"{}")
+    for topic in ("/a", "/b", "/c"):
+        w.register_channel(topic, "json", sid)
+    counts: dict[int, int] = {}
+    ts = 0
+    for b, (cids, marks, payloads) in enumerate(batches):
+        at = dict(zip(marks[0::2], marks[1::2]))
+        for i, (cid, data) in enumerate(zip(cids, payloads)):
+            ts = at.get(i, ts)
+            w.add_message(cid, ts, data, ts, counts.get(cid, 0))
+            counts[cid] = counts.get(cid, 0) + 1
+        if b == schema_after:
+            w.register_channel("/d", "json", w.register_schema("d.D", "jsonschema", b'{"x": 1}' * 40))
+    w.finish()
+    return buf.getvalue()
+
+
+def _batched(chunk_size: int, batches: list, schema_after: int) -> bytes:
+    buf = io.BytesIO()
+    w = McapWriter(buf, chunk_size=chunk_size)
+    sid = w.register_schema("a.A", "jsonschema", b"{}")
+    for topic in ("/a", "/b", "/c"):
+        w.register_channel(topic, "json", sid)
+    for b, batch in enumerate(batches):
+        w.add_json_messages(*batch)
+        if b == schema_after:
+            w.register_channel("/d", "json", w.register_schema("d.D", "jsonschema", b'{"x": 1}' * 40))
+    w.finish()
+    return buf.getvalue()
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("chunk_size", [1 << 20, 2000, 300, 1])
+def test_a_batch_gives_the_bytes_of_its_messages_one_at_a_time(seed, chunk_size):
+    """McapWriter.add_json_messages (the header, sequence numbers, chunk boundaries and message indexes
+    of a whole batch computed at once) against add_message per message: the same file, byte for byte,
+    for batches with and without a mark at their start, empty ones, channels first seen mid-run and a
+    schema record that fills a chunk between batches."""
+    import random
+
+    rng = random.Random(seed)
+    batches, t = [], 10**18
+    for b in range(12):
+        n = rng.choice([0, 1, 2, 7, 40, 300])
+        cids = [rng.choice([0, 1, 2] if b < 5 else [0, 1, 2, 3]) for _ in range(n)]
+        payloads = [b'{"k":%d}' % rng.randrange(10 ** rng.randrange(1, 12)) for _ in range(n)]
+        marks: list[int] = []
+        for i in range(n):
+            if rng.random() < 0.3 and (i > 0 or rng.random() < 0.5):
+                t += rng.randrange(1, 3_000_000)
+                marks += [i, t]
+        batches.append((cids, marks, payloads))
+    want = _per_message(chunk_size, batches, schema_after=4)
+    assert _batched(chunk_size, batches, schema_after=4) == want
+    r = SeekingReader(io.BytesIO(want), validate_crcs=True)
+    assert r.get_summary().statistics.message_count == sum(len(b[0]) for b in batches)
