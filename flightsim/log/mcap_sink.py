@@ -199,16 +199,18 @@ class _BatchDecoder:
                 return [orjson.dumps(dict(zip(fields, r))) for r in block.tolist()]
 
         else:
-            keys = [b"}\n{" + orjson.dumps(fields[0]) + b":"] + [b"," + orjson.dumps(f) + b":" for f in fields[1:]]
+            first = b"{" + orjson.dumps(fields[0]) + b":"
+            keys = [b"}\n" + first] + [b"," + orjson.dumps(f) + b":" for f in fields[1:]]
 
             def encode(block: np.ndarray) -> list[bytes]:
                 # b"[[1.0,2.0],[3.0,4.0]]" -> the numbers in order; no number holds a comma or a bracket
                 nums = orjson.dumps(block, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(b"],[", b",").split(b",")
-                parts: list[bytes | None] = [None] * (2 * len(nums))
-                parts[0::2] = keys * len(block)
+                parts: list[bytes | None] = [None] * (2 * len(nums) + 1)
+                parts[0:-1:2] = keys * len(block)
                 parts[1::2] = nums
-                # b'}\n{"t":1.0,"x":2.0}\n{"t":3.0,"x":4.0' -> one payload per row
-                return (b"".join(parts)[2:] + b"}").split(b"\n")  # type: ignore[arg-type]
+                parts[0], parts[-1] = first, b"}"
+                # b'{"t":1.0,"x":2.0}\n{"t":3.0,"x":4.0}' -> one payload per row
+                return b"".join(parts).split(b"\n")  # type: ignore[arg-type]
 
         self._encoders[cid] = (fields, encode)
         return encode
