@@ -291,7 +291,7 @@ class McapWriter:
         """Append the records ``parts`` (headers and payloads) of messages on channels ``cid`` at log
         times ``ts`` to the chunk; ``offsets``: each record's start relative to the first's."""
         n0 = self._buf_len
-        self._buf.append(b"".join(parts))
+        self._buf += parts  # joined once, by _flush_chunk
         self._buf_len = n0 + int(offsets[-1]) + sum(len(p) for p in parts[-2:])
         order = np.argsort(cid, kind="stable")
         sorted_cid = cid[order]
