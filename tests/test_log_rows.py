@@ -319,19 +319,19 @@ def test_a_derived_message_needs_a_row_before_it():
 
 @pytest.mark.parametrize("seed", range(3))
 def test_the_writers_row_encoding_is_the_dict_encoding_message_by_message(seed):
-    """_BatchDecoder.payloads encodes a batch's rows a channel at a time (one array through orjson,
-    then the keys put in); against the definition written per message here: each row
+    """_BatchDecoder.payloads encodes a batch's rows a channel at a time (one orjson call per channel,
+    cut between its objects); against the definition written per message here: each row
     ``orjson.dumps(dict(zip(fields, row)))`` (a repeated field name keeps one key, the dict's), each
     derived message its encoder on the last row before it (from an earlier batch too) at its log
     time, each plain message as sent. Special floats, one-field rows and channels of several widths
-    interleaved, over several batches."""
+    interleaved, a field name that holds "},{", over several batches."""
     from array import array
 
     from flightsim.log.foxglove_messages import tf_encoder
     from flightsim.log.mcap_sink import DERIVED_FLAG, ROW_FLAG, _BatchDecoder
 
     rng = random.Random(seed)
-    chans = {0: STATE_FIELDS, 1: ("t",), 2: ("t", "x", "t", "y"), 3: COMMAND_RECORD_FIELDS}
+    chans = {0: STATE_FIELDS, 1: ("t",), 2: ("t", "x", "t", "y"), 3: COMMAND_RECORD_FIELDS, 6: ("t", "a},{b", "c")}
     dec = _BatchDecoder()
     for c, f in chans.items():
         dec.rows[c] = f
