@@ -319,8 +319,8 @@ def test_a_derived_message_needs_a_row_before_it():
 
 @pytest.mark.parametrize("seed", range(3))
 def test_the_writers_row_encoding_is_the_dict_encoding_message_by_message(seed):
-    """_BatchDecoder.payloads encodes a batch's rows a channel at a time (one orjson call per channel,
-    cut between its objects); against the definition written per message here: each row
+    """_BatchDecoder.payloads encodes a batch's rows a channel at a time (the numbers of one array
+    through orjson, the keys put in); against the definition written per message here: each row
     ``orjson.dumps(dict(zip(fields, row)))`` (a repeated field name keeps one key, the dict's), each
     derived message its encoder on the last row before it (from an earlier batch too) at its log
     time, each plain message as sent. Special floats, one-field rows and channels of several widths

@@ -47,7 +47,6 @@ import subprocess
 import sys
 from array import array
 from collections.abc import Callable, Sequence
-from itertools import repeat
 from pathlib import Path
 from typing import BinaryIO
 
@@ -136,8 +135,8 @@ class _BatchDecoder:
         ``joined``.
 
         The rows are encoded a channel at a time (:meth:`_row_encoder`): the batch's rows of a channel
-        are gathered (numpy) and written by one orjson call, so that no Python code runs per row
-        message; the derived messages are made one by one (a few per tick)."""
+        are gathered (numpy) and their numbers written by one orjson call, so that no Python code runs
+        per row message; the derived messages are made one by one (a few per tick)."""
         rows = self.rows
         n = len(cids)
         if not len(vals) and not self.derived:
@@ -185,27 +184,37 @@ class _BatchDecoder:
 
     def _row_encoder(self, cid: int) -> Callable[[np.ndarray], list[bytes]]:
         """The JSON payloads of channel ``cid``'s rows (a 2-D float64 array, a row per message), each
-        ``orjson.dumps(dict(zip(fields, row)))``: the rows' dicts are built in C (``map``) and written
-        by one orjson call as a JSON array, which is then cut between its objects (``},{``: no number
-        or null holds a brace, and no field name of the fast path does). A field name with a brace
-        takes the call per row."""
+        ``orjson.dumps(dict(zip(fields, row)))``: orjson writes the numbers of the whole array at once
+        (a float64 array element as it writes a float: the shortest round-trip form, NaN and the
+        infinities as null), and they are joined with the channel's keys as orjson writes them
+        (``"name":``). Fields that repeat a name (a dict keeps one) take the dict path.
+
+        Cachegrind of the writer on Task 1's ``--log core`` batches (docs/performance.md): 17 % fewer
+        instructions than a dict and a dumps call per row; building the dicts in C and writing them with
+        one dumps call per channel saves 3 %."""
         enc = self._encoders.get(cid)
         if enc is not None and enc[0] is self.rows[cid]:
             return enc[1]
         fields = self.rows[cid]
-        dumps = orjson.dumps
-
-        if any("}" in f for f in fields):
+        nf = len(fields)
+        if nf == 0 or len(set(fields)) != nf:
 
             def encode(block: np.ndarray) -> list[bytes]:
-                return [dumps(dict(zip(fields, r))) for r in block.tolist()]
+                return [orjson.dumps(dict(zip(fields, r))) for r in block.tolist()]
 
         else:
+            first = b"{" + orjson.dumps(fields[0]) + b":"
+            keys = [b"}\n" + first] + [b"," + orjson.dumps(f) + b":" for f in fields[1:]]
 
             def encode(block: np.ndarray) -> list[bytes]:
-                # b'[{"t":1.0,"x":2.0},{"t":3.0,"x":4.0}]' -> b'{"t":1.0,"x":2.0}', b'{"t":3.0,"x":4.0}'
-                joined = dumps(list(map(dict, map(zip, repeat(fields), block.tolist()))))
-                return joined[1:-1].replace(b"},{", b"}\n{").split(b"\n")
+                # b"[[1.0,2.0],[3.0,4.0]]" -> the numbers in order; no number holds a comma or a bracket
+                nums = orjson.dumps(block, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(b"],[", b",").split(b",")
+                parts: list[bytes | None] = [None] * (2 * len(nums) + 1)
+                parts[0:-1:2] = keys * len(block)
+                parts[1::2] = nums
+                parts[0], parts[-1] = first, b"}"
+                # b'{"t":1.0,"x":2.0}\n{"t":3.0,"x":4.0}' -> one payload per row (orjson escapes a newline)
+                return b"".join(parts).split(b"\n")  # type: ignore[arg-type]
 
         self._encoders[cid] = (fields, encode)
         return encode
