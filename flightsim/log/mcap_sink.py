@@ -82,6 +82,25 @@ _NEWLINE = orjson.OPT_APPEND_NEWLINE
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
 
 
+#: The environment variable that hands the writer process this interpreter's ``sys.path``.
+_WRITER_PATH_ENV = "FLIGHTSIM_WRITER_SYS_PATH"
+#: The writer process's start (``python -S -c``; argv[1]: the folder holding the flightsim package).
+#: Its own start is a third of its CPU time on Task 1 (docs/performance.md), so it skips what the log
+#: modules do not need: ``site`` (-S; the loop's ``sys.path``, which holds what site added, is
+#: handed over instead) and the ``__init__`` of ``flightsim`` and ``flightsim.log`` (the package
+#: root looks its version up through importlib.metadata): the two packages are bare modules with
+#: their folders as ``__path__``, from which the log modules load as they do in the loop's process.
+_WRITER_BOOT = (
+    "import json, os, sys, types\n"
+    f"sys.path[:0] = [sys.argv[1], *json.loads(os.environ.pop({_WRITER_PATH_ENV!r}, '[]'))]\n"
+    "for name in ('flightsim', 'flightsim.log'):\n"
+    "    sys.modules[name] = m = types.ModuleType(name)\n"
+    "    m.__path__ = [os.path.join(sys.argv[1], *name.split('.'))]\n"
+    "from flightsim.log.mcap_sink import _writer_main\n"
+    "_writer_main()\n"
+)
+
+
 def _decode_batch(payload: bytes) -> tuple[array, array, array, bytes]:
     """The channel ids, marks, row floats and joined JSON payloads of an _F_BATCH frame (its layout
     above)."""
@@ -305,19 +324,16 @@ class _ProcessWriter:
         self._f = f
         self.path = path
         root = str(Path(__file__).resolve().parents[2])  # the folder holding the flightsim package
-        code = (
-            "import sys; sys.path.insert(0, sys.argv[1]); "
-            "from flightsim.log.mcap_sink import _writer_main; _writer_main()"
-        )
         fd = f.fileno()
         self._oserror: OSError | None = None
         self._early = b""  # output read by failure() that close() still has to see
         self._proc = subprocess.Popen(
-            [sys.executable, "-c", code, root, str(fd), str(int(chunk_size)), *(publish or ())],
+            [sys.executable, "-S", "-c", _WRITER_BOOT, root, str(fd), str(int(chunk_size)), *(publish or ())],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             pass_fds=(fd,),
             start_new_session=True,  # no SIGINT from the terminal: the loop stops, then closes the log
+            env={**os.environ, _WRITER_PATH_ENV: json.dumps(sys.path)},
         )
         assert self._proc.stdin is not None
         self._pipe = self._proc.stdin
