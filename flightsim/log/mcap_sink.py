@@ -18,12 +18,12 @@ topic (:meth:`McapSink.derived_writer`: the Foxglove tf and fix) travels as noth
 id, and the writer makes its payload from the row just before it. Either way the bytes are those of
 :meth:`McapSink.write` of the same records.
 
-``writer="process"`` (the default) runs the writer in a child process (``python -c``, its own
-session so that a Ctrl-C meant for the run does not stop it) and sends it the batches as raw bytes
-through a pipe: no pickling per message. ``writer="inline"`` runs the same writer on the loop's
-thread. Both give the same file, byte for byte (tests/test_mcap_sink.py). :meth:`McapSink.close`
-sends what is pending, waits for the writer to finish the file and raises if the writer failed; if
-the writer process dies, the next batch or ``close`` raises with its error. If the run's own process
+``writer="process"`` (the default) runs the writer in a child process (``python -S -c``,
+:data:`_WRITER_BOOT`; its own session so that a Ctrl-C meant for the run does not stop it) and sends
+it the batches as raw bytes through a pipe: no pickling per message. ``writer="inline"`` runs the
+same writer on the loop's thread. Both give the same file, byte for byte (tests/test_mcap_sink.py).
+:meth:`McapSink.close` sends what is pending, waits for the writer to finish the file and raises if the
+writer failed; if the writer process dies, the next batch or ``close`` raises with its error. If the run's own process
 dies without closing the sink, the writer process sees the pipe close, finishes the file with what it
 received and exits, so the log still opens.
 
