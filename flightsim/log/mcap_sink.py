@@ -50,13 +50,12 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import BinaryIO
 
-import numpy as np
 import orjson
 
 from flightsim.log import files
 from flightsim.log.clock import epoch_ns, log_time_ns  # noqa: F401 (the sink's clock, importable from here)
 from flightsim.log.contract import schema_for
-from flightsim.log.mcap_writer import HEADER, MAGIC, McapWriter, log_times
+from flightsim.log.mcap_writer import HEADER, MAGIC, McapWriter
 from flightsim.log.sink import LogSink
 
 #: Messages per batch handed to the writer (about 100-400 kB of records on the shipped topics).
@@ -136,7 +135,6 @@ class _BatchDecoder:
         self.derived: dict[int, Callable[[tuple[str, ...], Sequence[float], int], bytes]] = {}
         self._last: tuple[tuple[str, ...], list[float]] | None = None
         self._ts = 0  # the log time (ns) of the last message of the last batch
-        self._encoders: dict[int, tuple[tuple[str, ...], Callable[[np.ndarray], list[bytes]]]] = {}
 
     def add_derived(self, cid: int, factory: str, args: tuple) -> None:
         """Channel ``cid``'s payloads are made by ``module:function(*args)``, an encoder called as
@@ -146,97 +144,47 @@ class _BatchDecoder:
         module, _, name = factory.partition(":")
         self.derived[cid] = getattr(importlib.import_module(module), name)(*args)
 
-    def payloads(self, cids: array, marks: array, vals: array, joined: bytes) -> tuple[Sequence[int], list[bytes]]:
+    def payloads(self, cids: array, marks: array, vals: array, joined: bytes) -> tuple[array, list[bytes]]:
         """The channel ids and JSON payloads of a batch's messages in order: a row message (ROW_FLAG in
-        its id) is encoded here as ``orjson.dumps(dict(zip(fields, its floats)))`` would encode it,
-        the same bytes as :meth:`McapSink.write` of that dict; a derived one (DERIVED_FLAG) by its
-        channel's encoder from the last row and the message's log time; the others are taken from
-        ``joined``.
-
-        The rows are encoded a channel at a time (:meth:`_row_encoder`): the batch's rows of a channel
-        are gathered (numpy) and their numbers written by one orjson call, so that no Python code runs
-        per row message; the derived messages are made one by one (a few per tick)."""
+        its id) is encoded here as ``orjson.dumps(dict(zip(fields, its floats)))``, the same bytes as
+        :meth:`McapSink.write` of that dict; a derived one (DERIVED_FLAG) by its channel's encoder from
+        the last row and the message's log time; the others are taken from ``joined``."""
         rows = self.rows
-        n = len(cids)
-        if not len(vals) and not self.derived:
-            return cids, _split(joined, n)
-        c = np.frombuffer(cids, dtype=np.uint16) if n else np.zeros(0, dtype=np.uint16)
-        flags = c & (ROW_FLAG | DERIVED_FLAG)
-        base = c & (DERIVED_FLAG - 1)
-        out = np.empty(n, dtype=object)
-        plain = np.flatnonzero(flags == 0)
-        out[plain] = _split(joined, len(plain))
-        fv = np.frombuffer(vals, dtype=np.float64) if len(vals) else np.zeros(0)
-        row_at = np.flatnonzero(flags & ROW_FLAG)
-        row_c = base[row_at]
-        chans = np.unique(row_c).tolist()
-        width = np.zeros(max(chans, default=0) + 1, dtype=np.int64)
-        for ch in chans:
-            width[ch] = len(rows[ch])
-        row_n = width[row_c]
-        row_start = np.cumsum(row_n) - row_n
-        n_floats = int(row_n.sum())
-        if n_floats != len(fv):
-            raise ValueError(f"batch: {len(fv)} floats for rows of {n_floats}")
-        for ch in chans:
-            sel = np.flatnonzero(row_c == ch)
-            block = fv[row_start[sel, None] + np.arange(width[ch])]
-            out[row_at[sel]] = self._row_encoder(ch)(block)
-        der_at = np.flatnonzero(flags & DERIVED_FLAG)
-        if len(der_at):
-            prev = np.searchsorted(row_at, der_at) - 1  # the row message before each (-1: none in this batch)
-            ts = log_times(marks, n, self._ts)[der_at].tolist()
-            last, last_k = self._last, -1
-            for j, k, t in zip(der_at.tolist(), prev.tolist(), ts):
-                if k >= 0 and k != last_k:
-                    f = rows[int(row_c[k])]
-                    last, last_k = (f, fv[row_start[k] : row_start[k] + len(f)].tolist()), k
-                if last is None:
-                    raise ValueError(f"batch: a derived message on channel {int(base[j])} before any row")
-                out[j] = self.derived[int(base[j])](last[0], last[1], t)
-        if len(row_at):
-            f = rows[int(row_c[-1])]
-            self._last = (f, fv[row_start[-1] :].tolist())
-        if n:
-            self._ts = int(log_times(marks, n, self._ts)[-1])
-        return base, out.tolist()
-
-    def _row_encoder(self, cid: int) -> Callable[[np.ndarray], list[bytes]]:
-        """The JSON payloads of channel ``cid``'s rows (a 2-D float64 array, a row per message), each
-        ``orjson.dumps(dict(zip(fields, row)))``: orjson writes the numbers of the whole array at once
-        (a float64 array element as it writes a float: the shortest round-trip form, NaN and the
-        infinities as null), and they are joined with the channel's keys as orjson writes them
-        (``"name":``). Fields that repeat a name (a dict keeps one) take the dict path.
-
-        Cachegrind of the writer on Task 1's ``--log core`` batches (docs/performance.md): 17 % fewer
-        instructions than a dict and a dumps call per row; building the dicts in C and writing them with
-        one dumps call per channel saves 3 %."""
-        enc = self._encoders.get(cid)
-        if enc is not None and enc[0] is self.rows[cid]:
-            return enc[1]
-        fields = self.rows[cid]
-        nf = len(fields)
-        if nf == 0 or len(set(fields)) != nf:
-
-            def encode(block: np.ndarray) -> list[bytes]:
-                return [orjson.dumps(dict(zip(fields, r))) for r in block.tolist()]
-
-        else:
-            first = b"{" + orjson.dumps(fields[0]) + b":"
-            keys = [b"}\n" + first] + [b"," + orjson.dumps(f) + b":" for f in fields[1:]]
-
-            def encode(block: np.ndarray) -> list[bytes]:
-                # b"[[1.0,2.0],[3.0,4.0]]" -> the numbers in order; no number holds a comma or a bracket
-                nums = orjson.dumps(block, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(b"],[", b",").split(b",")
-                parts: list[bytes | None] = [None] * (2 * len(nums) + 1)
-                parts[0:-1:2] = keys * len(block)
-                parts[1::2] = nums
-                parts[0], parts[-1] = first, b"}"
-                # b'{"t":1.0,"x":2.0}\n{"t":3.0,"x":4.0}' -> one payload per row (orjson escapes a newline)
-                return b"".join(parts).split(b"\n")  # type: ignore[arg-type]
-
-        self._encoders[cid] = (fields, encode)
-        return encode
+        if not vals and not self.derived:
+            return cids, _split(joined, len(cids))
+        plain = _split(joined, sum(1 for c in cids if not c & (ROW_FLAG | DERIVED_FLAG)))
+        out_c, out = array("H"), []
+        flt = vals.tolist()
+        dumps = orjson.dumps
+        vi = pi = 0
+        ts, mi, nm = self._ts, 0, len(marks)
+        at = marks[0] if nm else -1
+        for k, c in enumerate(cids):
+            if k == at:  # the log time, as McapWriter.add_json_messages follows it
+                ts = marks[mi + 1]
+                mi += 2
+                at = marks[mi] if mi < nm else -1
+            if c & ROW_FLAG:
+                c ^= ROW_FLAG
+                f = rows[c]
+                n = len(f)
+                row = flt[vi : vi + n]
+                out.append(dumps(dict(zip(f, row))))
+                self._last = (f, row)
+                vi += n
+            elif c & DERIVED_FLAG:
+                c ^= DERIVED_FLAG
+                if self._last is None:
+                    raise ValueError(f"batch: a derived message on channel {c} before any row")
+                out.append(self.derived[c](self._last[0], self._last[1], ts))
+            else:
+                out.append(plain[pi])
+                pi += 1
+            out_c.append(c)
+        if vi != len(flt):
+            raise ValueError(f"batch: {len(flt)} floats for rows of {vi}")
+        self._ts = ts
+        return out_c, out
 
 
 class WriterError(RuntimeError):

@@ -23,7 +23,6 @@ import zlib
 from collections.abc import Sequence
 from typing import BinaryIO
 
-import numpy as np
 import zstandard
 
 MAGIC = b"\x89MCAP0\r\n"
@@ -36,9 +35,6 @@ _REC = struct.Struct("<BQ")  # opcode, content length
 _MSG = struct.Struct("<BQHIQQ")  # message record prefix: opcode, length, channel, sequence, log, publish
 _MSG_FIXED = 2 + 4 + 8 + 8
 _MSG_HEAD = struct.Struct("<BQHIQ")  # what add_messages reads of each record: opcode, length, channel, seq, log
-# the message record prefix as a packed numpy record (add_json_messages builds a batch's at once)
-_MSG_DTYPE = np.dtype([("op", "u1"), ("len", "<u8"), ("cid", "<u2"), ("seq", "<u4"), ("log", "<u8"), ("pub", "<u8")])
-_MSG_VOID = np.dtype(f"V{_MSG_DTYPE.itemsize}")
 
 
 def _s(x: str) -> bytes:
@@ -58,17 +54,6 @@ def _record(op: int, content: bytes) -> bytes:
 def message_record(channel_id: int, sequence: int, log_time: int, data: bytes) -> bytes:
     """A complete MESSAGE record (publish time = log time), as :meth:`McapWriter.add_message` writes it."""
     return _MSG.pack(MESSAGE, _MSG_FIXED + len(data), channel_id, sequence, log_time, log_time) + data
-
-
-def log_times(marks: Sequence[int], n: int, previous: int) -> np.ndarray:
-    """The log time (ns, int64) of each of a batch's ``n`` messages: that of the last of ``marks``
-    (flat (index in the batch, log time) pairs, in increasing index) at or before it, ``previous``
-    (the last batch's) before the first mark."""
-    mk = np.asarray(marks, dtype=np.int64).reshape(-1, 2)
-    if not len(mk):
-        return np.full(n, previous, dtype=np.int64)
-    at = np.searchsorted(mk[:, 0], np.arange(n), side="right") - 1
-    return np.where(at >= 0, mk[np.maximum(at, 0), 1], previous)
 
 
 #: zstd level of the chunks. Level 1 against 3 on Task 1's log (measured here): half the compression
@@ -239,79 +224,41 @@ class McapWriter:
         messages already added on that channel (0, 1, ... per channel) and ``ts`` (ns) the log time of
         the last mark at or before the message. ``marks`` is flat: (index in this batch, log time)
         pairs in increasing index; a batch without a mark at 0 continues the previous batch's log
-        time. The writer side of :class:`flightsim.log.mcap_sink.McapSink`.
-
-        Vectorised over the batch (numpy): the log times, sequence numbers, record headers, chunk
-        boundaries and message-index entries are computed per batch, not per message; the records
-        are the bytes the per-message loop of :meth:`add_message` writes (tests/test_mcap_writer.py)."""
-        n = len(cids)
-        if n == 0:
-            return
-        cid = np.asarray(cids, dtype=np.uint16)
-        ts = log_times(marks, n, self._batch_ts)
-        size_rec = np.fromiter(map(len, payloads), dtype=np.int64, count=n) + (9 + _MSG_FIXED)
-        ends = np.cumsum(size_rec)  # each record's end, counted from the batch's start
-        # channels: a stable sort groups each channel's messages in order
-        order = np.argsort(cid, kind="stable")
-        sorted_cid = cid[order]
-        cuts = np.flatnonzero(np.diff(sorted_cid)) + 1
-        first = np.concatenate(([0], cuts))
-        chans = sorted_cid[first].tolist()
-        group_n = np.diff(np.append(first, n))
-        counts = self._counts
-        seq = np.empty(n, dtype=np.int64)
-        base = np.array([counts[c] for c in chans], dtype=np.int64)
-        # rank of each message within its channel, plus the channel's count before the batch
-        seq[order] = np.arange(n) - np.repeat(first, group_n) + np.repeat(base, group_n)
-        head = np.empty(n, dtype=_MSG_DTYPE)
-        head["op"] = MESSAGE
-        head["len"] = size_rec - 9
-        head["cid"] = cid
-        head["seq"] = seq
-        head["log"] = ts
-        head["pub"] = ts
-        parts: list = [None] * (2 * n)
-        parts[0::2] = head.view(_MSG_VOID).tolist()
-        parts[1::2] = payloads
-        # the chunk boundaries: a chunk is flushed after the record that brings it to chunk_size
-        start = 0
-        while start < n:
-            before = int(ends[start - 1]) if start else 0
-            stop = max(start, int(np.searchsorted(ends, self.chunk_size - self._buf_len + before, side="left")))
-            full = stop < n
-            stop = min(stop + 1, n)
-            offsets = ends[start:stop] - size_rec[start:stop] - before
-            self._add_records(parts[2 * start : 2 * stop], cid[start:stop], ts[start:stop], offsets)
-            if full:
-                self._flush_chunk()
-            start = stop
-        self._batch_ts = int(ts[-1])
-
-    def _add_records(self, parts: list, cid: np.ndarray, ts: np.ndarray, offsets: np.ndarray) -> None:
-        """Append the records ``parts`` (headers and payloads) of messages on channels ``cid`` at log
-        times ``ts`` to the chunk; ``offsets``: each record's start relative to the first's."""
-        n0 = self._buf_len
-        self._buf += parts  # joined once, by _flush_chunk
-        self._buf_len = n0 + int(offsets[-1]) + sum(len(p) for p in parts[-2:])
-        order = np.argsort(cid, kind="stable")
-        sorted_cid = cid[order]
-        pairs = np.empty((len(cid), 2), dtype=np.int64)
-        pairs[:, 0] = ts[order]
-        pairs[:, 1] = offsets[order] + n0
-        bounds = (np.flatnonzero(np.diff(sorted_cid)) + 1).tolist()
-        index, counts = self._index, self._counts
-        for a, b in zip([0, *bounds], [*bounds, len(cid)]):
-            c = int(sorted_cid[a])
-            idx = index.get(c)
+        time. The writer side of :class:`flightsim.log.mcap_sink.McapSink`."""
+        index, counts, buf = self._index, self._counts, self._buf
+        n = self._buf_len
+        c_min, c_max = self._c_min, self._c_max
+        size = self.chunk_size
+        pack = _MSG.pack
+        ts = self._batch_ts
+        mi, nm = 0, len(marks)
+        at = marks[0] if nm else -1
+        for i, cid in enumerate(cids):
+            if i == at:
+                ts = marks[mi + 1]
+                mi += 2
+                at = marks[mi] if mi < nm else -1
+            data = payloads[i]
+            idx = index.get(cid)
             if idx is None:
-                idx = index[c] = []
-            idx += pairs[a:b].ravel().tolist()
-            counts[c] += b - a
-        lo, hi = int(ts.min()), int(ts.max())
-        if self._c_min is None or lo < self._c_min:
-            self._c_min = lo
-        if hi > self._c_max:
-            self._c_max = hi
+                idx = index[cid] = []
+            idx += (ts, n)
+            seq = counts[cid]
+            counts[cid] = seq + 1
+            m = _MSG_FIXED + len(data)
+            buf.append(pack(MESSAGE, m, cid, seq, ts, ts))
+            buf.append(data)
+            n += 9 + m
+            if c_min is None or ts < c_min:
+                c_min = ts
+            if ts > c_max:
+                c_max = ts
+            if n >= size:
+                self._buf_len, self._c_min, self._c_max = n, c_min, c_max
+                self._flush_chunk()
+                index, buf, n, c_min, c_max = self._index, self._buf, 0, None, 0
+        self._buf_len, self._c_min, self._c_max = n, c_min, c_max
+        self._batch_ts = ts
 
     def add_messages(self, records: bytes) -> None:
         """Add a batch of complete MESSAGE records (``message_record`` of each, concatenated): the same
