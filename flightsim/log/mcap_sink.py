@@ -84,11 +84,12 @@ _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits w
 #: The environment variable that hands the writer process this interpreter's ``sys.path``.
 _WRITER_PATH_ENV = "FLIGHTSIM_WRITER_SYS_PATH"
 #: The writer process's start (``python -S -c``; argv[1]: the folder holding the flightsim package).
-#: Its own start is a third of its CPU time on Task 1 (docs/performance.md), so it skips what the log
-#: modules do not need: ``site`` (-S; the loop's ``sys.path``, which holds what site added, is
-#: handed over instead) and the ``__init__`` of ``flightsim`` and ``flightsim.log`` (the package
-#: root looks its version up through importlib.metadata): the two packages are bare modules with
-#: their folders as ``__path__``, from which the log modules load as they do in the loop's process.
+#: It (405 M instructions, cachegrind: a tenth of the writer's work on Task 1 with ``--log core``,
+#: docs/performance.md) skips what the log modules do not need: ``site`` (-S; the loop's
+#: ``sys.path``, which holds what site added, is handed over instead) and the ``__init__`` of
+#: ``flightsim`` and ``flightsim.log`` (the package root looks its version up through
+#: importlib.metadata): the two packages are bare modules with their folders as ``__path__``, from
+#: which the log modules load as they do in the loop's process (333 M instructions).
 _WRITER_BOOT = (
     "import json, os, sys, types\n"
     f"sys.path[:0] = [sys.argv[1], *json.loads(os.environ.pop({_WRITER_PATH_ENV!r}, '[]'))]\n"
