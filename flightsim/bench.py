@@ -571,6 +571,11 @@ def resolve_version(ref: str, tmp: Path, repo: Path | None = None) -> tuple[list
     return [sys.executable, "-P", "-m", "flightsim.bench"], {**env, "PYTHONPATH": str(site)}
 
 
+#: The CPU figures ``bench_against`` pairs when both versions report them (``per_uav_step_us``): the
+#: CPU time per UAV-step of the logged run's process, of its writer process and of the bare pass.
+CPU_FIGURES = ("loop_cpu", "writer_cpu", "bare_plant_cpu")
+
+
 def bench_against(args: argparse.Namespace, ref: str) -> dict[str, Any]:
     """This version's bench and ``ref``'s (:func:`resolve_version`), in turn, ``args.repeat`` rounds
     of one bench round each (which goes first turned round every round), every bench in a fresh
@@ -608,11 +613,12 @@ def bench_against(args: argparse.Namespace, ref: str) -> dict[str, Any]:
 
     keys = ("overhead_ratio", "wall_s", "bare_plant_s", "total_no_log", "logging")
     # the CPU times (a process waiting for a core is not charged: they move less with the load), where
-    # both benches report them
+    # both benches report them (the writer's: with a writer process, else 0)
     keys += tuple(
         k
-        for k in ("cpu_ratio", "loop_cpu", "writer_cpu")
+        for k in CPU_FIGURES
         if all(k in f or k in f.get("per_uav_step_us", {}) for f in figures["this"] + figures["ref"])
+        and all(series("ref", k))
     )
     out: dict[str, Any] = {"ref": ref, "repeat": args.repeat, "load_average": {"start": load_start, "end": load_end}}
     for key in keys:
@@ -645,7 +651,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"machine: {ab['machine']}; load average {ab['load_average']['start']} -> {ab['load_average']['end']}")
         print(f"this version against {args.against}, {ab['repeat']} rounds in turn (medians, this / ref pairwise):")
         for key, unit in (("overhead_ratio", ""), ("wall_s", " s"), ("bare_plant_s", " s"),
-                          ("total_no_log", " us"), ("logging", " us")):  # fmt: skip
+                          ("total_no_log", " us"), ("logging", " us"),
+                          *((k, " us") for k in CPU_FIGURES if k in ab)):  # fmt: skip
             v = ab[key]
             lo, hi = v["this_over_ref_range"]
             print(

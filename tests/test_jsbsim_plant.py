@@ -610,7 +610,7 @@ def test_bench_against_resolves_versions_and_pairs_rounds(tmp_path):
     args = ap.parse_args(["bench", "--controller", "pid", "--duration", "0.04", "--repeat", "2"])
     ab = bench_against(args, sys.executable)
     assert ab["repeat"] == 2
-    for key in ("overhead_ratio", "wall_s", "bare_plant_s", "logging"):
+    for key in ("overhead_ratio", "wall_s", "bare_plant_s", "logging", "loop_cpu", "writer_cpu", "bare_plant_cpu"):
         v = ab[key]
         assert len(v["rounds_this"]) == len(v["rounds_ref"]) == 2
         pairs = [a / b for a, b in zip(v["rounds_this"], v["rounds_ref"])]
