@@ -18,12 +18,12 @@ topic (:meth:`McapSink.derived_writer`: the Foxglove tf and fix) travels as noth
 id, and the writer makes its payload from the row just before it. Either way the bytes are those of
 :meth:`McapSink.write` of the same records.
 
-``writer="process"`` (the default) runs the writer in a child process (``python -S -c``,
-:data:`_WRITER_BOOT`; its own session so that a Ctrl-C meant for the run does not stop it) and sends
-it the batches as raw bytes through a pipe: no pickling per message. ``writer="inline"`` runs the
-same writer on the loop's thread. Both give the same file, byte for byte (tests/test_mcap_sink.py).
-:meth:`McapSink.close` sends what is pending, waits for the writer to finish the file and raises if the
-writer failed; if the writer process dies, the next batch or ``close`` raises with its error. If the run's own process
+``writer="process"`` (the default) runs the writer in a child process (``python -c``, its own
+session so that a Ctrl-C meant for the run does not stop it) and sends it the batches as raw bytes
+through a pipe: no pickling per message. ``writer="inline"`` runs the same writer on the loop's
+thread. Both give the same file, byte for byte (tests/test_mcap_sink.py). :meth:`McapSink.close`
+sends what is pending, waits for the writer to finish the file and raises if the writer failed; if
+the writer process dies, the next batch or ``close`` raises with its error. If the run's own process
 dies without closing the sink, the writer process sees the pipe close, finishes the file with what it
 received and exits, so the log still opens.
 
@@ -79,26 +79,6 @@ ROW_FLAG = 0x8000
 DERIVED_FLAG = 0x4000
 _NEWLINE = orjson.OPT_APPEND_NEWLINE
 _PIPE_BYTES = 1 << 20  # asked for with F_SETPIPE_SZ, so the loop rarely waits while the writer compresses
-
-
-#: The environment variable that hands the writer process this interpreter's ``sys.path``.
-_WRITER_PATH_ENV = "FLIGHTSIM_WRITER_SYS_PATH"
-#: The writer process's start (``python -S -c``; argv[1]: the folder holding the flightsim package).
-#: It (405 M instructions, cachegrind: a tenth of the writer's work on Task 1 with ``--log core``,
-#: docs/performance.md) skips what the log modules do not need: ``site`` (-S; the loop's
-#: ``sys.path``, which holds what site added, is handed over instead) and the ``__init__`` of
-#: ``flightsim`` and ``flightsim.log`` (the package root looks its version up through
-#: importlib.metadata): the two packages are bare modules with their folders as ``__path__``, from
-#: which the log modules load as they do in the loop's process (333 M instructions).
-_WRITER_BOOT = (
-    "import json, os, sys, types\n"
-    f"sys.path[:0] = [sys.argv[1], *json.loads(os.environ.pop({_WRITER_PATH_ENV!r}, '[]'))]\n"
-    "for name in ('flightsim', 'flightsim.log'):\n"
-    "    sys.modules[name] = m = types.ModuleType(name)\n"
-    "    m.__path__ = [os.path.join(sys.argv[1], *name.split('.'))]\n"
-    "from flightsim.log.mcap_sink import _writer_main\n"
-    "_writer_main()\n"
-)
 
 
 def _decode_batch(payload: bytes) -> tuple[array, array, array, bytes]:
@@ -273,16 +253,19 @@ class _ProcessWriter:
         self._f = f
         self.path = path
         root = str(Path(__file__).resolve().parents[2])  # the folder holding the flightsim package
+        code = (
+            "import sys; sys.path.insert(0, sys.argv[1]); "
+            "from flightsim.log.mcap_sink import _writer_main; _writer_main()"
+        )
         fd = f.fileno()
         self._oserror: OSError | None = None
         self._early = b""  # output read by failure() that close() still has to see
         self._proc = subprocess.Popen(
-            [sys.executable, "-S", "-c", _WRITER_BOOT, root, str(fd), str(int(chunk_size)), *(publish or ())],
+            [sys.executable, "-c", code, root, str(fd), str(int(chunk_size)), *(publish or ())],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             pass_fds=(fd,),
             start_new_session=True,  # no SIGINT from the terminal: the loop stops, then closes the log
-            env={**os.environ, _WRITER_PATH_ENV: json.dumps(sys.path)},
         )
         assert self._proc.stdin is not None
         self._pipe = self._proc.stdin
