@@ -298,18 +298,24 @@ class LiveServer:
         limit_s = math.inf if self.wait_for_client is None else self.wait_for_client
         topics = " and ".join(WAIT_TOPICS)
         limit = "no time limit" if math.isinf(limit_s) else f"at most {limit_s:g} s"
-        self._notify(f"waiting for a client to subscribe to {topics} ({limit}; Ctrl-C stops)")
-        ok = self.wait_for_subscribers(WAIT_TOPICS, limit_s)
+        ok = self.wait_for_subscribers(
+            WAIT_TOPICS,
+            limit_s,
+            lambda: self._notify(f"waiting for a client to subscribe to {topics} ({limit}; Ctrl-C stops)"),
+        )
         if ok:
             self._notify(f"a client subscribed to {topics}: the run goes on")
         else:
             self._notify(f"no client subscribed to {topics} within {limit_s:g} s: running anyway")
         return ok
 
-    def wait_for_subscribers(self, topics: Sequence[str], timeout_s: float) -> bool:
+    def wait_for_subscribers(
+        self, topics: Sequence[str], timeout_s: float, on_waiting: Callable[[], None] | None = None
+    ) -> bool:
         """Hold until one client has subscribed to every topic of ``topics`` (then :data:`SETTLE_S`
         longer), or ``timeout_s`` (s; inf: no limit) has passed; whether it had. Ctrl-C stops the wait
-        (KeyboardInterrupt) when called on the main thread."""
+        (KeyboardInterrupt) when called on the main thread; ``on_waiting`` is called once Ctrl-C does
+        (so that a Ctrl-C sent on its announcement cannot reach the handler the wait replaces)."""
         deadline = time.monotonic() + timeout_s
         subs = self.subscriptions
         old = None
@@ -320,6 +326,8 @@ class LiveServer:
 
             old = signal.signal(signal.SIGINT, on_sigint)
         try:
+            if on_waiting is not None:
+                on_waiting()
             while not subs.one_client_has(topics):
                 left = deadline - time.monotonic()
                 if left <= 0.0:
