@@ -842,6 +842,7 @@ class FixedTimeFTC(Controller):
         Phi_w, beta_w = tel("Phi_w"), tel("beta_w")
         T0, alpha, g_v, xe = tel("T0"), tel("alpha_v"), tel("g_v"), tel("xi_v") * tel("eta_v")
         zeta, T_ff, T_int, T_p = vec(L.S_SPEED, 4)
+        T_ff, T_int, T_p = -T_ff, -T_int, -T_p  # the law subtracts them from T_x0: their shares of the command
         parts_v = dict(zip(("fixed_time", "rbf", "nominal", "young", "reference", "mu"), vec(L.S_ALPHA_PARTS, 6)))
         r1, r2 = 2 * g.p_phi - 2, 2 * g.q_phi - 2
         n_e = norm(e_w)

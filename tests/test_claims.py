@@ -25,7 +25,7 @@ from flightsim.studies import claims as C
 from flightsim.studies.common import paper_gains
 
 #: the additions the shipped paper tasks fly (docs/controller.md, "The two laws")
-SHIPPED_ADDITIONS = tuple(a for a in ADDITIONS if a not in ("speed_integral", "speed_feedforward"))
+SHIPPED_ADDITIONS = tuple(ADDITIONS)  # issue 26: every addition is on in the shipped tasks
 
 
 def test_printed_law_refuses_additions():
@@ -39,7 +39,7 @@ def test_printed_law_refuses_additions():
 
 def test_shipped_tasks_name_their_additions():
     g = FixedTimeGains.model_validate(paper_gains())
-    # every addition is on in the shipped tasks but the speed loop's two (issue 26: measured, not shipped)
+    # every addition is on in the shipped tasks (issue 26 shipped the ceiling and the speed loop's three)
     assert g.law_info() == ("extended", SHIPPED_ADDITIONS)
 
 

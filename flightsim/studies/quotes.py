@@ -48,6 +48,7 @@ SOURCES = {
     "law_choice": "law_choice.json",
     "speed_loop": "speed_loop.json",
     "scale": "scale.json",
+    "benchmark": "benchmark.json",
 }
 #: Studies ``--rerun`` runs (their ``--write`` writes the JSON and the blocks).
 RERUN = {
