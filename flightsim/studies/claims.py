@@ -322,17 +322,21 @@ def derived_caps(airframe: Any, F: tuple[float, float, float]) -> dict[str, dict
     """The extended law's ``rate_command_cap: derived`` for each W: the controller's positivity box
     (controllers.fixed_time_ftc.positivity_box: per-axis limits scaled until sym(M) is positive definite
     on a grid with the box's corners; fractions of the bounds, ``box_scale`` the scale) and the cap
-    s_k = safety x box_k it commands at most, with the shipped tasks' safety factor."""
+    s_k = min(safety x box_k, rate_command_cap_max) it commands at most, with the shipped tasks' safety
+    factor and ceiling (issue 26)."""
     from flightsim.controllers.fixed_time_ftc import cap_matrix, positivity_box
     from flightsim.scenario import load_scenario
 
     g = load_scenario(SCENARIOS / RUNS[("extended", "task2")]).model.controller.gains["fixed-time-ftc"]
     safety = float(g.get("rate_command_cap_safety", 0.9))
+    ceiling = g.get("rate_command_cap_max")  # issue 26's ceiling: s_k = min(safety x box_k, ceiling)
+    top = float(ceiling) if ceiling is not None else math.inf
     out = {}
     for w in ("none", "equalise_scheduled"):
         b = positivity_box(cap_matrix(airframe, w), F)
         out[w] = {**{f"box_{a}": b["box"][k] for k, a in enumerate("pqr")}, "box_scale": b["scale"][0],
-                  **{f"cap_{a}": safety * b["box"][k] for k, a in enumerate("pqr")}, "safety": safety}  # fmt: skip
+                  **{f"cap_{a}": min(safety * b["box"][k], top) for k, a in enumerate("pqr")},
+                  "safety": safety}  # fmt: skip
     return out
 
 
@@ -435,7 +439,8 @@ def render(claims: dict[str, Any]) -> str:
         L += ["", "The extended law's `rate_command_cap: derived` (controllers/fixed_time_ftc.py, `positivity_box`):",
               "the box of rates (fractions of the bounds, every axis at once) on which sym(M) is positive definite",
               "at every point of an 11^3 grid with its corners (the per-axis limits times box scale; 0.99: the",
-              "search's end), and the cap = safety x box that the virtual rate command of (54) is held to:", "",
+              "search's end), and the cap = min(safety x box, the ceiling rate_command_cap_max of issue 26)",
+              "that the virtual rate command of (54) is held to:", "",
               "| W | box p | box q | box r | box scale | safety | cap p | cap q | cap r |",
               "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
         for w, c in dc.items():
