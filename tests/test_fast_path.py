@@ -177,6 +177,9 @@ OPTIONS = [
      "rbf_centres_w": [[41, 0, 2, 0, 0, 0.5, 0.1, 0, 0, 0, -0.02, 0]], "rbf_width_v": 3.0, "rbf_width_w": 2.0,
      "Phi_v0": 0.5, "Phi_w0": 0.2, "beta_w0": 2.0},
 ]  # fmt: skip
+# issue 26's ceiling belongs to the derived cap: the options with a fixed fraction leave it out
+OPTIONS = [{k: v for k, v in o.items() if not (k == "rate_command_cap_max" and o.get("rate_command_cap") == "fraction")}
+           for o in OPTIONS]  # fmt: skip
 
 
 @pytest.mark.parametrize("gains", OPTIONS, ids=range(len(OPTIONS)))
