@@ -261,11 +261,12 @@ def test_bumpless_start_on_a_plant_that_is_not_the_nominal(controller):
     assert log.uav(2).command["elevator"][0] == pytest.approx(de_plant, abs=math.radians(0.01))
 
 
-@pytest.mark.parametrize(("task", "margin"), [("paper_task1_penetration", 0.46), ("paper_task2_turn_climb", 0.39)])
+@pytest.mark.parametrize(("task", "margin"), [("paper_task1_penetration", 0.50), ("paper_task2_turn_climb", 0.39)])
 def test_paper_tasks_on_corrected_hifi_finish_with_the_documented_margins(paper_runs, task, margin):
     """docs/airframe.md: on the corrected aerosonde-hifi the shipped controller (extended law,
     controllers on the nominal) finishes both paper tasks with every bound held, smallest normalised
-    margin (worst UAV) 0.46 and 0.39, though full throttle gives -8 N at 40 m/s from the first tick
+    margin (worst UAV) 0.50 and 0.39 (0.46 before issue 26's law), though full throttle gives -8 N at
+    40 m/s from the first tick
     and V decays from 40 m/s to about 34 m/s (Task 1) and 28 m/s (Task 2) against the 60 m/s
     reference. (With the 2012 set's own terms, p was breached at 0.176 s.) The runs of the CI bands
     (tests/test_ci_bands.py, entries <task>_hifi)."""

@@ -40,7 +40,9 @@ def test_the_capped_weighting_holds_the_diagnosis_cases_the_shipped_weighting_br
     res, _ = fly(data, "jsbsim")
     assert res.reason.value == "finished", res.message
     assert min(res.min_margin.values()) > 0.05
-    data["controller"]["gains"]["fixed-time-ftc"] = dict(shipped)
+    # the law shipped before issue 26's ceiling and speed terms (the one the cases were found with)
+    drop = ("rate_command_cap_max", "speed_feedforward", "speed_integral_gain", "speed_proportional_gain")
+    data["controller"]["gains"]["fixed-time-ftc"] = {k: v for k, v in shipped.items() if k not in drop}
     res, _ = fly(data, "jsbsim")
     state, t = breach
     assert res.reason.value == "constraint_breached"

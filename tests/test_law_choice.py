@@ -4,6 +4,7 @@ its validation, the eta_w ratios the section quotes, and the train table's block
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -60,7 +61,7 @@ def test_integral_gain_ratios_quoted_in_the_section() -> None:
 
 def test_law_choice_block_is_its_json_rendered() -> None:
     d = json.loads(LC.LAW_CHOICE_JSON.read_text())
-    text = LC.CONTROLLER_MD.read_text()
+    text = (Path(__file__).resolve().parents[1] / "docs" / "controller.md").read_text()  # the checkout's
     assert Q.block(text, LC.BLOCK, "docs/controller.md") == LC.render(d)
     assert d["split"] == "train" and d["plant"] == "jsbsim"
     shipped = {r["family"]: r for r in d["rows"] if r["law"] == LC.CANDIDATES["c60s"][0]}

@@ -205,8 +205,8 @@ def raising_law(tmp_path, monkeypatch):
     from flightsim import controllers
 
     controllers.available()  # the shipped laws registered, then the registry copied (restored after)
-    monkeypatch.setattr(controllers, "_REGISTRY", dict(controllers._REGISTRY))
-    monkeypatch.setattr(controllers, "_loaded", False)
+    monkeypatch.setattr(controllers.CONTROLLERS, "_entries", dict(controllers.CONTROLLERS._entries))
+    monkeypatch.setattr(controllers.CONTROLLERS, "_loaded", False)
     monkeypatch.syspath_prepend(str(site))
     yield "raising-pid"
     sys.modules.pop("userlaws", None)
