@@ -255,11 +255,11 @@ def test_bands_file_errors_name_the_field(tmp_path):
 def test_committed_bands_have_a_reason_and_a_cross_check_each():
     bands = B.load_bands()
     assert set(TASKS) <= set(bands["tasks"])
-    # docs/comparison.md: the real-difference entries require a difference on 31 metrics
-    assert sum("diff_min" in b for e in DIFFERENCE for b in bands["tasks"][e]["metrics"].values()) == 31
+    # docs/comparison.md: the real-difference entries require a difference on 34 metrics (31 before issue 26)
+    assert sum("diff_min" in b for e in DIFFERENCE for b in bands["tasks"][e]["metrics"].values()) == 34
     assert all(bands["tasks"][e]["uncertainty"] == {"level": 0.3} for e in DIFFERENCE)
-    # ... and the corrected aerosonde-hifi's on 37
-    assert sum("diff_min" in b for e in HIFI for b in bands["tasks"][e]["metrics"].values()) == 37
+    # ... and the corrected aerosonde-hifi's on 40 (37 before issue 26)
+    assert sum("diff_min" in b for e in HIFI for b in bands["tasks"][e]["metrics"].values()) == 40
     assert all(bands["tasks"][e]["aircraft"] == "aerosonde-hifi" for e in HIFI)
     for task in TASKS:
         for key, b in bands["tasks"][task]["metrics"].items():
